@@ -1,0 +1,42 @@
+# Helpers shared by every folder.
+
+# advat_plugin(NAME SOURCES ... [LIBS ...]): an OBJECT library, so that the static
+# registrars in its .cc files are always linked into whatever uses it.
+function(advat_plugin name)
+  cmake_parse_arguments(P "" "" "SOURCES;LIBS" ${ARGN})
+  add_library(${name} OBJECT ${P_SOURCES})
+  target_link_libraries(${name} PUBLIC advat_core ${P_LIBS})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/plugins)
+  set_property(GLOBAL APPEND PROPERTY ADVAT_PLUGINS ${name})
+endfunction()
+
+# advat_test(NAME SOURCES ... [LIBS ...]): a GoogleTest binary registered with ctest,
+# run from the source root so tests can read scenarios/ by relative path.
+function(advat_test name)
+  if(NOT ADVAT_BUILD_TESTS)
+    return()
+  endif()
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} advat_core advat_testing GTest::gtest_main)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES ENVIRONMENT "ADVAT_BUILD_DIR=${PROJECT_BINARY_DIR}")
+endfunction()
+
+# All in-tree plugins, for executables that want every registered name. Call from a
+# directory processed after plugins/.
+function(advat_link_all_plugins target)
+  get_property(plugins GLOBAL PROPERTY ADVAT_PLUGINS)
+  target_link_libraries(${target} PRIVATE ${plugins})
+endfunction()
+
+# advat_bench(NAME SOURCES ... [LIBS ...]): a Google Benchmark program (sources live in bench/).
+function(advat_bench name)
+  if(NOT ADVAT_BUILD_BENCH)
+    return()
+  endif()
+  cmake_parse_arguments(B "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${B_SOURCES})
+  target_link_libraries(${name} PRIVATE ${B_LIBS} advat_core benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endfunction()

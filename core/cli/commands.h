@@ -1,0 +1,41 @@
+// The `advat` subcommands. Each returns the process exit code; user errors are thrown as
+// advat::Error and turned into a one-line message by main().
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace advat::cli {
+
+// Positional words of a subcommand, split into scenario paths and key.path=value overrides.
+struct Inputs {
+  std::vector<std::string> files, overrides;
+  static Inputs split(const std::vector<std::string>& words);
+};
+
+struct EvalOptions {
+  Inputs inputs;
+  int episodes = 100;
+  uint64_t seed = 1;
+  std::string out = "runs/eval";
+};
+int run_eval(const EvalOptions& o);
+
+struct TraceOptions {
+  Inputs inputs;
+  uint64_t seed = 1;
+  std::string out = "runs/trace";
+};
+int run_trace(const TraceOptions& o);
+
+struct RenderOptions {
+  Inputs inputs;
+  uint64_t seed = 1;
+  std::string out = "runs/render.png";
+};
+int run_render(const RenderOptions& o);
+
+int run_list(bool markdown);
+
+}  // namespace advat::cli

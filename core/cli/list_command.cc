@@ -1,0 +1,66 @@
+// `advat list`: every registered name with its parameters and defaults.
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "advat/match.h"
+#include "advat/registry.h"
+#include "commands.h"
+
+namespace advat::cli {
+namespace {
+
+void print_params(const ParamSpecs& specs, bool md) {
+  for (const auto& p : specs) {
+    std::string range;
+    if (p.type == ParamType::kInt || p.type == ParamType::kDouble)
+      range = fmt::format("[{}, {}]", format_param_value(ParamValue(p.min)),
+                          format_param_value(ParamValue(p.max)));
+    else if (p.type == ParamType::kChoice)
+      range = fmt::format("{}", fmt::join(p.choices, "|"));
+    if (md)
+      fmt::print("| `{}` | {} | `{}` | {} | {} |\n", p.name, param_type_name(p.type),
+                 format_param_value(p.default_value), range, p.help);
+    else
+      fmt::print("    {:<18} {:<7} {:<10} {:<20} {}\n", p.name, param_type_name(p.type),
+                 format_param_value(p.default_value), range, p.help);
+  }
+}
+
+template <typename Table, typename Extra>
+void print_table(const Table& table, const char* title, bool md, Extra extra) {
+  fmt::print(fmt::runtime(md ? "\n## {}\n" : "\n{}:\n"), title);
+  for (const auto& name : table.names()) {
+    const auto& e = table.get(name);
+    if (md) {
+      fmt::print("\n### `{}`{}\n\n{}\n\n", name, extra(e), e.summary);
+      if (!e.params.empty())
+        fmt::print("| param | type | default | range | meaning |\n|---|---|---|---|---|\n");
+    } else {
+      fmt::print("  {}{} - {}\n", name, extra(e), e.summary);
+    }
+    print_params(e.params, md);
+  }
+}
+
+auto no_extra = [](const auto&) { return std::string(); };
+
+}  // namespace
+
+int run_list(bool md) {
+  const Registry& r = Registry::global();
+  print_table(r.worlds, "worlds", md, no_extra);
+  print_table(r.rewards, "rewards (defaults shown for 2D worlds; 3D worlds use Table 2's 3D row)",
+              md, no_extra);
+  print_table(r.policies, "policies", md, [](const PolicyEntry& e) {
+    if (e.for_tracker && e.for_target) return std::string();
+    return std::string(e.for_tracker ? " [tracker only]" : " [target only]");
+  });
+  print_table(r.learners, "learners", md, no_extra);
+  fmt::print("{}", md ? "\n## episode\n\n| param | type | default | range | meaning |\n|---|---|---|---|---|\n"
+                : "\nepisode (2D defaults):\n");
+  print_params(EpisodeRules::specs(WorldFamily::kGrid2d), md);
+  return 0;
+}
+
+}  // namespace advat::cli

@@ -1,0 +1,81 @@
+// advat: command-line front end. Every user error ends as one line on stderr and exit code 2.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+#include <yaml-cpp/exceptions.h>
+
+#include "advat/error.h"
+#include "advat/plugin.h"
+#include "commands.h"
+
+int main(int argc, char** argv) {
+  using namespace advat::cli;
+  CLI::App app{"advat: partially observable tracker/target games (AD-VAT, ICLR 2019)"};
+  app.require_subcommand(1);
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins, "load a plugin shared library (repeatable)")
+      ->type_name("PATH");
+
+  auto add_inputs = [](CLI::App* sub, std::vector<std::string>& words) {
+    sub->add_option("inputs", words, "scenario files, then key.path=value overrides")
+        ->required();
+  };
+
+  bool markdown = false;
+  auto* list = app.add_subcommand("list", "show every registered world, reward, policy, learner");
+  list->add_flag("--markdown", markdown, "print as Markdown tables");
+
+  std::vector<std::string> eval_words, trace_words, render_words;
+  EvalOptions eval;
+  auto* ev = app.add_subcommand("eval", "play episodes and write eval.csv and summary.csv");
+  add_inputs(ev, eval_words);
+  ev->add_option("--episodes,-n", eval.episodes, "episodes per scenario")->check(CLI::PositiveNumber);
+  ev->add_option("--seed", eval.seed, "base seed; episode i uses a seed derived from (seed, i)");
+  ev->add_option("--out,-o", eval.out, "output directory");
+
+  TraceOptions trace;
+  auto* tr = app.add_subcommand("trace", "play one episode and write steps.csv");
+  add_inputs(tr, trace_words);
+  tr->add_option("--seed", trace.seed, "episode seed");
+  tr->add_option("--out,-o", trace.out, "output directory");
+
+  RenderOptions render;
+  auto* rd = app.add_subcommand("render", "draw one episode's map and trajectories as PNG");
+  add_inputs(rd, render_words);
+  rd->add_option("--seed", render.seed, "episode seed");
+  rd->add_option("--out,-o", render.out, "output PNG file");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  try {
+    for (const auto& p : plugins) advat::load_plugin(p);
+    if (list->parsed()) return run_list(markdown);
+    if (ev->parsed()) {
+      eval.inputs = Inputs::split(eval_words);
+      return run_eval(eval);
+    }
+    if (tr->parsed()) {
+      trace.inputs = Inputs::split(trace_words);
+      return run_trace(trace);
+    }
+    if (rd->parsed()) {
+      render.inputs = Inputs::split(render_words);
+      return run_render(render);
+    }
+  } catch (const advat::Error& e) {
+    std::fprintf(stderr, "advat: error: %s\n", e.what());
+    return 2;
+  } catch (const YAML::Exception& e) {
+    std::fprintf(stderr, "advat: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "advat: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

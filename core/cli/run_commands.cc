@@ -1,0 +1,188 @@
+// `advat eval`, `advat trace`, `advat render`: play scenarios and write results.
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include <fmt/format.h>
+
+#include "advat/config.h"
+#include "advat/csv.h"
+#include "advat/error.h"
+#include "advat/metrics.h"
+#include "commands.h"
+
+namespace advat::cli {
+namespace fs = std::filesystem;
+
+Inputs Inputs::split(const std::vector<std::string>& words) {
+  Inputs in;
+  for (const auto& w : words) (w.find('=') != std::string::npos ? in.overrides : in.files).push_back(w);
+  if (in.files.empty()) throw Error("no scenario file given (overrides look like key.path=value)");
+  return in;
+}
+
+namespace {
+
+// What the result tables call an agent: its policy, or its own label if it has one (a
+// learned policy names its checkpoint).
+std::string agent_label(const Component& c) {
+  if (c.params.has("label") && !c.params.get_string("label").empty())
+    return c.params.get_string("label");
+  return c.name;
+}
+
+std::string scenario_label(const Scenario& s) { return fs::path(s.source).stem().string(); }
+
+void make_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(fmt::format("{}: cannot create output directory: {}", dir, ec.message()));
+}
+
+std::vector<Scenario> load_all(const Inputs& in) {
+  std::vector<Scenario> out;
+  for (const auto& f : in.files) out.push_back(load_scenario(f, in.overrides));
+  return out;
+}
+
+std::string pm(const RunningStat& s) {
+  return fmt::format("{:.0f} ± {:.0f}", s.mean(), s.std());
+}
+
+}  // namespace
+
+int run_eval(const EvalOptions& o) {
+  const std::vector<Scenario> scenarios = load_all(o.inputs);
+  make_dir(o.out);
+  for (const auto& s : scenarios) {
+    const std::string name =
+        scenarios.size() == 1 ? "resolved.yaml" : "resolved-" + scenario_label(s) + ".yaml";
+    write_resolved(s, (fs::path(o.out) / name).string());
+  }
+  CsvWriter eval((fs::path(o.out) / "eval.csv").string(),
+                 {"scenario", "world", "map_kind", "tracker", "target", "seed", "episode", "ar",
+                  "el", "terminated", "truncated", "success"});
+  struct Setting {
+    std::string scenario, world, map_kind, tracker, target;
+    EvalSummary stats;
+  };
+  std::vector<Setting> settings;
+  std::map<std::pair<size_t, std::string>, size_t> index;
+
+  for (size_t si = 0; si < scenarios.size(); ++si) {
+    const Scenario& s = scenarios[si];
+    auto match = make_match(s);
+    const std::string tracker = agent_label(s.agent.tracker), target = agent_label(s.agent.target);
+    for (int ep = 0; ep < o.episodes; ++ep) {
+      // Episode seeds depend on (seed, episode) only, so every tracker meets the same maps,
+      // starts and target randomness (common random numbers across settings).
+      const uint64_t episode_seed = derive_seed(o.seed, uint64_t(ep));
+      EpisodeStats e = match->play_episode(episode_seed);
+      const std::string kind = match->world().map_kind();
+      auto key = std::make_pair(si, kind);
+      if (!index.count(key)) {
+        index[key] = settings.size();
+        settings.push_back({scenario_label(s), s.world.name, kind, tracker, target, {}});
+      }
+      settings[index[key]].stats.add(e);
+      eval.row() << scenario_label(s) << s.world.name << kind << tracker << target
+                 << static_cast<long long>(o.seed) << ep << e.tracker_return << e.length
+                 << e.terminated << e.truncated << e.success;
+    }
+  }
+
+  CsvWriter summary((fs::path(o.out) / "summary.csv").string(),
+                    {"scenario", "world", "map_kind", "tracker", "target", "episodes", "ar_mean",
+                     "ar_std", "el_mean", "el_std", "success_rate"});
+  fmt::print("{:<22} {:<7} {:<12} {:<12} {:>12} {:>12} {:>8}\n", "scenario", "map", "target",
+             "tracker", "AR", "EL", "success");
+  for (const auto& st : settings) {
+    summary.row() << st.scenario << st.world << st.map_kind << st.tracker << st.target
+                  << static_cast<long long>(st.stats.ar.count()) << st.stats.ar.mean()
+                  << st.stats.ar.std() << st.stats.el.mean() << st.stats.el.std()
+                  << st.stats.success.mean();
+    fmt::print("{:<22} {:<7} {:<12} {:<12} {:>12} {:>12} {:>8.2f}\n", st.scenario, st.map_kind,
+               st.target, st.tracker, pm(st.stats.ar), pm(st.stats.el), st.stats.success.mean());
+  }
+  fmt::print("\n{} episodes per setting, seed {}; results in {}/eval.csv and {}/summary.csv\n",
+             o.episodes, o.seed, o.out, o.out);
+  return 0;
+}
+
+namespace {
+
+// Records every step of one episode.
+class StepRecorder : public StepObserver {
+ public:
+  void on_reset(const World& w) override {
+    start_ = {w.pose(Role::kTracker), w.pose(Role::kTarget)};
+    steps_.clear();
+  }
+  void on_step(const World&, const Transition& tr) override { steps_.push_back(tr); }
+  PerRole<Pose> start_;
+  std::vector<Transition> steps_;
+};
+
+const Scenario& single(const std::vector<Scenario>& v, const char* cmd) {
+  if (v.size() != 1) throw Error(fmt::format("advat {} takes exactly one scenario file", cmd));
+  return v[0];
+}
+
+}  // namespace
+
+int run_trace(const TraceOptions& o) {
+  const auto scenarios = load_all(o.inputs);
+  const Scenario& s = single(scenarios, "trace");
+  make_dir(o.out);
+  write_resolved(s, (fs::path(o.out) / "resolved.yaml").string());
+  auto match = make_match(s);
+  StepRecorder rec;
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &rec);
+  CsvWriter csv((fs::path(o.out) / "steps.csv").string(),
+                {"t", "tracker_x", "tracker_y", "target_x", "target_y", "tracker_action",
+                 "target_action", "rho", "theta", "in_view", "r_tracker", "r_target",
+                 "lost_steps", "terminated", "truncated"});
+  for (const auto& tr : rec.steps_)
+    csv.row() << tr.t << tr.pose.tracker.x << tr.pose.tracker.y << tr.pose.target.x
+              << tr.pose.target.y << tr.action.tracker << tr.action.target << tr.relation.rho
+              << tr.relation.theta << tr.relation.in_view << tr.reward.tracker << tr.reward.target
+              << tr.lost_steps << tr.terminated << tr.truncated;
+  fmt::print("{} steps, AR {:.1f}, {}; wrote {}\n", e.length, e.tracker_return,
+             e.terminated ? "terminated (target lost)" : "truncated (max length)", csv.path());
+  return 0;
+}
+
+int run_render(const RenderOptions& o) {
+  const auto scenarios = load_all(o.inputs);
+  const Scenario& s = single(scenarios, "render");
+  auto match = make_match(s);
+  StepRecorder rec;
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &rec);
+  // Draw on the map of this episode (reset again with the same seed: same map and starts).
+  match->reset(derive_seed(o.seed, 0));
+  TopDown td = match->world().top_down();
+  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
+  const int thick = std::max(1, int(std::lround(td.pixels_per_unit / 3)));
+  auto draw = [&](Role r, Rgb c) {
+    Pose prev = rec.start_[r];
+    for (const auto& tr : rec.steps_) {
+      Pose p = tr.pose[r];
+      td.image.draw_line(td.px(prev.x), td.py(prev.y), td.px(p.x), td.py(p.y), c, thick);
+      prev = p;
+    }
+    const Pose& start = rec.start_[r];
+    td.image.fill_circle(td.px(start.x), td.py(start.y), td.pixels_per_unit * 0.9, c);
+    td.image.fill_circle(td.px(prev.x), td.py(prev.y), td.pixels_per_unit * 0.6, {20, 20, 20});
+  };
+  draw(Role::kTarget, target_color);
+  draw(Role::kTracker, tracker_color);
+  const fs::path out(o.out);
+  if (out.has_parent_path()) make_dir(out.parent_path().string());
+  write_png(o.out, td.image);
+  fmt::print("{} steps, AR {:.1f}; tracker blue, target red (filled circle: start, dark dot: "
+             "end); wrote {}\n",
+             e.length, e.tracker_return, o.out);
+  return 0;
+}
+
+}  // namespace advat::cli

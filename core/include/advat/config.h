@@ -1,0 +1,82 @@
+// Scenarios from YAML, strictly validated against the registry's parameter specs, with
+// `key.path=value` command-line overrides and a fully resolved form for resolved.yaml.
+//
+// A scenario has the top-level keys world, reward, tracker, target, episode, plugins.
+// world and reward name their plugin with `name:`, tracker and target with `policy:`; every
+// other key of those blocks is a parameter of that plugin. Every error a user can make
+// (unknown key, wrong type, out-of-range value, unknown plugin name, bad YAML) throws
+// advat::Error whose message starts with "FILE:LINE:COLUMN: " (1-based) or, for an override,
+// "command line 'key=value': ", and says what was expected.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "advat/match.h"
+#include "advat/params.h"
+#include "advat/types.h"
+
+namespace advat {
+
+struct Component {
+  std::string name;  // registry name
+  Params params;     // every declared parameter, defaults filled in
+};
+
+struct Scenario {
+  std::string source;  // path it was read from
+  Component world, reward, episode;
+  PerRole<Component> agent;  // agent[Role::kTracker].name is the tracker's policy
+  std::vector<std::string> plugins;  // as resolved paths
+  WorldSpec world_spec;
+};
+
+// A parsed YAML document that remembers where it came from, so that validation errors can
+// point at a file position or at the override that set a value.
+class ConfigDoc {
+ public:
+  static ConfigDoc load_file(const std::string& path);
+  static ConfigDoc load_string(const std::string& text, const std::string& name);
+  // Applies "a.b.c=value" (value parsed as YAML scalar/flow). Throws advat::Error on a
+  // malformed override.
+  void apply_override(const std::string& assignment);
+  void apply_overrides(const std::vector<std::string>& assignments);
+
+  const YAML::Node& root() const { return root_; }
+  const std::string& source() const { return source_; }
+  // "FILE:LINE:COL: " for a node from the file, "command line 'k=v': " for an override.
+  std::string where(const YAML::Node& node, const std::string& path) const;
+
+ private:
+  std::string source_;
+  YAML::Node root_;
+  std::map<std::string, std::string> overrides_;  // dotted path -> assignment text
+};
+
+// Checks a mapping against specs and returns resolved Params. `owner` names the block in
+// messages ("reward 'pzr'"), `path` is its dotted path in the document ("reward"), and
+// `reserved` keys (like "name") are skipped.
+Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
+                      const ParamSpecs& specs, const std::string& owner,
+                      const std::vector<std::string>& reserved);
+
+// Loads, overrides, loads the scenario's plugins, validates. Throws advat::Error.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+Scenario resolve_scenario(const ConfigDoc& doc);
+
+// The resolved scenario as YAML (every parameter, defaults included); loading it again
+// gives the same Scenario.
+YAML::Node to_yaml(const Scenario& s);
+std::string to_yaml_string(const Scenario& s);
+// Writes to_yaml(s) to path atomically.
+void write_resolved(const Scenario& s, const std::string& path);
+
+// Builds the world, reward, policies and rules of a scenario.
+std::unique_ptr<Match> make_match(const Scenario& s);
+std::unique_ptr<Policy> make_policy(const Scenario& s, Role role);
+
+}  // namespace advat

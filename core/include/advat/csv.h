@@ -1,0 +1,59 @@
+// CSV output that survives a crash: the header and every row are flushed as written, so a
+// run that dies keeps every finished row. Fields are quoted when they need it (RFC 4180).
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace advat {
+
+class CsvWriter {
+ public:
+  // Creates (or, with append, continues) the file. Throws advat::Error naming the path.
+  // When appending to a non-empty file its header must equal `header`.
+  CsvWriter(const std::string& path, std::vector<std::string> header, bool append = false);
+  ~CsvWriter();
+  CsvWriter(const CsvWriter&) = delete;
+  CsvWriter& operator=(const CsvWriter&) = delete;
+
+  class Row {
+   public:
+    Row& operator<<(const std::string& s);
+    Row& operator<<(const char* s) { return *this << std::string(s); }
+    Row& operator<<(double v);
+    Row& operator<<(int v) { return *this << static_cast<long long>(v); }
+    Row& operator<<(long v) { return *this << static_cast<long long>(v); }
+    Row& operator<<(long long v);
+    Row& operator<<(unsigned long v) { return *this << static_cast<long long>(v); }
+    Row& operator<<(unsigned long long v) { return *this << static_cast<long long>(v); }
+    Row& operator<<(bool v) { return *this << static_cast<long long>(v ? 1 : 0); }
+    ~Row() noexcept(false);  // writes the row; throws if the column count is wrong
+
+   private:
+    friend class CsvWriter;
+    explicit Row(CsvWriter& w) : w_(w) {}
+    CsvWriter& w_;
+    std::vector<std::string> fields_;
+  };
+  Row row() { return Row(*this); }
+  void write(const std::vector<std::string>& fields);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::vector<std::string> header_;
+  std::FILE* f_ = nullptr;
+};
+
+// Shortest decimal text that reads back to the same double ("%.17g" trimmed).
+std::string format_number(double v);
+std::string csv_escape(const std::string& field);
+
+// Parses a whole CSV file into rows of fields (for tests and for reading results back).
+std::vector<std::vector<std::string>> read_csv(const std::string& path);
+
+// Writes text to path atomically: a temporary file in the same folder, then rename.
+void write_file_atomic(const std::string& path, const std::string& content);
+
+}  // namespace advat

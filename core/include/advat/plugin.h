@@ -1,0 +1,50 @@
+// Shared-library plugins. A plugin .so exports one C entry point, advat_plugin_entry, that
+// returns a PluginInfo; the loader checks its API version and the sizes of the core types
+// it was compiled against before calling its register function. Write a plugin as:
+//
+//   #include "advat/plugin.h"
+//   static void register_all(advat::Registry& r) { r.policies.add({...}); }
+//   ADVAT_PLUGIN("my_plugin", register_all)
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "advat/registry.h"
+
+namespace advat {
+
+// Bump whenever a public header changes in a way that breaks binary compatibility.
+inline constexpr uint32_t kPluginApiVersion = 1;
+
+struct PluginInfo {
+  uint32_t api_version;
+  uint32_t info_size;  // sizeof(PluginInfo)
+  uint32_t registry_size, world_entry_size, policy_entry_size, reward_entry_size,
+      params_size;
+  const char* name;
+  void (*register_fn)(Registry&);
+};
+
+#define ADVAT_PLUGIN_INFO_SIZES                                          \
+  uint32_t(sizeof(::advat::PluginInfo)), uint32_t(sizeof(::advat::Registry)),      \
+      uint32_t(sizeof(::advat::WorldEntry)), uint32_t(sizeof(::advat::PolicyEntry)), \
+      uint32_t(sizeof(::advat::RewardEntry)), uint32_t(sizeof(::advat::Params))
+
+#define ADVAT_PLUGIN(plugin_name, register_function)                              \
+  extern "C" __attribute__((visibility("default"))) const ::advat::PluginInfo*    \
+  advat_plugin_entry() {                                                          \
+    static const ::advat::PluginInfo info{::advat::kPluginApiVersion,             \
+                                          ADVAT_PLUGIN_INFO_SIZES, plugin_name,   \
+                                          register_function};                     \
+    return &info;                                                                 \
+  }
+
+inline constexpr const char* kPluginEntrySymbol = "advat_plugin_entry";
+
+// Loads a plugin into the global registry. Throws advat::Error with a one-line message for
+// a missing file, a library without the entry point, or a version/size mismatch. Loading
+// the same path twice is a no-op. Libraries are never unloaded (their objects may be alive).
+void load_plugin(const std::string& path);
+
+}  // namespace advat

@@ -1,0 +1,130 @@
+#include "advat/csv.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include "advat/error.h"
+
+namespace advat {
+
+std::string format_number(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  if (v == std::floor(v) && std::fabs(v) < 1e15) return fmt::format("{}", static_cast<long long>(v));
+  return fmt::format("{}", v);  // fmt prints the shortest text that reads back exactly
+}
+
+std::string csv_escape(const std::string& field) {
+  if (field.find_first_of(",\"\n\r") == std::string::npos) return field;
+  std::string out = "\"";
+  for (char c : field) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> header, bool append)
+    : path_(path), header_(std::move(header)) {
+  bool continuing = false;
+  if (append && std::filesystem::exists(path) && std::filesystem::file_size(path) > 0) {
+    auto rows = read_csv(path);
+    if (!rows.empty() && rows[0] != header_)
+      throw Error(fmt::format("{}: cannot append, its header differs from this run's ({})", path,
+                              fmt::join(header_, ",")));
+    continuing = true;
+  }
+  f_ = std::fopen(path.c_str(), continuing ? "a" : "w");
+  if (!f_) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  if (!continuing) write(header_);
+}
+
+CsvWriter::~CsvWriter() {
+  if (f_) std::fclose(f_);
+}
+
+void CsvWriter::write(const std::vector<std::string>& fields) {
+  if (fields.size() != header_.size())
+    throw Error(fmt::format("{}: row has {} fields, header has {}", path_, fields.size(),
+                            header_.size()));
+  std::string line;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) line += ',';
+    line += csv_escape(fields[i]);
+  }
+  line += '\n';
+  if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0)
+    throw Error(fmt::format("{}: write failed: {}", path_, std::strerror(errno)));
+}
+
+CsvWriter::Row& CsvWriter::Row::operator<<(const std::string& s) {
+  fields_.push_back(s);
+  return *this;
+}
+CsvWriter::Row& CsvWriter::Row::operator<<(double v) {
+  fields_.push_back(format_number(v));
+  return *this;
+}
+CsvWriter::Row& CsvWriter::Row::operator<<(long long v) {
+  fields_.push_back(std::to_string(v));
+  return *this;
+}
+CsvWriter::Row::~Row() noexcept(false) {
+  if (std::uncaught_exceptions() == 0) w_.write(fields_);
+}
+
+std::vector<std::vector<std::string>> read_csv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string text = ss.str();
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> row;
+  std::string field;
+  bool quoted = false, any = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
+      else if (c == '"') quoted = false;
+      else field += c;
+      continue;
+    }
+    if (c == '"') quoted = true, any = true;
+    else if (c == ',') row.push_back(field), field.clear(), any = true;
+    else if (c == '\n') {
+      row.push_back(field);
+      rows.push_back(row);
+      row.clear(), field.clear(), any = false;
+    } else if (c != '\r') field += c, any = true;
+  }
+  if (any || !row.empty()) row.push_back(field), rows.push_back(row);
+  return rows;
+}
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) throw Error(fmt::format("{}: write failed", path));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw Error(fmt::format("{}: cannot move into place: {}", path, ec.message()));
+  }
+}
+
+}  // namespace advat

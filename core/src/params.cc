@@ -1,0 +1,142 @@
+#include "advat/params.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "advat/csv.h"
+#include "advat/error.h"
+
+namespace advat {
+
+const char* param_type_name(ParamType t) {
+  switch (t) {
+    case ParamType::kInt: return "int";
+    case ParamType::kDouble: return "number";
+    case ParamType::kBool: return "bool";
+    case ParamType::kString: return "string";
+    case ParamType::kChoice: return "choice";
+  }
+  return "?";
+}
+
+std::string format_param_value(const ParamValue& v) {
+  if (auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
+  if (auto* d = std::get_if<double>(&v)) return format_number(*d);
+  if (auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  return std::get<std::string>(v);
+}
+
+ParamSpec ParamSpec::Int(std::string name, int64_t def, int64_t min, int64_t max,
+                         std::string help) {
+  ParamSpec s{std::move(name), ParamType::kInt, def, double(min), double(max), {}, std::move(help)};
+  return s;
+}
+ParamSpec ParamSpec::Double(std::string name, double def, double min, double max,
+                            std::string help) {
+  return {std::move(name), ParamType::kDouble, def, min, max, {}, std::move(help)};
+}
+ParamSpec ParamSpec::Bool(std::string name, bool def, std::string help) {
+  return {std::move(name), ParamType::kBool, def, 0, 1, {}, std::move(help)};
+}
+ParamSpec ParamSpec::String(std::string name, std::string def, std::string help) {
+  return {std::move(name), ParamType::kString, std::move(def), 0, 0, {}, std::move(help)};
+}
+ParamSpec ParamSpec::Choice(std::string name, std::string def, std::vector<std::string> choices,
+                            std::string help) {
+  return {std::move(name), ParamType::kChoice, std::move(def), 0, 0, std::move(choices),
+          std::move(help)};
+}
+
+std::string ParamSpec::expected() const {
+  switch (type) {
+    case ParamType::kInt:
+      return fmt::format("an integer in [{}, {}]", format_number(min), format_number(max));
+    case ParamType::kDouble:
+      return fmt::format("a number in [{}, {}]", format_number(min), format_number(max));
+    case ParamType::kBool: return "true or false";
+    case ParamType::kString: return "a string";
+    case ParamType::kChoice: return "one of " + fmt::format("{}", fmt::join(choices, ", "));
+  }
+  return "?";
+}
+
+std::string ParamSpec::check(const ParamValue& v) const {
+  switch (type) {
+    case ParamType::kInt: {
+      auto* i = std::get_if<int64_t>(&v);
+      if (!i || double(*i) < min || double(*i) > max) return expected();
+      return "";
+    }
+    case ParamType::kDouble: {
+      double d;
+      if (auto* i = std::get_if<int64_t>(&v)) d = double(*i);
+      else if (auto* p = std::get_if<double>(&v)) d = *p;
+      else return expected();
+      if (!std::isfinite(d) || d < min || d > max) return expected();
+      return "";
+    }
+    case ParamType::kBool: return std::holds_alternative<bool>(v) ? "" : expected();
+    case ParamType::kString: return std::holds_alternative<std::string>(v) ? "" : expected();
+    case ParamType::kChoice: {
+      auto* s = std::get_if<std::string>(&v);
+      if (!s) return expected();
+      for (const auto& c : choices)
+        if (c == *s) return "";
+      return expected() + did_you_mean(*s, choices);
+    }
+  }
+  return "?";
+}
+
+void set_default(ParamSpecs& specs, const std::string& name, ParamValue value) {
+  for (auto& s : specs) {
+    if (s.name == name) {
+      s.default_value = std::move(value);
+      return;
+    }
+  }
+  throw Error("set_default: no parameter '" + name + "'");
+}
+
+Params Params::defaults(const ParamSpecs& specs, std::string owner) {
+  Params p(std::move(owner));
+  for (const auto& s : specs) {
+    ParamValue v = s.default_value;
+    if (s.type == ParamType::kDouble)
+      if (auto* i = std::get_if<int64_t>(&v)) v = double(*i);
+    p.set(s.name, v);
+  }
+  return p;
+}
+
+const ParamValue& Params::find(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end())
+    throw Error(fmt::format("{}: no parameter '{}' was declared", owner_, name));
+  return it->second;
+}
+
+int64_t Params::get_int(const std::string& name) const {
+  if (auto* i = std::get_if<int64_t>(&find(name))) return *i;
+  throw Error(fmt::format("{}: parameter '{}' is not an integer", owner_, name));
+}
+
+double Params::get_double(const std::string& name) const {
+  const ParamValue& v = find(name);
+  if (auto* d = std::get_if<double>(&v)) return *d;
+  if (auto* i = std::get_if<int64_t>(&v)) return double(*i);
+  throw Error(fmt::format("{}: parameter '{}' is not a number", owner_, name));
+}
+
+bool Params::get_bool(const std::string& name) const {
+  if (auto* b = std::get_if<bool>(&find(name))) return *b;
+  throw Error(fmt::format("{}: parameter '{}' is not a bool", owner_, name));
+}
+
+const std::string& Params::get_string(const std::string& name) const {
+  if (auto* s = std::get_if<std::string>(&find(name))) return *s;
+  throw Error(fmt::format("{}: parameter '{}' is not a string", owner_, name));
+}
+
+}  // namespace advat

@@ -1,0 +1,78 @@
+#include "advat/csv.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "advat/error.h"
+
+namespace advat {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  return (std::filesystem::temp_directory_path() /
+          (name + "_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed())))
+      .string();
+}
+
+TEST(Csv, RowsAreReadableAsWrittenWithQuoting) {
+  const std::string path = temp_path("advat_csv_test.csv");
+  {
+    CsvWriter w(path, {"name", "value", "flag"});
+    w.row() << "plain" << 1.5 << true;
+    w.row() << "has,comma \"and quote\"" << -2 << false;
+  }
+  auto rows = read_csv(path);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"name", "value", "flag"}));
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"plain", "1.5", "1"}));
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"has,comma \"and quote\"", "-2", "0"}));
+  std::filesystem::remove(path);
+}
+
+TEST(Csv, RowsAreOnDiskBeforeTheWriterCloses) {
+  const std::string path = temp_path("advat_csv_flush.csv");
+  CsvWriter w(path, {"a"});
+  w.row() << 7;
+  auto rows = read_csv(path);  // a crash now would keep this row
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][0], "7");
+  std::filesystem::remove(path);
+}
+
+TEST(Csv, WrongColumnCountThrows) {
+  const std::string path = temp_path("advat_csv_cols.csv");
+  CsvWriter w(path, {"a", "b"});
+  EXPECT_THROW(w.write({"only one"}), Error);
+  std::filesystem::remove(path);
+}
+
+TEST(Csv, AppendChecksHeader) {
+  const std::string path = temp_path("advat_csv_append.csv");
+  { CsvWriter w(path, {"a", "b"}); w.row() << 1 << 2; }
+  { CsvWriter w(path, {"a", "b"}, /*append=*/true); w.row() << 3 << 4; }
+  EXPECT_EQ(read_csv(path).size(), 3u);
+  EXPECT_THROW(CsvWriter(path, {"a", "c"}, true), Error);
+  std::filesystem::remove(path);
+}
+
+TEST(Csv, NumbersRoundTrip) {
+  for (double v : {0.1, 1.0 / 3.0, -1e-12, 123456789.0, 2.5e300})
+    EXPECT_EQ(std::stod(format_number(v)), v);
+  EXPECT_EQ(format_number(500.0), "500");
+}
+
+TEST(WriteFileAtomic, ReplacesWholeFile) {
+  const std::string path = temp_path("advat_atomic.txt");
+  write_file_atomic(path, "first version, long");
+  write_file_atomic(path, "second");
+  std::ifstream in(path);
+  std::string s((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(s, "second");
+  std::filesystem::remove(path);
+  EXPECT_THROW(write_file_atomic("/nonexistent_dir/x.txt", "x"), Error);
+}
+
+}  // namespace
+}  // namespace advat

@@ -1,0 +1,56 @@
+#include "advat/params.h"
+
+#include <gtest/gtest.h>
+
+#include "advat/error.h"
+
+namespace advat {
+namespace {
+
+TEST(ParamSpec, ChecksTypeAndRange) {
+  auto i = ParamSpec::Int("n", 3, 1, 10, "");
+  EXPECT_EQ(i.check(ParamValue(int64_t{5})), "");
+  EXPECT_NE(i.check(ParamValue(int64_t{11})), "");
+  EXPECT_NE(i.check(ParamValue(2.5)), "");
+  EXPECT_EQ(i.expected(), "an integer in [1, 10]");
+
+  auto d = ParamSpec::Double("mu", 1.0, 0, 1e9, "");
+  EXPECT_EQ(d.check(ParamValue(int64_t{2})), "") << "an integer is a valid number";
+  EXPECT_NE(d.check(ParamValue(-0.5)), "");
+  EXPECT_NE(d.check(ParamValue(std::string("abc"))), "");
+
+  auto c = ParamSpec::Choice("map", "block", {"block", "maze"}, "");
+  EXPECT_EQ(c.check(ParamValue(std::string("maze"))), "");
+  EXPECT_NE(c.check(ParamValue(std::string("mase"))).find("did you mean 'maze'"),
+            std::string::npos);
+}
+
+TEST(Params, DefaultsAndTypedGetters) {
+  ParamSpecs specs = {ParamSpec::Int("n", 3, 1, 10, ""), ParamSpec::Double("x", 2, 0, 5, ""),
+                      ParamSpec::Bool("b", true, ""), ParamSpec::String("s", "hi", "")};
+  Params p = Params::defaults(specs, "test");
+  EXPECT_EQ(p.get_int("n"), 3);
+  EXPECT_DOUBLE_EQ(p.get_double("x"), 2.0);
+  EXPECT_TRUE(p.get_bool("b"));
+  EXPECT_EQ(p.get_string("s"), "hi");
+  EXPECT_THROW(p.get_int("missing"), Error);
+  EXPECT_THROW(p.get_bool("n"), Error);
+}
+
+TEST(Params, SetDefaultChangesOnlyThatSpec) {
+  ParamSpecs specs = {ParamSpec::Double("rho_max", 6, 0, 100, ""),
+                      ParamSpec::Double("xi", 0, 0, 100, "")};
+  set_default(specs, "rho_max", 5.0);
+  EXPECT_DOUBLE_EQ(Params::defaults(specs, "t").get_double("rho_max"), 5.0);
+  EXPECT_DOUBLE_EQ(Params::defaults(specs, "t").get_double("xi"), 0.0);
+  EXPECT_THROW(set_default(specs, "nope", 1.0), Error);
+}
+
+TEST(ClosestName, SuggestsTyposOnly) {
+  EXPECT_EQ(closest_name("zeat", {"zeta", "mu", "nu"}), "zeta");
+  EXPECT_EQ(closest_name("gridwrld", {"gridworld", "odeworld"}), "gridworld");
+  EXPECT_EQ(closest_name("completely_different", {"zeta", "mu"}), "");
+}
+
+}  // namespace
+}  // namespace advat
