@@ -1,0 +1,6 @@
+# Scripted policies: random, still, rambler, navigator, oracle; and the A* they plan with.
+advat_plugin(advat_opponents SOURCES astar.cc opponents.cc)
+advat_test(opponents_test SOURCES opponents_test.cc LIBS advat_opponents)
+# On the real 2D world through the registry and Match (gridworld is a sibling plugin).
+advat_test(opponents_gridworld_test SOURCES opponents_gridworld_test.cc
+           LIBS advat_opponents advat_rewards advat_gridworld)

@@ -1,0 +1,44 @@
+// A* shortest paths on an Occupancy grid (4-connected, unit cost, Manhattan heuristic) for
+// the scripted navigator and oracle. One AStar per policy: it keeps its buffers across calls,
+// so planning allocates nothing once the buffers have grown to the map's size.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "advat/occupancy.h"
+
+namespace advat {
+
+class AStar {
+ public:
+  // The cells from start to goal, both included ({start} when start == goal), each free but
+  // possibly the start, and each 4-adjacent to the next; empty when the goal is blocked, off
+  // the grid or unreachable. The start may be a blocked cell (an agent can stand where a
+  // coarse or inflated map says "occupied") but must lie on the grid. The reference stays
+  // valid until the next call. Ties between equally short paths are broken the same way on
+  // every run and platform.
+  const std::vector<Cell>& find_path(const Occupancy& occ, Cell start, Cell goal);
+
+  // Cells expanded by the last search (for tests and benchmarks).
+  int expanded() const { return expanded_; }
+
+ private:
+  struct Node {
+    int f, h, idx;
+  };
+  void prepare(const Occupancy& occ);
+  void push(int idx, int g, int h);
+
+  std::vector<Cell> path_;
+  std::vector<Node> open_;  // binary min-heap on (f, h, idx) with lazy deletion
+  std::vector<int> g_;      // best known cost, valid where seen_ == stamp_
+  std::vector<int> parent_;
+  std::vector<uint32_t> seen_;    // search stamp when g_/parent_ were last written
+  std::vector<uint32_t> closed_;  // search stamp when the cell was expanded
+  uint32_t stamp_ = 0;
+  int width_ = 0, height_ = 0;
+  int expanded_ = 0;
+};
+
+}  // namespace advat

@@ -1,0 +1,114 @@
+// Scripted policies (paper 4.2): the baseline targets Rambler and Navigator, a uniform random
+// and a standing agent, and the oracle tracker used as a privileged upper bound. They read
+// true state only through PolicyInput::world (WorldView), so they drive any world that
+// implements it: the 2D grid, or a 3D world whose occupancy cells are a fraction of a metre.
+// All randomness comes from the Rng passed to act(), so same seed, same moves.
+#pragma once
+
+#include <vector>
+
+#include "advat/policy.h"
+#include "opponents/astar.h"
+
+namespace advat {
+
+// A uniformly random action every step.
+class RandomPolicy : public Policy {
+ public:
+  explicit RandomPolicy(int num_actions) : num_actions_(num_actions) {}
+  int act(const PolicyInput& in, Rng& rng) override;
+
+ private:
+  int num_actions_;
+};
+
+// Always the world's no-op action.
+class StillPolicy : public Policy {
+ public:
+  explicit StillPolicy(int noop_action) : noop_(noop_action) {}
+  int act(const PolicyInput& in, Rng& rng) override { return noop_; }
+
+ private:
+  int noop_;
+};
+
+struct RamblerParams {
+  int hold_min = 1, hold_max = 9;  // n is uniform in [hold_min, hold_max]
+  double sequence_prob = 0;        // chance a hold is a fresh random sequence instead
+};
+
+// Ram: a random action repeated n times, n uniform in [hold_min, hold_max] (paper: [1, 10)).
+// With probability sequence_prob the n steps are instead n fresh random actions, as the
+// reference code sometimes does.
+class RamblerPolicy : public Policy {
+ public:
+  RamblerPolicy(int num_actions, const RamblerParams& p) : num_actions_(num_actions), p_(p) {}
+  void reset() override { remaining_ = 0; }
+  int act(const PolicyInput& in, Rng& rng) override;
+  // Steps left in the current hold, after the last act().
+  int remaining() const { return remaining_; }
+
+ private:
+  int num_actions_;
+  RamblerParams p_;
+  int action_ = 0, remaining_ = 0;
+  bool sequence_ = false;
+};
+
+struct NavigatorParams {
+  double goal_radius = 0.5;  // world units; the goal's own cell always counts as reached
+  int stuck_steps = 10;      // steps without moving along the path before a new goal
+  int goal_draws = 5;        // goals tried per planning attempt before walking randomly
+};
+
+// Nav: A* to a uniform random free goal cell, followed waypoint by waypoint with
+// WorldView::action_toward; a new goal on arrival or when stuck. If none of goal_draws goals
+// is reachable it takes one random step and tries again on the next step. The free cells are
+// collected once per episode (the map is taken to be static within an episode).
+class NavigatorPolicy : public Policy {
+ public:
+  NavigatorPolicy(int num_actions, const NavigatorParams& p) : num_actions_(num_actions), p_(p) {}
+  void reset() override;
+  int act(const PolicyInput& in, Rng& rng) override;
+
+  bool has_goal() const { return has_goal_; }
+  Cell goal() const { return goal_; }
+  int goals_set() const { return goals_set_; }             // since reset()
+  int random_steps() const { return random_steps_; }       // fallback steps since reset()
+  const std::vector<Cell>& path() const { return path_; }  // current plan, start to goal
+
+ private:
+  void collect_free_cells(const Occupancy& occ);
+  bool new_goal(const Occupancy& occ, const Pose& me, Cell from, Rng& rng);
+  bool reached(const Occupancy& occ, const Pose& me, Cell cur, Cell goal) const;
+  // Moves pos_ to cur's place on the path; false when cur is not on it.
+  bool locate(Cell cur);
+
+  int num_actions_;
+  NavigatorParams p_;
+  AStar astar_;
+  std::vector<int> free_cells_;  // indices y * width + x
+  int free_w_ = -1, free_h_ = -1;
+  std::vector<Cell> path_;
+  size_t pos_ = 0;  // index of the agent's cell in path_
+  Cell goal_;
+  bool has_goal_ = false;
+  int since_progress_ = 0, goals_set_ = 0, random_steps_ = 0;
+};
+
+// The oracle tracker: A* from its cell to the target's current cell every step, one action
+// along the path. On the target's cell it holds: the no-op if the world has one, else a move
+// into a blocked neighbour, else a random move. When no path exists (the target is cut off,
+// or stands in a cell the map calls blocked) it heads straight for the target.
+class OraclePolicy : public Policy {
+ public:
+  explicit OraclePolicy(int num_actions) : num_actions_(num_actions) {}
+  int act(const PolicyInput& in, Rng& rng) override;
+
+ private:
+  int hold(const WorldView& w, Role self, Cell at, Rng& rng) const;
+  int num_actions_;
+  AStar astar_;
+};
+
+}  // namespace advat
