@@ -1,0 +1,517 @@
+#include "advat/config.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "advat/csv.h"
+#include "advat/error.h"
+#include "advat/plugin.h"
+#include "advat/registry.h"
+
+namespace advat {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kTopLevelKeys = {"world",  "reward",  "tracker",
+                                                "target", "episode", "plugins"};
+constexpr const char* kCommandLine = "command line '";
+
+std::string join(const std::vector<std::string>& names) {
+  return names.empty() ? "(none registered)" : fmt::format("{}", fmt::join(names, ", "));
+}
+
+std::string child_path(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+// "a map", "a list", ... for "got ..." in messages.
+std::string kind_of(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "nothing";
+  if (n.IsMap()) return "a map";
+  if (n.IsSequence()) return "a list";
+  return "'" + n.Scalar() + "'";
+}
+
+std::string trim(const std::string& s) {
+  const char* ws = " \t\r\n";
+  size_t b = s.find_first_not_of(ws);
+  if (b == std::string::npos) return "";
+  return s.substr(b, s.find_last_not_of(ws) - b + 1);
+}
+
+bool parse_double(const std::string& text, double& out) {
+  std::string s = text;
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  const char* end = s.data() + s.size();
+  auto [p, ec] = std::from_chars(s.data(), end, out);
+  return ec == std::errc() && p == end && !s.empty();
+}
+
+// Integers may be written as 1000 or 1e3; anything with a fractional part is rejected.
+bool parse_int(const std::string& text, int64_t& out) {
+  std::string s = text;
+  if (!s.empty() && s[0] == '+') s.erase(0, 1);
+  const char* end = s.data() + s.size();
+  auto [p, ec] = std::from_chars(s.data(), end, out);
+  if (ec == std::errc() && p == end && !s.empty()) return true;
+  double d;
+  if (!parse_double(text, d) || !std::isfinite(d) || d != std::floor(d)) return false;
+  if (std::fabs(d) >= 9.2e18) return false;
+  out = static_cast<int64_t>(d);
+  return true;
+}
+
+// Converts a YAML value to the spec's type. Returns "" on success, else the complaint that
+// follows "key 'x' " in the message.
+std::string convert(const ParamSpec& spec, const YAML::Node& v, ParamValue& out) {
+  const bool scalar = v.IsDefined() && v.IsScalar();
+  const std::string got = kind_of(v);
+  const std::string text = scalar ? v.Scalar() : "";
+  switch (spec.type) {
+    case ParamType::kInt: {
+      int64_t i;
+      if (!scalar || !parse_int(text, i)) return "must be an integer, got " + got;
+      out = i;
+      break;
+    }
+    case ParamType::kDouble: {
+      double d;
+      if (!scalar || !parse_double(text, d) || std::isnan(d)) return "must be a number, got " + got;
+      out = d;
+      break;
+    }
+    case ParamType::kBool:
+      if (scalar && (text == "true" || text == "True" || text == "TRUE")) {
+        out = true;
+      } else if (scalar && (text == "false" || text == "False" || text == "FALSE")) {
+        out = false;
+      } else {
+        return "must be true or false, got " + got;
+      }
+      break;
+    case ParamType::kString:
+    case ParamType::kChoice:
+      if (!scalar) return "must be " + spec.expected() + ", got " + got;
+      out = text;
+      break;
+  }
+  if (spec.check(out).empty()) return "";
+  if (spec.type == ParamType::kChoice)
+    return "must be " + spec.expected() + ", got " + got + did_you_mean(text, spec.choices);
+  return "must be " + spec.check(out) + ", got " + text;
+}
+
+void check_map(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
+               const std::string& what) {
+  if (!block.IsMap())
+    throw Error(doc.where(block, path) + "'" + path + "' must be a map (" + what + "), got " +
+                kind_of(block));
+}
+
+// The registry entry named by block[key] (world.name, tracker.policy, ...).
+template <typename Entry>
+const Entry& lookup(const ConfigDoc& doc, const Table<Entry>& table, const YAML::Node& block,
+                    const std::string& path, const std::string& key) {
+  const YAML::Node name = block[key];
+  if (!name.IsDefined() || name.IsNull())
+    throw Error(fmt::format("{}'{}' has no '{}'; expected the name of a {}, known: {}",
+                            doc.where(block, path), path, key, table.kind(), join(table.names())));
+  if (!name.IsScalar())
+    throw Error(fmt::format("{}'{}.{}' must be the name of a {}, got {}; known: {}",
+                            doc.where(name, child_path(path, key)), path, key, table.kind(),
+                            kind_of(name), join(table.names())));
+  try {
+    return table.get(name.Scalar());
+  } catch (const Error& e) {
+    throw Error(doc.where(name, child_path(path, key)) + e.what());
+  }
+}
+
+// A plugin factory may throw anything; the user needs to know which block caused it.
+template <typename F>
+auto guarded(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
+             const std::string& owner, F&& f) {
+  try {
+    return f();
+  } catch (const Error& e) {
+    throw Error(doc.where(block, path) + owner + ": " + e.what());
+  } catch (const std::exception& e) {
+    throw Error(doc.where(block, path) + owner + " could not be created: " + e.what());
+  }
+}
+
+std::vector<std::string> load_plugins(const ConfigDoc& doc, const YAML::Node& list) {
+  std::vector<std::string> paths;
+  if (!list.IsDefined() || list.IsNull()) return paths;
+  if (!list.IsSequence())
+    throw Error(doc.where(list, "plugins") +
+                "'plugins' must be a list of shared-library paths, got " + kind_of(list));
+  for (size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node item = list[i];
+    const std::string path = child_path("plugins", std::to_string(i));
+    if (!item.IsScalar() || item.Scalar().empty())
+      throw Error(doc.where(item, path) + "a plugin must be a path to a shared library, got " +
+                  kind_of(item));
+    fs::path p = item.Scalar();
+    // Paths in a file are relative to that file; paths typed on the command line to the
+    // shell's working directory.
+    const bool typed = doc.where(item, path).rfind(kCommandLine, 0) == 0;
+    if (p.is_relative() && !typed) p = fs::path(doc.source()).parent_path() / p;
+    p = fs::absolute(p).lexically_normal();
+    try {
+      load_plugin(p.string());
+    } catch (const Error& e) {
+      throw Error(doc.where(item, path) + e.what());
+    }
+    paths.push_back(p.string());
+  }
+  return paths;
+}
+
+// Resolves one agent block: tracker: {policy: name, ...params}.
+Component resolve_agent(const ConfigDoc& doc, Role role, const WorldSpec& world_spec) {
+  const std::string path = role_name(role);
+  const YAML::Node block = doc.root()[path];
+  check_map(doc, block, path, "policy: <name> plus its parameters");
+  const PolicyEntry& e = lookup(doc, Registry::global().policies, block, path, "policy");
+  const bool allowed = role == Role::kTracker ? e.for_tracker : e.for_target;
+  if (!allowed) {
+    std::vector<std::string> can;
+    for (const auto& n : Registry::global().policies.names()) {
+      const PolicyEntry& o = Registry::global().policies.get(n);
+      if (role == Role::kTracker ? o.for_tracker : o.for_target) can.push_back(n);
+    }
+    throw Error(fmt::format("{}policy '{}' cannot play the {}; policies that can: {}",
+                            doc.where(block["policy"], path + ".policy"), e.name, path, join(can)));
+  }
+  ParamSpecs specs = e.params;
+  if (e.adapt_defaults) e.adapt_defaults(world_spec, specs);
+  if (e.adapt_role_defaults) e.adapt_role_defaults(role, world_spec, specs);
+  const std::string owner = fmt::format("{} policy '{}'", path, e.name);
+  return {e.name, resolve_params(doc, block, path, specs, owner, {"policy"})};
+}
+
+YAML::Node emit_value(const ParamValue& v) {
+  if (auto* d = std::get_if<double>(&v)) return YAML::Node(format_number(*d));
+  return YAML::Node(format_param_value(v));
+}
+
+// Parameters in the order their plugin declares them (the order `advat list` shows), then any
+// the specs do not know.
+void emit_params(YAML::Node& out, const Params& p, const ParamSpecs* specs) {
+  std::set<std::string> done;
+  if (specs) {
+    for (const ParamSpec& s : *specs) {
+      if (!p.has(s.name)) continue;
+      out[s.name] = emit_value(p.values().at(s.name));
+      done.insert(s.name);
+    }
+  }
+  for (const auto& [k, v] : p.values())
+    if (!done.count(k)) out[k] = emit_value(v);
+}
+
+template <typename Entry>
+const ParamSpecs* specs_of(const Table<Entry>& table, const std::string& name) {
+  return table.has(name) ? &table.get(name).params : nullptr;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// ConfigDoc
+
+ConfigDoc ConfigDoc::load_file(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw Error(path + ": cannot read scenario: it is a directory");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read scenario: " + std::strerror(errno));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  if (in.bad()) throw Error(path + ": cannot read scenario: " + std::strerror(errno));
+  return load_string(ss.str(), path);
+}
+
+ConfigDoc ConfigDoc::load_string(const std::string& text, const std::string& name) {
+  ConfigDoc doc;
+  doc.source_ = name;
+  try {
+    doc.root_ = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(
+        fmt::format("{}:{}:{}: invalid YAML: {}", name, e.mark.line + 1, e.mark.column + 1, e.msg));
+  }
+  return doc;
+}
+
+void ConfigDoc::apply_override(const std::string& assignment) {
+  const std::string where = kCommandLine + assignment + "': ";
+  const size_t eq = assignment.find('=');
+  if (eq == std::string::npos)
+    throw Error(where + "an override must look like key.path=value (e.g. reward.mu=2)");
+  const std::string key = trim(assignment.substr(0, eq));
+  if (key.empty()) throw Error(where + "empty key; an override must look like key.path=value");
+  std::vector<std::string> parts;
+  for (size_t b = 0;;) {
+    size_t d = key.find('.', b);
+    parts.push_back(key.substr(b, d == std::string::npos ? std::string::npos : d - b));
+    if (parts.back().empty())
+      throw Error(where + "empty component in key '" + key + "'; expected e.g. reward.mu=2");
+    if (d == std::string::npos) break;
+    b = d + 1;
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw Error(where + "invalid YAML value: " + e.msg);
+  }
+
+  if (!root_.IsDefined() || root_.IsNull()) root_ = YAML::Node(YAML::NodeType::Map);
+  if (!root_.IsMap()) throw Error(where + "the scenario's top level is not a map");
+  // Node::operator= would rewrite the node it refers to; reset() rebinds the handle.
+  YAML::Node cur;
+  cur.reset(root_);
+  std::string walked;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    walked = child_path(walked, parts[i]);
+    YAML::Node next = cur[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) {
+      cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[parts[i]]);
+    } else if (!next.IsMap()) {
+      throw Error(where + "'" + walked + "' is " + kind_of(next) + ", not a map");
+    }
+    cur.reset(next);
+  }
+  cur[parts.back()] = value;
+
+  // This value replaces whatever an earlier override set at or below the same path.
+  for (auto it = overrides_.begin(); it != overrides_.end();) {
+    if (it->first == key || it->first.rfind(key + ".", 0) == 0) {
+      it = overrides_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  overrides_[key] = assignment;
+}
+
+void ConfigDoc::apply_overrides(const std::vector<std::string>& assignments) {
+  for (const auto& a : assignments) apply_override(a);
+}
+
+std::string ConfigDoc::where(const YAML::Node& node, const std::string& path) const {
+  const std::string* best = nullptr;
+  size_t best_len = 0;
+  for (const auto& [p, a] : overrides_) {
+    if ((path == p || path.rfind(p + ".", 0) == 0) && (!best || p.size() > best_len)) {
+      best = &a;
+      best_len = p.size();
+    }
+  }
+  if (best) return kCommandLine + *best + "': ";
+  if (node.IsDefined()) {
+    const YAML::Mark m = node.Mark();
+    if (!m.is_null()) return fmt::format("{}:{}:{}: ", source_, m.line + 1, m.column + 1);
+  }
+  return source_ + ": ";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Validation
+
+Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
+                      const ParamSpecs& specs, const std::string& owner,
+                      const std::vector<std::string>& reserved) {
+  Params out = Params::defaults(specs, owner);
+  if (!block.IsDefined() || block.IsNull()) return out;
+  check_map(doc, block, path, "the parameters of " + owner);
+  std::vector<std::string> known;
+  for (const auto& s : specs) known.push_back(s.name);
+  std::set<std::string> seen;
+  for (auto it = block.begin(); it != block.end(); ++it) {
+    const YAML::Node key_node = it->first;
+    if (!key_node.IsScalar())
+      throw Error(doc.where(key_node, path) + "keys of " + owner + " must be names, got " +
+                  kind_of(key_node));
+    const std::string key = key_node.Scalar();
+    const std::string key_path = child_path(path, key);
+    if (!seen.insert(key).second)
+      throw Error(doc.where(key_node, key_path) + "duplicate key '" + key + "' in " + owner);
+    if (std::find(reserved.begin(), reserved.end(), key) != reserved.end()) continue;
+    auto spec =
+        std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
+    if (spec == specs.end())
+      throw Error(fmt::format("{}unknown key '{}' in {}{}; known keys: {}",
+                              doc.where(key_node, key_path), key, owner, did_you_mean(key, known),
+                              known.empty() ? "(none)" : join(known)));
+    ParamValue v;
+    const std::string complaint = convert(*spec, it->second, v);
+    if (!complaint.empty())
+      throw Error(
+          fmt::format("{}{} key '{}' {}", doc.where(it->second, key_path), owner, key, complaint));
+    out.set(key, std::move(v));
+  }
+  return out;
+}
+
+Scenario resolve_scenario(const ConfigDoc& doc) {
+  const YAML::Node root = doc.root();
+  const std::string expected_keys = join(kTopLevelKeys);
+  if (!root.IsDefined() || root.IsNull())
+    throw Error(doc.source() + ":1:1: the scenario is empty; expected a map with keys " +
+                expected_keys);
+  if (!root.IsMap())
+    throw Error(doc.where(root, "") + "a scenario must be a map with keys " + expected_keys +
+                ", got " + kind_of(root));
+  std::set<std::string> seen;
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : kind_of(it->first);
+    if (std::find(kTopLevelKeys.begin(), kTopLevelKeys.end(), key) == kTopLevelKeys.end())
+      throw Error(fmt::format("{}unknown top-level key '{}'{}; expected: {}",
+                              doc.where(it->first, key), key, did_you_mean(key, kTopLevelKeys),
+                              expected_keys));
+    if (!seen.insert(key).second)
+      throw Error(doc.where(it->first, key) + "duplicate top-level key '" + key + "'");
+  }
+  for (const char* required : {"world", "reward", "tracker", "target"}) {
+    if (!seen.count(required))
+      throw Error(fmt::format("{}the scenario has no '{}' block; expected keys: {}",
+                              doc.where(root, ""), required, expected_keys));
+  }
+
+  Scenario s;
+  s.source = doc.source();
+  Registry& reg = Registry::global();
+  s.plugins = load_plugins(doc, root["plugins"]);
+
+  const YAML::Node world = root["world"];
+  check_map(doc, world, "world", "name: <world> plus its parameters");
+  const WorldEntry& we = lookup(doc, reg.worlds, world, "world", "name");
+  const std::string world_owner = "world '" + we.name + "'";
+  s.world = {we.name, resolve_params(doc, world, "world", we.params, world_owner, {"name"})};
+  s.world_spec = guarded(doc, world, "world", world_owner, [&] {
+    std::unique_ptr<World> w = we.make(s.world.params);
+    if (!w) throw Error("its factory returned nothing");
+    return w->spec();
+  });
+
+  const YAML::Node reward = root["reward"];
+  check_map(doc, reward, "reward", "name: <reward> plus its parameters");
+  const RewardEntry& re = lookup(doc, reg.rewards, reward, "reward", "name");
+  ParamSpecs reward_specs = re.params;
+  if (re.adapt_defaults) re.adapt_defaults(s.world_spec, reward_specs);
+  s.reward = {re.name, resolve_params(doc, reward, "reward", reward_specs,
+                                      "reward '" + re.name + "'", {"name"})};
+
+  for (Role r : kRoles) s.agent[r] = resolve_agent(doc, r, s.world_spec);
+
+  s.episode = {"", resolve_params(doc, root["episode"], "episode",
+                                  EpisodeRules::specs(s.world_spec.family), "episode", {})};
+  return s;
+}
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigDoc doc = ConfigDoc::load_file(path);
+  doc.apply_overrides(overrides);
+  Scenario s = resolve_scenario(doc);
+  s.source = path;
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output
+
+YAML::Node to_yaml(const Scenario& s) {
+  Registry& reg = Registry::global();
+  YAML::Node root(YAML::NodeType::Map);
+  YAML::Node world(YAML::NodeType::Map);
+  world["name"] = s.world.name;
+  emit_params(world, s.world.params, specs_of(reg.worlds, s.world.name));
+  root["world"] = world;
+
+  YAML::Node reward(YAML::NodeType::Map);
+  reward["name"] = s.reward.name;
+  emit_params(reward, s.reward.params, specs_of(reg.rewards, s.reward.name));
+  root["reward"] = reward;
+
+  for (Role r : kRoles) {
+    YAML::Node agent(YAML::NodeType::Map);
+    agent["policy"] = s.agent[r].name;
+    emit_params(agent, s.agent[r].params, specs_of(reg.policies, s.agent[r].name));
+    root[role_name(r)] = agent;
+  }
+
+  YAML::Node episode(YAML::NodeType::Map);
+  const ParamSpecs episode_specs = EpisodeRules::specs(s.world_spec.family);
+  emit_params(episode, s.episode.params, &episode_specs);
+  root["episode"] = episode;
+
+  YAML::Node plugins(YAML::NodeType::Sequence);
+  for (const auto& p : s.plugins) plugins.push_back(p);
+  if (s.plugins.empty()) plugins.SetStyle(YAML::EmitterStyle::Flow);  // "plugins: []"
+  root["plugins"] = plugins;
+  return root;
+}
+
+std::string to_yaml_string(const Scenario& s) {
+  YAML::Emitter out;
+  out << to_yaml(s);
+  return std::string(out.c_str()) + "\n";
+}
+
+void write_resolved(const Scenario& s, const std::string& path) {
+  std::string text = "# Fully resolved scenario";
+  if (!s.source.empty()) text += " (from " + s.source + ")";
+  text += "; every parameter, defaults included.\n";
+  write_file_atomic(path, text + to_yaml_string(s));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Construction
+
+namespace {
+
+std::unique_ptr<Policy> build_policy(const Scenario& s, Role role, const WorldSpec* spec) {
+  const Component& c = s.agent[role];
+  const PolicyEntry& e = Registry::global().policies.get(c.name);
+  std::unique_ptr<Policy> p = e.make(c.params, PolicyContext{spec, role});
+  if (!p)
+    throw Error(fmt::format("policy '{}' for the {}: its factory returned nothing", c.name,
+                            role_name(role)));
+  return p;
+}
+
+}  // namespace
+
+std::unique_ptr<Policy> make_policy(const Scenario& s, Role role) {
+  return build_policy(s, role, &s.world_spec);
+}
+
+std::unique_ptr<Match> make_match(const Scenario& s) {
+  Registry& reg = Registry::global();
+  std::unique_ptr<World> world = reg.worlds.get(s.world.name).make(s.world.params);
+  if (!world) throw Error("world '" + s.world.name + "': its factory returned nothing");
+  std::unique_ptr<RewardShape> reward = reg.rewards.get(s.reward.name).make(s.reward.params);
+  if (!reward) throw Error("reward '" + s.reward.name + "': its factory returned nothing");
+  // Policies may keep the WorldSpec pointer, so it must live as long as the match: the
+  // world's own spec does.
+  const WorldSpec* spec = &world->spec();
+  auto tracker = build_policy(s, Role::kTracker, spec);
+  auto target = build_policy(s, Role::kTarget, spec);
+  return std::make_unique<Match>(std::move(world), std::move(reward), std::move(tracker),
+                                 std::move(target), EpisodeRules::from(s.episode.params));
+}
+
+}  // namespace advat

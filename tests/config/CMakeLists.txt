@@ -1,0 +1,32 @@
+# Scenario config (strict YAML, overrides, resolved form) and shared-library plugin loading.
+advat_test(config_test SOURCES config_test.cc fakes.cc)
+
+# Test plugins: shared libraries that link nothing of advat; they resolve core symbols from
+# the test executable (advat_core exports them with -rdynamic).
+function(advat_test_plugin name)
+  cmake_parse_arguments(P "" "" "SOURCES;DEFINES" ${ARGN})
+  add_library(${name} SHARED ${P_SOURCES})
+  target_include_directories(${name} PRIVATE
+                             $<TARGET_PROPERTY:advat_core,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(${name} PRIVATE ${P_DEFINES})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                           ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+endfunction()
+advat_test_plugin(advat_sample_plugin SOURCES sample_plugin.cc)
+advat_test_plugin(advat_wrong_api_plugin SOURCES sample_plugin.cc DEFINES ADVAT_TEST_WRONG_API)
+advat_test_plugin(advat_wrong_size_plugin SOURCES sample_plugin.cc DEFINES ADVAT_TEST_WRONG_SIZE)
+advat_test_plugin(advat_duplicate_plugin SOURCES sample_plugin.cc DEFINES ADVAT_TEST_DUPLICATE)
+advat_test_plugin(advat_no_entry_plugin SOURCES no_entry_plugin.cc)
+
+advat_test(plugin_test SOURCES plugin_test.cc fakes.cc)
+if(TARGET plugin_test)
+  set(test_plugins advat_sample_plugin advat_wrong_api_plugin advat_wrong_size_plugin
+                   advat_duplicate_plugin advat_no_entry_plugin)
+  add_dependencies(plugin_test ${test_plugins})
+  target_compile_definitions(plugin_test PRIVATE
+      SAMPLE_PLUGIN="$<TARGET_FILE:advat_sample_plugin>"
+      WRONG_API_PLUGIN="$<TARGET_FILE:advat_wrong_api_plugin>"
+      WRONG_SIZE_PLUGIN="$<TARGET_FILE:advat_wrong_size_plugin>"
+      DUPLICATE_PLUGIN="$<TARGET_FILE:advat_duplicate_plugin>"
+      NO_ENTRY_PLUGIN="$<TARGET_FILE:advat_no_entry_plugin>")
+endif()

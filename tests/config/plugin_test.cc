@@ -1,0 +1,149 @@
+// Shared-library plugins: loading from a scenario's plugins list and directly, and every way a
+// library can be rejected. The libraries are built by tests/config/CMakeLists.txt.
+#include "advat/plugin.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "advat/config.h"
+#include "advat/error.h"
+#include "fakes.h"
+
+namespace advat {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The message of the advat::Error that load_plugin(path) throws, or "".
+std::string load_error(const std::string& path) {
+  try {
+    load_plugin(path);
+  } catch (const Error& e) {
+    std::string m = e.what();
+    EXPECT_EQ(m.find('\n'), std::string::npos) << "error messages are one line: " << m;
+    return m;
+  }
+  return "";
+}
+
+class PluginTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("advat_plugin_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  fs::path dir_;
+};
+
+TEST_F(PluginTest, ScenarioPluginsListMakesItsNamesUsable) {
+  // Relative to the scenario file, not to the working directory.
+  const std::string rel = fs::relative(SAMPLE_PLUGIN, dir_).string();
+  ASSERT_TRUE(fs::path(rel).is_relative());
+  const std::string path =
+      write("scen.yaml", "plugins: [" + rel +
+                             "]\n"
+                             "world: {name: fake_line}\n"
+                             "reward: {name: sample_constant, value: -0.25}\n"
+                             "tracker: {policy: fake_still}\n"
+                             "target: {policy: sample_scripted, script: '12'}\n"
+                             "episode: {max_steps: 4, lost_distance: 100}\n");
+  Scenario s = load_scenario(path);
+  ASSERT_EQ(s.plugins.size(), 1u);
+  EXPECT_TRUE(fs::path(s.plugins[0]).is_absolute());
+  EXPECT_TRUE(fs::equivalent(s.plugins[0], SAMPLE_PLUGIN));
+  EXPECT_EQ(s.agent[Role::kTarget].params.get_string("script"), "12");
+
+  std::unique_ptr<Match> m = make_match(s);
+  EpisodeStats st = m->play_episode(3);
+  EXPECT_EQ(st.length, 4);
+  // Script "12": right, stay, right, stay from cell 1.
+  EXPECT_EQ(m->world().pose(Role::kTarget).x, 3);
+  EXPECT_DOUBLE_EQ(st.tracker_return, 4 * -0.25);
+
+  // The resolved form names the library by absolute path, so it loads from anywhere.
+  const std::string out = (dir_ / "sub" / "resolved.yaml").string();
+  fs::create_directories(dir_ / "sub");
+  write_resolved(s, out);
+  Scenario again = load_scenario(out);
+  EXPECT_EQ(again.plugins, s.plugins);
+  EXPECT_EQ(again.agent[Role::kTarget].name, "sample_scripted");
+}
+
+TEST_F(PluginTest, ScenarioPluginErrorNamesThePosition) {
+  const std::string path =
+      write("scen.yaml", "plugins:\n  - missing.so\n" + testing::fake_scenario_text());
+  try {
+    load_scenario(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path + ":2:5: plugin '" + (dir_ / "missing.so").string() + "': file not found");
+  }
+}
+
+TEST(Plugin, DirectLoadRegistersAndTwiceIsANoOp) {
+  EXPECT_EQ(load_error(SAMPLE_PLUGIN), "");
+  EXPECT_TRUE(Registry::global().policies.has("sample_scripted"));
+  EXPECT_TRUE(Registry::global().rewards.has("sample_constant"));
+  EXPECT_FALSE(Registry::global().policies.get("sample_scripted").for_tracker);
+  // The same file again, also under a different spelling of its path: no duplicate error.
+  EXPECT_EQ(load_error(SAMPLE_PLUGIN), "");
+  const fs::path p = SAMPLE_PLUGIN;
+  EXPECT_EQ(load_error((p.parent_path() / "." / p.filename()).string()), "");
+}
+
+TEST(Plugin, MissingFile) {
+  EXPECT_EQ(load_error("/nonexistent/dir/x.so"), "plugin '/nonexistent/dir/x.so': file not found");
+}
+
+TEST_F(PluginTest, NotASharedLibrary) {
+  const std::string path = write("fake.so", "not an ELF file\n");
+  std::string m = load_error(path);
+  EXPECT_EQ(m.rfind("plugin '" + path + "': cannot load: ", 0), 0u) << m;
+}
+
+TEST(Plugin, NoEntryPoint) {
+  EXPECT_EQ(load_error(NO_ENTRY_PLUGIN), std::string("plugin '") + NO_ENTRY_PLUGIN +
+                                             "': not an advat plugin (no advat_plugin_entry "
+                                             "symbol)");
+}
+
+TEST(Plugin, WrongApiVersion) {
+  const size_t policies = Registry::global().policies.names().size();
+  const size_t rewards = Registry::global().rewards.names().size();
+  EXPECT_EQ(load_error(WRONG_API_PLUGIN),
+            std::string("plugin '") + WRONG_API_PLUGIN + "': built against advat plugin API v" +
+                std::to_string(kPluginApiVersion + 1) + ", this advat has v" +
+                std::to_string(kPluginApiVersion) + "; rebuild it");
+  // The check runs before the plugin's register function.
+  EXPECT_EQ(Registry::global().policies.names().size(), policies);
+  EXPECT_EQ(Registry::global().rewards.names().size(), rewards);
+}
+
+TEST(Plugin, WrongHeaderSizes) {
+  const size_t ours = sizeof(WorldEntry);
+  EXPECT_EQ(load_error(WRONG_SIZE_PLUGIN),
+            std::string("plugin '") + WRONG_SIZE_PLUGIN +
+                "': built against different advat headers (sizeof(WorldEntry) " +
+                std::to_string(ours + 8) + " != " + std::to_string(ours) + "); rebuild it");
+}
+
+TEST(Plugin, RegistrationErrorNamesThePlugin) {
+  std::string m = load_error(DUPLICATE_PLUGIN);
+  EXPECT_EQ(m.rfind(std::string("plugin '") + DUPLICATE_PLUGIN + "': ", 0), 0u) << m;
+  EXPECT_NE(m.find("'fake_still'"), std::string::npos) << m;
+  EXPECT_NE(m.find("registered twice"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace advat
