@@ -1,4 +1,4 @@
-add_library(advat_core STATIC
+add_library(advat_core SHARED
   src/error.cc
   src/rng.cc
   src/params.cc
@@ -8,9 +8,12 @@ add_library(advat_core STATIC
   src/csv.cc
   src/image.cc
   src/config.cc
+  src/evaluate.cc
+  src/train_config.cc
 )
 target_include_directories(advat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(advat_core PUBLIC yaml-cpp fmt::fmt Eigen3::Eigen Threads::Threads
                       PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
-# Plugins loaded with dlopen resolve advat symbols against the executable.
-target_link_options(advat_core INTERFACE -rdynamic)
+# A shared library, so that a plugin loaded with dlopen finds every core symbol (and the one
+# registry) whatever the executable itself happens to use.
+set_target_properties(advat_core PROPERTIES OUTPUT_NAME advat)

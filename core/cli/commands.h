@@ -36,6 +36,15 @@ struct RenderOptions {
 };
 int run_render(const RenderOptions& o);
 
+struct TrainOptions {
+  Inputs inputs;  // one training config, then overrides
+  std::string out = "runs/train";
+  std::string resume;  // a run directory to continue
+  int workers = 0;     // > 0: overrides learner.workers
+  int64_t budget = 0;  // > 0: overrides learner.global_updates
+};
+int run_train(TrainOptions o);
+
 int run_list(bool markdown);
 
 }  // namespace advat::cli

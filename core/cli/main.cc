@@ -46,6 +46,19 @@ int main(int argc, char** argv) {
   rd->add_option("--seed", render.seed, "episode seed");
   rd->add_option("--out,-o", render.out, "output PNG file");
 
+  TrainOptions train;
+  std::vector<std::string> train_words;
+  auto* tn = app.add_subcommand("train", "train the learning agents of a training config");
+  tn->add_option("inputs", train_words, "training config, then key.path=value overrides");
+  tn->add_option("--out,-o", train.out, "run directory");
+  tn->add_option("--resume", train.resume, "continue the run in this directory")
+      ->type_name("DIR");
+  tn->add_option("--workers", train.workers, "worker threads (overrides learner.workers)")
+      ->check(CLI::PositiveNumber);
+  tn->add_option("--budget", train.budget,
+                 "global updates (overrides learner.global_updates), for a short run")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -62,6 +75,13 @@ int main(int argc, char** argv) {
     if (tr->parsed()) {
       trace.inputs = Inputs::split(trace_words);
       return run_trace(trace);
+    }
+    if (tn->parsed()) {
+      train.inputs.overrides.clear();
+      for (const auto& w : train_words)
+        (w.find('=') != std::string::npos ? train.inputs.overrides : train.inputs.files)
+            .push_back(w);
+      return run_train(train);
     }
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);

@@ -8,6 +8,7 @@
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
+#include "advat/evaluate.h"
 #include "advat/metrics.h"
 #include "commands.h"
 
@@ -18,26 +19,17 @@ Inputs Inputs::split(const std::vector<std::string>& words) {
   Inputs in;
   for (const auto& w : words) (w.find('=') != std::string::npos ? in.overrides : in.files).push_back(w);
   if (in.files.empty()) throw Error("no scenario file given (overrides look like key.path=value)");
+  // `tracker.checkpoint=RUN/best.ckpt` alone means: play that learned a3c agent.
+  for (const char* role : {"tracker", "target"}) {
+    const std::string ck = std::string(role) + ".checkpoint=", pol = std::string(role) + ".policy=";
+    bool has_ck = false, has_pol = false;
+    for (const auto& o : in.overrides) has_ck |= o.rfind(ck, 0) == 0, has_pol |= o.rfind(pol, 0) == 0;
+    if (has_ck && !has_pol) in.overrides.insert(in.overrides.begin(), pol + "a3c");
+  }
   return in;
 }
 
 namespace {
-
-// What the result tables call an agent: its policy, or its own label if it has one (a
-// learned policy names its checkpoint).
-std::string agent_label(const Component& c) {
-  if (c.params.has("label") && !c.params.get_string("label").empty())
-    return c.params.get_string("label");
-  return c.name;
-}
-
-std::string scenario_label(const Scenario& s) { return fs::path(s.source).stem().string(); }
-
-void make_dir(const std::string& dir) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(fmt::format("{}: cannot create output directory: {}", dir, ec.message()));
-}
 
 std::vector<Scenario> load_all(const Inputs& in) {
   std::vector<Scenario> out;
@@ -45,65 +37,18 @@ std::vector<Scenario> load_all(const Inputs& in) {
   return out;
 }
 
-std::string pm(const RunningStat& s) {
-  return fmt::format("{:.0f} ± {:.0f}", s.mean(), s.std());
-}
-
 }  // namespace
 
 int run_eval(const EvalOptions& o) {
   const std::vector<Scenario> scenarios = load_all(o.inputs);
-  make_dir(o.out);
+  make_dirs(o.out);
   for (const auto& s : scenarios) {
     const std::string name =
         scenarios.size() == 1 ? "resolved.yaml" : "resolved-" + scenario_label(s) + ".yaml";
     write_resolved(s, (fs::path(o.out) / name).string());
   }
-  CsvWriter eval((fs::path(o.out) / "eval.csv").string(),
-                 {"scenario", "world", "map_kind", "tracker", "target", "seed", "episode", "ar",
-                  "el", "terminated", "truncated", "success"});
-  struct Setting {
-    std::string scenario, world, map_kind, tracker, target;
-    EvalSummary stats;
-  };
-  std::vector<Setting> settings;
-  std::map<std::pair<size_t, std::string>, size_t> index;
-
-  for (size_t si = 0; si < scenarios.size(); ++si) {
-    const Scenario& s = scenarios[si];
-    auto match = make_match(s);
-    const std::string tracker = agent_label(s.agent.tracker), target = agent_label(s.agent.target);
-    for (int ep = 0; ep < o.episodes; ++ep) {
-      // Episode seeds depend on (seed, episode) only, so every tracker meets the same maps,
-      // starts and target randomness (common random numbers across settings).
-      const uint64_t episode_seed = derive_seed(o.seed, uint64_t(ep));
-      EpisodeStats e = match->play_episode(episode_seed);
-      const std::string kind = match->world().map_kind();
-      auto key = std::make_pair(si, kind);
-      if (!index.count(key)) {
-        index[key] = settings.size();
-        settings.push_back({scenario_label(s), s.world.name, kind, tracker, target, {}});
-      }
-      settings[index[key]].stats.add(e);
-      eval.row() << scenario_label(s) << s.world.name << kind << tracker << target
-                 << static_cast<long long>(o.seed) << ep << e.tracker_return << e.length
-                 << e.terminated << e.truncated << e.success;
-    }
-  }
-
-  CsvWriter summary((fs::path(o.out) / "summary.csv").string(),
-                    {"scenario", "world", "map_kind", "tracker", "target", "episodes", "ar_mean",
-                     "ar_std", "el_mean", "el_std", "success_rate"});
-  fmt::print("{:<22} {:<7} {:<12} {:<12} {:>12} {:>12} {:>8}\n", "scenario", "map", "target",
-             "tracker", "AR", "EL", "success");
-  for (const auto& st : settings) {
-    summary.row() << st.scenario << st.world << st.map_kind << st.tracker << st.target
-                  << static_cast<long long>(st.stats.ar.count()) << st.stats.ar.mean()
-                  << st.stats.ar.std() << st.stats.el.mean() << st.stats.el.std()
-                  << st.stats.success.mean();
-    fmt::print("{:<22} {:<7} {:<12} {:<12} {:>12} {:>12} {:>8.2f}\n", st.scenario, st.map_kind,
-               st.target, st.tracker, pm(st.stats.ar), pm(st.stats.el), st.stats.success.mean());
-  }
+  auto results = evaluate(scenarios, o.episodes, o.seed, o.out);
+  print_summary(results);
   fmt::print("\n{} episodes per setting, seed {}; results in {}/eval.csv and {}/summary.csv\n",
              o.episodes, o.seed, o.out, o.out);
   return 0;
@@ -133,7 +78,7 @@ const Scenario& single(const std::vector<Scenario>& v, const char* cmd) {
 int run_trace(const TraceOptions& o) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "trace");
-  make_dir(o.out);
+  make_dirs(o.out);
   write_resolved(s, (fs::path(o.out) / "resolved.yaml").string());
   auto match = make_match(s);
   StepRecorder rec;
@@ -177,7 +122,7 @@ int run_render(const RenderOptions& o) {
   draw(Role::kTarget, target_color);
   draw(Role::kTracker, tracker_color);
   const fs::path out(o.out);
-  if (out.has_parent_path()) make_dir(out.parent_path().string());
+  if (out.has_parent_path()) make_dirs(out.parent_path().string());
   write_png(o.out, td.image);
   fmt::print("{} steps, AR {:.1f}; tracker blue, target red (filled circle: start, dark dot: "
              "end); wrote {}\n",

@@ -37,6 +37,9 @@ struct PolicyEntry {
   ParamSpecs params;
   bool for_tracker = true, for_target = true;  // which roles it may play
   std::function<void(const WorldSpec&, ParamSpecs&)> adapt_defaults;  // optional
+  // Optional: role-dependent defaults (e.g. a learned target's higher entropy weight);
+  // applied after adapt_defaults.
+  std::function<void(Role, const WorldSpec&, ParamSpecs&)> adapt_role_defaults;
   std::function<std::unique_ptr<Policy>(const Params&, const PolicyContext&)> make;
 };
 

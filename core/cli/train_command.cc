@@ -1,0 +1,89 @@
+// `advat train`: trains, keeps checkpoints and metrics.csv, then tests the best tracker.
+#include <filesystem>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "advat/csv.h"
+#include "advat/error.h"
+#include "advat/evaluate.h"
+#include "advat/learner.h"
+#include "advat/registry.h"
+#include "commands.h"
+
+namespace advat::cli {
+namespace fs = std::filesystem;
+
+namespace {
+
+// What `advat train` was asked, so that `--resume DIR` can repeat it exactly.
+void save_command(const TrainOptions& o) {
+  YAML::Node n;
+  n["config"] = o.inputs.files[0];
+  for (const auto& ov : o.inputs.overrides) n["overrides"].push_back(ov);
+  YAML::Emitter e;
+  e << n;
+  write_file_atomic((fs::path(o.out) / "command.yaml").string(), std::string(e.c_str()) + "\n");
+}
+
+void load_command(TrainOptions& o) {
+  const std::string path = (fs::path(o.resume) / "command.yaml").string();
+  if (!fs::exists(path))
+    throw Error(fmt::format("{}: not a training run directory (no command.yaml)", o.resume));
+  YAML::Node n = YAML::LoadFile(path);
+  if (o.inputs.files.empty()) o.inputs.files.push_back(n["config"].as<std::string>());
+  std::vector<std::string> extra = o.inputs.overrides;
+  o.inputs.overrides.clear();
+  for (const auto& ov : n["overrides"]) o.inputs.overrides.push_back(ov.as<std::string>());
+  for (const auto& ov : extra) o.inputs.overrides.push_back(ov);
+  o.out = o.resume;
+}
+
+}  // namespace
+
+int run_train(TrainOptions o) {
+  if (!o.resume.empty()) load_command(o);
+  if (o.inputs.files.size() != 1)
+    throw Error("advat train takes exactly one training config (then key.path=value overrides)");
+  if (o.workers > 0) o.inputs.overrides.push_back(fmt::format("learner.workers={}", o.workers));
+  if (o.budget > 0)
+    o.inputs.overrides.push_back(fmt::format("learner.global_updates={}", o.budget));
+
+  TrainRun run = load_train_config(o.inputs.files[0], o.inputs.overrides);
+  run.out_dir = o.out;
+  run.resume = !o.resume.empty();
+  if (!run.resume && fs::exists(fs::path(o.out) / "last.ckpt"))
+    throw Error(fmt::format("{} already holds a training run; continue it with --resume {} or "
+                            "choose another --out",
+                            o.out, o.out));
+  make_dirs(o.out);
+  if (!run.resume) save_command(o);
+  {
+    YAML::Emitter e;
+    e << run.resolved;
+    write_file_atomic((fs::path(o.out) / "resolved.yaml").string(), std::string(e.c_str()) + "\n");
+  }
+  auto learner = Registry::global().learners.get(run.learner_name).make(run.learner);
+  learner->train(run);
+  const std::string best = (fs::path(o.out) / "best.ckpt").string();
+  fmt::print("training done: {}/metrics.csv, best tracker {}\n", o.out, best);
+
+  if (!run.test.empty()) {
+    const auto& a3c = Registry::global().policies.get("a3c");
+    for (auto& s : run.test) {
+      Component t{"a3c", Params::defaults(a3c.params, "tracker policy 'a3c'")};
+      t.params.set("checkpoint", best);
+      t.params.set("label", fs::path(o.out).filename().string());
+      s.agent.tracker = t;
+    }
+    const std::string test_dir = (fs::path(o.out) / "test").string();
+    auto results = evaluate(run.test, run.test_episodes, 1, test_dir);
+    fmt::print("\ntest of the best tracker, {} episodes per setting:\n", run.test_episodes);
+    print_summary(results);
+    fmt::print("\nresults: {0}/eval.csv, {0}/summary.csv; training curve: {1}/metrics.csv\n",
+               test_dir, o.out);
+  }
+  return 0;
+}
+
+}  // namespace advat::cli

@@ -1,0 +1,34 @@
+// Evaluation as in the paper's Table 1: N episodes per setting, AR / EL mean and std and the
+// success rate, one CSV row per episode (eval.csv) and per setting (summary.csv).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "advat/config.h"
+#include "advat/metrics.h"
+
+namespace advat {
+
+struct SettingResult {
+  std::string scenario, world, map_kind, tracker, target;
+  EvalSummary stats;
+};
+
+// Plays `episodes` episodes of every scenario; episode i of every scenario uses the seed
+// derive_seed(seed, i), so all settings meet the same maps and starts. Writes
+// out_dir/eval.csv and out_dir/summary.csv (rows flushed as they finish) and returns one
+// result per (scenario, map kind).
+std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
+                                    uint64_t seed, const std::string& out_dir);
+// Prints the results as a Table-1-like text table.
+void print_summary(const std::vector<SettingResult>& results);
+
+// The name result tables give an agent: its `label` parameter if set, else its policy.
+std::string agent_label(const Component& agent);
+std::string scenario_label(const Scenario& s);
+
+// Creates a directory (and parents); throws advat::Error naming it on failure.
+void make_dirs(const std::string& dir);
+
+}  // namespace advat

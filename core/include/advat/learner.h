@@ -1,0 +1,45 @@
+// Learners train the learning agents of a scenario (`advat train`). A training config names
+// the training scenario (whose agents with a learnable policy, e.g. `policy: a3c`, learn;
+// the others play their scripted policy), the learner and its hyper-parameters, and the
+// validation scenario. The learner writes its results into the run directory.
+#pragma once
+
+#include <string>
+
+#include "advat/config.h"
+#include "advat/params.h"
+
+namespace advat {
+
+struct TrainRun {
+  std::string config_path;  // the training config as given
+  Scenario train;           // where the agents learn
+  Scenario validation;      // where the tracker is validated (greedy), e.g. vs Nav on blocks
+  int validation_episodes = 100;
+  int64_t validation_every = 0;  // global updates between validations
+  Params learner;           // the learner's resolved parameters
+  std::string learner_name;
+  std::string out_dir;
+  bool resume = false;      // continue from out_dir's last checkpoint
+  // After training: the best tracker is evaluated in these scenarios (their trackers are
+  // replaced by it), test_episodes each.
+  std::vector<Scenario> test;
+  int test_episodes = 100;
+  YAML::Node resolved;      // the whole resolved config, stored in every checkpoint
+};
+
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  // Trains until the budget is spent. Throws advat::Error on bad input and on divergence
+  // (NaN/inf), after keeping every finished result and the last good checkpoint.
+  virtual void train(const TrainRun& run) = 0;
+};
+
+// Loads a training config (YAML): top-level keys `scenario` (a path, relative to the
+// config file, or an inline scenario), `learner` (name: + params), `validation`
+// (scenario, episodes, every) and `test` (scenarios, episodes). Overrides `learner.x=..`, `validation.x=..`, `test.x=..` go to the config,
+// all others (world., reward., tracker., target., episode.) to the training scenario.
+TrainRun load_train_config(const std::string& path, const std::vector<std::string>& overrides);
+
+}  // namespace advat

@@ -1,0 +1,133 @@
+#include <algorithm>
+#include <filesystem>
+
+#include <fmt/format.h>
+
+#include "advat/error.h"
+#include "advat/learner.h"
+#include "advat/registry.h"
+
+namespace advat {
+namespace fs = std::filesystem;
+namespace {
+
+const std::vector<std::string> kTopKeys = {"description", "scenario", "learner", "validation",
+                                           "test"};
+
+bool goes_to_config(const std::string& assignment) {
+  for (const char* p : {"learner.", "validation.", "test.", "scenario=", "description="})
+    if (assignment.rfind(p, 0) == 0) return true;
+  return false;
+}
+
+// A scenario path in a config is relative to the config file.
+std::string relative_to(const std::string& config_path, const std::string& p) {
+  fs::path path(p);
+  if (path.is_absolute()) return p;
+  return (fs::path(config_path).parent_path() / path).lexically_normal().string();
+}
+
+std::string scalar_string(const ConfigDoc& doc, const YAML::Node& n, const std::string& path,
+                          const std::string& what) {
+  if (!n.IsDefined() || !n.IsScalar())
+    throw Error(doc.where(n, path) + "'" + path + "' must be " + what);
+  return n.Scalar();
+}
+
+}  // namespace
+
+TrainRun load_train_config(const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigDoc doc = ConfigDoc::load_file(path);
+  std::vector<std::string> scenario_overrides;
+  for (const auto& o : overrides)
+    if (goes_to_config(o)) doc.apply_override(o);
+    else scenario_overrides.push_back(o);
+  const YAML::Node& root = doc.root();
+  if (!root.IsMap()) throw Error(doc.where(root, "") + "a training config must be a map");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.Scalar();
+    if (std::find(kTopKeys.begin(), kTopKeys.end(), key) == kTopKeys.end())
+      throw Error(fmt::format("{}unknown key '{}' in a training config{}; known keys: {}",
+                              doc.where(kv.first, key), key, did_you_mean(key, kTopKeys),
+                              fmt::join(kTopKeys, ", ")));
+  }
+  TrainRun run;
+  run.config_path = path;
+  run.train = load_scenario(
+      relative_to(path, scalar_string(doc, root["scenario"], "scenario", "a scenario file path")),
+      scenario_overrides);
+
+  const YAML::Node learner = root["learner"];
+  run.learner_name = learner.IsMap() && learner["name"].IsDefined()
+                         ? scalar_string(doc, learner["name"], "learner.name", "a learner name")
+                         : std::string("a3c");
+  const auto& learners = Registry::global().learners;
+  if (!learners.has(run.learner_name))
+    throw Error(doc.where(learner["name"], "learner.name") +
+                fmt::format("unknown learner '{}'{}; known: {}", run.learner_name,
+                            did_you_mean(run.learner_name, learners.names()),
+                            fmt::join(learners.names(), ", ")));
+  run.learner = resolve_params(doc, learner, "learner", learners.get(run.learner_name).params,
+                               "learner '" + run.learner_name + "'", {"name"});
+
+  const ParamSpecs validation_specs = {
+      ParamSpec::String("scenario", "", "validation scenario (paper: block maps, Nav target)"),
+      ParamSpec::Int("episodes", 100, 1, 1000000, "greedy episodes per validation"),
+      ParamSpec::Int("every", 1000, 1, int64_t(1) << 50, "global updates between validations"),
+  };
+  Params v = resolve_params(doc, root["validation"], "validation", validation_specs,
+                            "validation", {});
+  if (v.get_string("scenario").empty())
+    throw Error(doc.where(root["validation"], "validation") +
+                "validation.scenario is required (paper: block maps against the Nav target)");
+  run.validation = load_scenario(relative_to(path, v.get_string("scenario")));
+  run.validation_episodes = int(v.get_int("episodes"));
+  run.validation_every = v.get_int("every");
+
+  const YAML::Node test = root["test"];
+  if (test.IsDefined() && !test.IsNull()) {
+    if (!test.IsMap()) throw Error(doc.where(test, "test") + "'test' must be a map");
+    for (const auto& kv : test) {
+      const std::string key = kv.first.Scalar();
+      if (key != "scenarios" && key != "episodes")
+        throw Error(fmt::format("{}unknown key '{}' in test{}; known keys: scenarios, episodes",
+                                doc.where(kv.first, "test." + key), key,
+                                did_you_mean(key, {"scenarios", "episodes"})));
+    }
+    const YAML::Node list = test["scenarios"];
+    if (!list.IsSequence())
+      throw Error(doc.where(list.IsDefined() ? list : test, "test.scenarios") +
+                  "test.scenarios must be a list of scenario files");
+    for (size_t i = 0; i < list.size(); ++i)
+      run.test.push_back(load_scenario(relative_to(
+          path, scalar_string(doc, list[i], "test.scenarios", "a scenario file path"))));
+    if (test["episodes"].IsDefined()) {
+      try {
+        run.test_episodes = test["episodes"].as<int>();
+      } catch (const YAML::Exception&) {
+        throw Error(doc.where(test["episodes"], "test.episodes") +
+                    "test.episodes must be a positive integer");
+      }
+      if (run.test_episodes < 1)
+        throw Error(doc.where(test["episodes"], "test.episodes") +
+                    "test.episodes must be a positive integer");
+    }
+  }
+
+  // The resolved config: every default filled in, scenarios inlined.
+  YAML::Node r;
+  r["scenario"] = to_yaml(run.train);
+  r["scenario_source"] = run.train.source;
+  r["learner"]["name"] = run.learner_name;
+  for (const auto& [k, val] : run.learner.values()) r["learner"][k] = format_param_value(val);
+  r["validation"]["scenario"] = to_yaml(run.validation);
+  r["validation"]["scenario_source"] = run.validation.source;
+  r["validation"]["episodes"] = run.validation_episodes;
+  r["validation"]["every"] = run.validation_every;
+  for (const auto& t : run.test) r["test"]["scenarios"].push_back(t.source);
+  r["test"]["episodes"] = run.test_episodes;
+  run.resolved = r;
+  return run;
+}
+
+}  // namespace advat
