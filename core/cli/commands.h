@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "advat/learner.h"
+
 namespace advat::cli {
 
 // Positional words of a subcommand, split into scenario paths and key.path=value overrides.
@@ -44,6 +46,16 @@ struct TrainOptions {
   int64_t budget = 0;  // > 0: overrides learner.global_updates
 };
 int run_train(TrainOptions o);
+// Trains without the config's test phase; returns the resolved run (out_dir filled in).
+TrainRun run_train_only(TrainOptions o);
+
+struct ExperimentOptions {
+  std::string config, out = "runs/experiment";
+  std::vector<std::string> overrides;
+  int workers = 0;
+  int64_t budget = 0;
+};
+int run_experiment(const ExperimentOptions& o);
 
 int run_list(bool markdown);
 

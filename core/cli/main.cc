@@ -59,6 +59,18 @@ int main(int argc, char** argv) {
                  "global updates (overrides learner.global_updates), for a short run")
       ->check(CLI::PositiveNumber);
 
+  ExperimentOptions exp;
+  std::vector<std::string> exp_words;
+  auto* ex = app.add_subcommand(
+      "experiment", "train several configs, then evaluate every tracker in every setting");
+  ex->add_option("inputs", exp_words, "experiment config, then key.path=value overrides")
+      ->required();
+  ex->add_option("--out,-o", exp.out, "experiment directory (one subdirectory per run)");
+  ex->add_option("--workers", exp.workers, "worker threads of every run")
+      ->check(CLI::PositiveNumber);
+  ex->add_option("--budget", exp.budget, "global updates of every run (short version)")
+      ->check(CLI::PositiveNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -82,6 +94,14 @@ int main(int argc, char** argv) {
         (w.find('=') != std::string::npos ? train.inputs.overrides : train.inputs.files)
             .push_back(w);
       return run_train(train);
+    }
+    if (ex->parsed()) {
+      for (const auto& w : exp_words)
+        if (w.find('=') != std::string::npos) exp.overrides.push_back(w);
+        else if (exp.config.empty()) exp.config = w;
+        else throw advat::Error("advat experiment takes one experiment config");
+      if (exp.config.empty()) throw advat::Error("advat experiment needs an experiment config");
+      return run_experiment(exp);
     }
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);

@@ -41,7 +41,7 @@ void load_command(TrainOptions& o) {
 
 }  // namespace
 
-int run_train(TrainOptions o) {
+TrainRun run_train_only(TrainOptions o) {
   if (!o.resume.empty()) load_command(o);
   if (o.inputs.files.size() != 1)
     throw Error("advat train takes exactly one training config (then key.path=value overrides)");
@@ -67,21 +67,27 @@ int run_train(TrainOptions o) {
   learner->train(run);
   const std::string best = (fs::path(o.out) / "best.ckpt").string();
   fmt::print("training done: {}/metrics.csv, best tracker {}\n", o.out, best);
+  return run;
+}
 
+int run_train(TrainOptions o) {
+  TrainRun run = run_train_only(o);
+  const std::string best = (fs::path(run.out_dir) / "best.ckpt").string();
+  const std::string out = run.out_dir;
   if (!run.test.empty()) {
     const auto& a3c = Registry::global().policies.get("a3c");
     for (auto& s : run.test) {
       Component t{"a3c", Params::defaults(a3c.params, "tracker policy 'a3c'")};
       t.params.set("checkpoint", best);
-      t.params.set("label", fs::path(o.out).filename().string());
+      t.params.set("label", fs::path(out).filename().string());
       s.agent.tracker = t;
     }
-    const std::string test_dir = (fs::path(o.out) / "test").string();
+    const std::string test_dir = (fs::path(out) / "test").string();
     auto results = evaluate(run.test, run.test_episodes, 1, test_dir);
     fmt::print("\ntest of the best tracker, {} episodes per setting:\n", run.test_episodes);
     print_summary(results);
     fmt::print("\nresults: {0}/eval.csv, {0}/summary.csv; training curve: {1}/metrics.csv\n",
-               test_dir, o.out);
+               test_dir, out);
   }
   return 0;
 }

@@ -95,8 +95,8 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
                                 did_you_mean(key, {"scenarios", "episodes"})));
     }
     const YAML::Node list = test["scenarios"];
-    if (!list.IsSequence())
-      throw Error(doc.where(list.IsDefined() ? list : test, "test.scenarios") +
+    if (!list.IsDefined() || !list.IsSequence())
+      throw Error(doc.where(test, "test.scenarios") +
                   "test.scenarios must be a list of scenario files");
     for (size_t i = 0; i < list.size(); ++i)
       run.test.push_back(load_scenario(relative_to(

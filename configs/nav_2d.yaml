@@ -1,0 +1,12 @@
+# Baseline of Table 1: a tracker trained against the scripted Navigator target, paper budget.
+#   advat train configs/nav_2d.yaml --budget 20000 --workers 2 --out runs/nav
+description: tracker trained against the Navigator target on block maps
+scenario: ../scenarios/grid_block_train_nav.yaml
+learner:
+  name: a3c
+  workers: 16
+  global_updates: 150000
+validation:
+  scenario: ../scenarios/grid_block_nav.yaml
+  episodes: 100
+  every: 2000
