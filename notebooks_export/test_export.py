@@ -1,0 +1,432 @@
+"""Tests of advat_results and export.py on small hand-written run directories.
+
+Run: cd notebooks_export && /usr/bin/python3 -m unittest -v test_export
+"""
+
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+
+import matplotlib.image  # noqa: E402
+import nbformat  # noqa: E402
+import numpy as np  # noqa: E402
+
+import advat_results as ar  # noqa: E402
+import export  # noqa: E402
+
+PYTHON = "/usr/bin/python3"
+EXPORT = os.path.join(HERE, "export.py")
+PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
+
+METRICS_HEADER = ("global_updates,env_steps,wall_seconds,train_tracker_return,"
+                  "train_target_return,train_episodes,val_ar_mean,val_ar_std,val_el_mean,"
+                  "val_el_std,val_success_rate,target_trp_loss,best")
+# Three validations; the second is the best. No TRP loss: the target does not learn.
+METRICS_NO_TRP = METRICS_HEADER + """
+200,3300,3.1,-15.9,-1.8,91,-1.5,14.4,28.3,20.5,0,,1
+400,6657,6.7,-10.2,-2.8,60,40.25,12.9,90.5,20.2,0.1,,1
+600,9909,9.8,20.5,-20.6,66,12.0,1.8,40.0,3.0,0,nan,0
+"""
+METRICS_TRP = METRICS_HEADER + """
+200,3300,3.1,-15.9,-1.8,91,-1.5,14.4,28.3,20.5,0,0.47,1
+400,6657,6.7,-16.7,-1.8,60,-2.8,12.9,28.4,20.2,0,0.29,0
+"""
+SUMMARY = """\
+scenario,world,map_kind,tracker,target,episodes,ar_mean,ar_std,el_mean,el_std,success_rate
+grid_block_nav,gridworld,block,oracle,navigator,2,272.5,67.5,500,0,1
+grid_maze_ram,gridworld,maze,oracle,rambler,2,-3.25,11.5,16.5,4.5,0
+grid_block_nav,gridworld,block,random,navigator,2,-9.5,0.5,12,2,0
+"""
+EVAL = """scenario,world,map_kind,tracker,target,seed,episode,ar,el,terminated,truncated,success
+grid_block_nav,gridworld,block,oracle,navigator,1,0,340,500,0,1,1
+grid_block_nav,gridworld,block,oracle,navigator,1,1,205,500,0,1,1
+grid_maze_ram,gridworld,maze,oracle,rambler,1,0,8.25,21,1,0,0
+grid_maze_ram,gridworld,maze,oracle,rambler,1,1,-14.75,12,1,0,0
+grid_block_nav,gridworld,block,random,navigator,1,0,-9,14,1,0,0
+grid_block_nav,gridworld,block,random,navigator,1,1,-10,10,1,0,0
+"""
+STEPS_HEADER = ("t,tracker_x,tracker_y,target_x,target_y,tracker_action,target_action,rho,theta,"
+                "in_view,r_tracker,r_target,lost_steps,terminated,truncated")
+STEPS = STEPS_HEADER + """
+0,5,5,5,4,0,0,1,-90,1,0.6666666666666667,-0.6666666666666667,0,0,0
+1,5,4,6,4,0,3,1,0,1,0.6666666666666667,-0.6666666666666667,0,0,0
+2,5,4,7,4,2,3,2,0,1,0.3333333333333333,-0.3333333333333333,0,0,0
+3,4,4,8,4,2,3,4,0,1,-0.3333333333333333,0.3333333333333333,0,0,0
+4,3,4,9,3,2,0,6.08,-9.46,0,-1,-1,1,1,0
+"""
+RESOLVED_TRACE = """# Fully resolved scenario (from scenarios/x.yaml); every parameter, defaults.
+world:
+  name: gridworld
+  map: block
+  size: 10
+reward:
+  name: pzr
+  rho_max: 6
+tracker:
+  policy: oracle
+  label: ""
+episode:
+  max_steps: 500
+plugins: []
+"""
+RESOLVED_TRAIN = """scenario:
+  world:
+    name: gridworld
+    size: 80
+  episode:
+    max_steps: 500
+  plugins:
+    - a.so
+    - b.so
+learner:
+  name: a3c
+  workers: 2
+validation:
+  episodes: 10
+"""
+COMMAND = """config: configs/advat_2d.yaml
+overrides:
+  - validation.every=200
+"""
+
+
+def write(dir_, name, text):
+    path = os.path.join(dir_, name)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(text)
+    return path
+
+
+def make_train(dir_, metrics=METRICS_NO_TRP, test=True):
+    write(dir_, "metrics.csv", metrics)
+    write(dir_, "command.yaml", COMMAND)
+    write(dir_, "resolved.yaml", RESOLVED_TRAIN)
+    if test:
+        write(dir_, "test/summary.csv", SUMMARY)
+        write(dir_, "test/eval.csv", EVAL)
+    return dir_
+
+
+def make_eval(dir_, summary=True):
+    write(dir_, "eval.csv", EVAL)
+    if summary:
+        write(dir_, "summary.csv", SUMMARY)
+    write(dir_, "resolved-grid_block_nav.yaml", RESOLVED_TRACE)
+    return dir_
+
+
+def make_trace(dir_):
+    write(dir_, "steps.csv", STEPS)
+    write(dir_, "resolved.yaml", RESOLVED_TRACE)
+    return dir_
+
+
+class TempDirCase(unittest.TestCase):
+    def setUp(self):
+        self._tmp = tempfile.TemporaryDirectory(prefix="advat_nb_test_")
+        self.tmp = self._tmp.name
+
+    def tearDown(self):
+        self._tmp.cleanup()
+
+    def sub(self, name):
+        path = os.path.join(self.tmp, name)
+        os.makedirs(path, exist_ok=True)
+        return path
+
+
+class ReadTest(TempDirCase):
+    def test_numbers_converted_and_missing_values_are_nan(self):
+        m = ar.read_known(write(self.tmp, "metrics.csv", METRICS_NO_TRP))
+        self.assertEqual(m["global_updates"], [200, 400, 600])
+        self.assertIsInstance(m["env_steps"][0], int)
+        self.assertEqual(m["val_ar_mean"][1], 40.25)
+        self.assertEqual(len(m["target_trp_loss"]), 3)
+        # '' and 'nan' both read as float nan
+        self.assertTrue(all(isinstance(v, float) and math.isnan(v) for v in m["target_trp_loss"]))
+        self.assertEqual(m["best"], [1, 1, 0])
+
+    def test_text_columns_stay_text_and_quoted_fields_are_parsed(self):
+        text = EVAL.replace("grid_maze_ram,", '"maze, ram",', 1)
+        e = ar.read_known(write(self.tmp, "eval.csv", text))
+        self.assertEqual(e["scenario"][2], "maze, ram")
+        self.assertEqual(e["tracker"][:2], ["oracle", "oracle"])
+        self.assertEqual(e["ar"][2], 8.25)
+        self.assertEqual(ar.n_rows(e), 6)
+
+    def test_header_only_file_gives_empty_columns(self):
+        m = ar.read_known(write(self.tmp, "metrics.csv", METRICS_HEADER + "\n"))
+        self.assertEqual(ar.n_rows(m), 0)
+        self.assertEqual(m["val_ar_mean"], [])
+
+    def test_kinds_are_detected_from_the_files_present(self):
+        self.assertEqual(ar.detect_kind(make_train(self.sub("t"))), "train")
+        self.assertEqual(ar.detect_kind(make_eval(self.sub("e"))), "eval")
+        self.assertEqual(ar.detect_kind(make_eval(self.sub("e2"), summary=False)), "eval")
+        self.assertEqual(ar.detect_kind(make_trace(self.sub("s"))), "trace")
+        # a train run's test/ folder is an eval directory of its own
+        self.assertEqual(ar.detect_kind(os.path.join(self.tmp, "t", "test")), "eval")
+
+    def test_train_run_loads_metrics_test_results_and_configs(self):
+        run = ar.load_run(make_train(self.sub("run1")))
+        self.assertEqual(run.kind, "train")
+        self.assertEqual(set(run.tables), {"metrics", "test_eval", "test_summary"})
+        self.assertEqual(list(run.configs), ["command.yaml", "resolved.yaml"])
+        self.assertEqual(run.config_value("world.name"), "gridworld")  # under scenario:
+        self.assertEqual(run.config_value("learner.workers"), 2)
+        self.assertEqual(ar.Run(os.path.join(self.tmp, "run1", "test"), "eval", {}, {}).name,
+                         "run1/test")
+
+    def test_summary_recomputed_from_eval_when_summary_csv_is_missing(self):
+        run = ar.load_run(make_eval(self.sub("e"), summary=False))
+        s = {(r["scenario"], r["tracker"]): r for r in ar.rows(run.tables["summary"])}
+        r = s[("grid_maze_ram", "oracle")]
+        self.assertEqual(r["episodes"], 2)
+        self.assertAlmostEqual(r["ar_mean"], -3.25)
+        self.assertAlmostEqual(r["ar_std"], 11.5)  # population std, as advat's RunningStat
+        self.assertAlmostEqual(r["el_mean"], 16.5)
+        self.assertAlmostEqual(r["el_std"], 4.5)
+        self.assertEqual(s[("grid_block_nav", "oracle")]["success_rate"], 1.0)
+
+    def test_yaml_value_reads_nested_scalars_only(self):
+        self.assertEqual(ar.yaml_value(RESOLVED_TRACE, "reward.rho_max"), 6)
+        self.assertEqual(ar.yaml_value(RESOLVED_TRACE, "world.map"), "block")
+        self.assertEqual(ar.yaml_value(RESOLVED_TRACE, "tracker.label"), "")
+        self.assertIsNone(ar.yaml_value(RESOLVED_TRACE, "rho_max"))  # not at the top level
+        self.assertIsNone(ar.yaml_value(RESOLVED_TRAIN, "scenario.plugins"))
+        self.assertEqual(ar.yaml_value(RESOLVED_TRAIN, "learner.name"), "a3c")
+
+    def test_rerun_command_of_an_eval_run(self):
+        d = make_eval(self.sub("e"))
+        cmd = ar.rerun_command(ar.load_run(d))
+        self.assertIn("--episodes 2 --seed 1", cmd)
+        self.assertIn(os.path.join(d, "resolved-grid_block_nav.yaml"), cmd)
+
+
+class ErrorTest(TempDirCase):
+    def assert_error(self, run_dir, *fragments):
+        with self.assertRaises(ar.ResultsError) as cm:
+            ar.load_run(run_dir)
+        msg = str(cm.exception)
+        self.assertNotIn("\n", msg)
+        for f in fragments:
+            self.assertIn(f, msg)
+        # the CLI: one line on stderr, exit status 1, nothing written to stdout
+        p = subprocess.run([PYTHON, EXPORT, run_dir], capture_output=True, text=True)
+        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(p.stdout, "")
+        self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
+        self.assertTrue(p.stderr.startswith("export.py: error: "), p.stderr)
+        for f in fragments:
+            self.assertIn(f, p.stderr)
+        return msg
+
+    def test_missing_directory(self):
+        self.assert_error(os.path.join(self.tmp, "nope"), "nope", "does not exist")
+
+    def test_a_file_is_not_a_run_directory(self):
+        self.assert_error(write(self.tmp, "file.txt", "x"), "is not a directory")
+
+    def test_unknown_kind_of_directory(self):
+        d = self.sub("other")
+        write(d, "notes.txt", "hello")
+        self.assert_error(d, "not an advat run directory", "metrics.csv", "steps.csv",
+                          "notes.txt")
+
+    def test_wrong_number_of_fields_names_file_and_line(self):
+        d = self.sub("t")
+        bad = METRICS_NO_TRP.replace("400,6657,6.7,", "400,6657,", 1)
+        write(d, "metrics.csv", bad)
+        self.assert_error(d, os.path.join(d, "metrics.csv"), "line 3", "expected 13 fields, "
+                          "got 12")
+
+    def test_text_in_a_number_column_names_file_line_and_column(self):
+        d = self.sub("e")
+        write(d, "eval.csv", EVAL.replace(",8.25,", ",abc,"))
+        self.assert_error(d, os.path.join(d, "eval.csv"), "line 4", "'ar'", "'abc'")
+
+    def test_missing_column(self):
+        d = self.sub("s")
+        write(d, "steps.csv", STEPS.replace(",rho,", ",distance,"))
+        self.assert_error(d, "steps.csv line 1", "missing column(s) rho")
+
+    def test_empty_file(self):
+        d = self.sub("s")
+        write(d, "steps.csv", "")
+        self.assert_error(d, "steps.csv line 1", "empty file")
+
+    def test_malformed_csv_in_a_train_runs_test_folder(self):
+        d = make_train(self.sub("t"))
+        write(d, "test/summary.csv", SUMMARY + "grid_x,gridworld,block\n")
+        self.assert_error(d, os.path.join(d, "test", "summary.csv"), "line 5")
+
+    def test_plot_of_a_run_without_rows_says_so(self):
+        d = self.sub("t")
+        write(d, "metrics.csv", METRICS_HEADER + "\n")
+        with self.assertRaises(ar.ResultsError) as cm:
+            ar.plot_learning_curve(ar.load_run(d))
+        self.assertIn("no data rows", str(cm.exception))
+
+    def test_unwritable_output(self):
+        d = make_trace(self.sub("s"))
+        p = subprocess.run([PYTHON, EXPORT, d, "--png", os.path.join(self.tmp, "no", "x.png")],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 1)
+        self.assertIn("cannot write", p.stderr)
+        self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
+
+
+class PlotTest(TempDirCase):
+    def assert_png(self, fig, name):
+        path = ar.save(fig, os.path.join(self.tmp, name))
+        with open(path, "rb") as f:
+            self.assertEqual(f.read(8), PNG_SIGNATURE)
+        img = matplotlib.image.imread(path)
+        self.assertGreater(img.shape[0], 300)
+        self.assertGreater(img.shape[1], 300)
+        colours = np.unique(img.reshape(-1, img.shape[-1]), axis=0)
+        self.assertGreater(len(colours), 1, "a blank image")
+        return img
+
+    def legend_texts(self, ax):
+        leg = ax.get_legend()
+        return [t.get_text() for t in leg.get_texts()] if leg else []
+
+    def test_learning_curve_without_trp_has_three_panels_and_marks_the_last_best(self):
+        run = ar.load_run(make_train(self.sub("t")))
+        fig = ar.plot_learning_curve(run)
+        axes = [a for a in fig.axes if a.get_ylabel() and not a.get_ylabel().startswith("succ")]
+        self.assertEqual(len(axes), 3)
+        self.assertEqual(axes[-1].get_xlabel(), "env steps")
+        texts = self.legend_texts(axes[0])
+        self.assertIn("best (tested): AR 40.2 at 6,657 steps", texts)  # row 2, the last best
+        self.assertIn("earlier best", texts)
+        self.assert_png(fig, "lc.png")
+
+    def test_learning_curve_with_trp_has_a_fourth_panel(self):
+        run = ar.load_run(make_train(self.sub("t"), METRICS_TRP, test=False))
+        fig = ar.plot_learning_curve(run)
+        self.assertTrue(any("TRP" in a.get_ylabel() for a in fig.axes))
+        self.assert_png(fig, "lc_trp.png")
+
+    def test_summary_bars_per_setting_and_tracker_with_std_error_bars(self):
+        run = ar.load_run(make_eval(self.sub("e")))
+        fig = ar.plot_summary(run)
+        ar_ax = fig.axes[0]
+        heights = sorted(round(p.get_height(), 3) for p in ar_ax.patches
+                         if hasattr(p, "get_height"))
+        # 3 summary rows + one pooled 'average' bar per tracker (oracle: 4 episodes, random: 2)
+        oracle_avg = (340 + 205 + 8.25 - 14.75) / 4
+        self.assertEqual(heights, sorted([272.5, -3.25, -9.5, round(oracle_avg, 3), -9.5]))
+        ticks = [t.get_text() for t in fig.axes[1].get_xticklabels()]
+        self.assertEqual(len(ticks), 3)
+        self.assertTrue(ticks[0].startswith("grid_block_nav"))
+        self.assertTrue(ticks[-1].startswith("average"))
+        self.assertEqual(self.legend_texts(ar_ax), ["tracker: oracle", "tracker: random"])
+        self.assert_png(fig, "summary.png")
+
+    def test_summary_of_a_train_runs_test(self):
+        run = ar.load_run(make_train(self.sub("t")))
+        fig = ar.plot_summary(run, "test_summary")
+        self.assertIn("test of the best tracker", fig._suptitle.get_text())
+        self.assert_png(fig, "test_summary.png")
+
+    def test_trace_has_row_zero_at_the_top_and_both_trajectories(self):
+        run = ar.load_run(make_trace(self.sub("s")))
+        fig = ar.plot_trace(run)
+        xy = fig.axes[0]
+        self.assertTrue(xy.yaxis_inverted())
+        self.assertEqual(xy.get_xlabel(), "x (cells)")
+        lines = {l.get_label(): l for l in xy.get_lines()}
+        self.assertEqual(list(lines["tracker"].get_xdata()), [5, 5, 5, 4, 3])
+        self.assertEqual(list(lines["target"].get_ydata()), [4, 4, 4, 4, 3])
+        self.assertEqual(fig.axes[2].get_xlabel(), "t (steps)")
+        self.assertIn("terminated (target lost)", fig._suptitle.get_text())
+        self.assert_png(fig, "trace.png")
+
+    def test_trace_summary_text(self):
+        text = ar.summary_text(ar.load_run(make_trace(self.sub("s"))))
+        self.assertIn("5 steps, terminated (target lost); AR 0.3, target return -2.3", text)
+        self.assertIn("target in view 80%", text)
+
+
+class NotebookTest(TempDirCase):
+    def run_cells(self, nb_path):
+        """Runs the code cells in order in one fresh interpreter, as a kernel would, from an
+        unrelated working directory so the notebook's own sys.path setup is what works."""
+        nb = nbformat.read(nb_path, as_version=4)
+        sources = [c.source for c in nb.cells if c.cell_type == "code"]
+        driver = ("import json, sys\n"
+                  "ns = {}\n"
+                  "for i, src in enumerate(json.loads(sys.stdin.read())):\n"
+                  "    print(f'--- cell {i}', flush=True)\n"
+                  "    exec(compile(src, f'<cell {i}>', 'exec'), ns)\n")
+        p = subprocess.run([PYTHON, "-c", driver], input=json.dumps(sources), capture_output=True,
+                           text=True, cwd=self.tmp, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stdout[-2000:] + p.stderr[-3000:])
+        return nb, p.stdout
+
+    def export_cli(self, *args):
+        p = subprocess.run([PYTHON, EXPORT, *args], capture_output=True, text=True, timeout=300)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return p.stdout.splitlines()
+
+    def check(self, run_dir, stem, expected_output):
+        written = self.export_cli(run_dir)
+        png, ipynb = os.path.join(run_dir, stem + ".png"), os.path.join(run_dir, stem + ".ipynb")
+        self.assertEqual(written, [png, ipynb])
+        with open(png, "rb") as f:
+            self.assertEqual(f.read(8), PNG_SIGNATURE)
+        nb = nbformat.read(ipynb, as_version=4)
+        nbformat.validate(nb)
+        self.assertEqual(nb.nbformat, 4)
+        self.assertEqual(nb.cells[0].cell_type, "markdown")
+        code = [c.source for c in nb.cells if c.cell_type == "code"]
+        self.assertIn(f"sys.path.insert(0, {HERE!r})", code[0])
+        self.assertTrue(any("summary_text" in c for c in code))
+        self.assertTrue(all(not c.get("outputs") for c in nb.cells if c.cell_type == "code"))
+        _, out = self.run_cells(ipynb)
+        for e in expected_output:
+            self.assertIn(e, out)
+        return nb
+
+    def test_train_notebook(self):
+        d = make_train(self.sub("run1"))
+        nb = self.check(d, "learning_curve", ["train run", "best validation (the tested model): "
+                        "AR 40 ± 13", "test of the best tracker:", "grid_maze_ram"])
+        md = nb.cells[0].source
+        self.assertIn("validation.every=200", md)  # command.yaml quoted
+        self.assertIn("workers: 2", md)            # resolved.yaml quoted
+        self.assertTrue(any("plot_summary(run, 'test_summary')" in c.source for c in nb.cells))
+
+    def test_eval_notebook(self):
+        d = make_eval(self.sub("ev"))
+        nb = self.check(d, "summary", ["eval run", "272 ± 68", "-3.2 ± 11.5"])
+        self.assertIn("--episodes 2 --seed 1", nb.cells[0].source)
+
+    def test_trace_notebook(self):
+        self.check(make_trace(self.sub("tr")), "trace", ["trace run", "target in view 80%"])
+
+    def test_custom_output_paths(self):
+        d = make_trace(self.sub("tr"))
+        png, ipynb = os.path.join(self.tmp, "a.png"), os.path.join(self.tmp, "b.ipynb")
+        self.assertEqual(self.export_cli(d, "--png", png, "--notebook", ipynb), [png, ipynb])
+        self.assertTrue(os.path.getsize(png) > 1000)
+        nbformat.validate(nbformat.read(ipynb, as_version=4))
+        self.assertFalse(os.path.exists(os.path.join(d, "trace.png")))
+
+    def test_build_notebook_in_process(self):
+        nb = export.build_notebook(ar.load_run(make_eval(self.sub("ev"), summary=False)))
+        self.assertIn("recomputed from `eval.csv`", nb.cells[0].source)
+
+
+if __name__ == "__main__":
+    unittest.main()

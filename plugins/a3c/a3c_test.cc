@@ -1,0 +1,275 @@
+// The A3C learner end to end on the 2D grid: shared Adam, checkpoints (round trip and every
+// kind of damage), determinism of a 1-worker training, divergence handling, resume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "a3c/checkpoint.h"
+#include "a3c/shared_adam.h"
+#include "advat/config.h"
+#include "advat/csv.h"
+#include "advat/error.h"
+#include "advat/learner.h"
+#include "advat/registry.h"
+
+namespace advat::a3c {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  fs::path d = fs::temp_directory_path() / ("advat_a3c_test_" + name + "_" +
+                                            std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+TEST(SharedAdam, MatchesHandComputedAmsgradStep) {
+  SharedParams s(2);
+  s.params = {1.0f, -2.0f};
+  AdamConfig c;  // lr 1e-3, betas (0.9, 0.999), eps 1e-3, amsgrad
+  const float g[2] = {0.5f, -4.0f};
+  s.adam_update(g, c);
+  // t = 1: m = 0.1 g, v = 0.001 g^2, step = lr * sqrt(1 - 0.999) / (1 - 0.9).
+  for (int i = 0; i < 2; ++i) {
+    double m = 0.1 * g[i], v = 0.001 * g[i] * g[i];
+    double step = 1e-3 * std::sqrt(0.001) / 0.1;
+    double expected = (i == 0 ? 1.0 : -2.0) - step * m / (std::sqrt(v) + 1e-3);
+    EXPECT_NEAR(s.params[i], expected, 1e-6);
+    EXPECT_NEAR(s.vmax[i], v, 1e-4 * v);  // float: 1 - 0.999f is not exactly 0.001
+  }
+  EXPECT_EQ(s.step.load(), 1);
+  // AMSGrad keeps the largest second moment: a zero gradient leaves vmax where it was.
+  const float zero[2] = {0, 0};
+  const float v_before = s.vmax[1];
+  s.adam_update(zero, c);
+  EXPECT_EQ(s.vmax[1], v_before);
+}
+
+Checkpoint sample_checkpoint() {
+  Checkpoint c;
+  c.global_updates = 123;
+  c.env_steps = 4567;
+  c.best_validation_ar = 42.5;
+  c.config["learner"]["name"] = "a3c";
+  AgentCheckpoint a;
+  a.role = "tracker";
+  a.network_yaml = "encoder: []\nlstm: 4\n";
+  a.observation = {1, 13, 13};
+  a.num_actions = 4;
+  a.params = {1, 2, 3}, a.m = {0.1f, 0.2f, 0.3f}, a.v = {4, 5, 6}, a.vmax = {7, 8, 9};
+  a.adam_step = 99;
+  c.agents.push_back(a);
+  return c;
+}
+
+TEST(Checkpoint, RoundTripsEverything) {
+  auto dir = temp_dir("ckpt");
+  const std::string path = (dir / "a.ckpt").string();
+  save_checkpoint(path, sample_checkpoint());
+  Checkpoint c = load_checkpoint(path);
+  EXPECT_EQ(c.global_updates, 123);
+  EXPECT_EQ(c.env_steps, 4567);
+  EXPECT_DOUBLE_EQ(c.best_validation_ar, 42.5);
+  EXPECT_EQ(c.config["learner"]["name"].as<std::string>(), "a3c");
+  ASSERT_NE(c.find("tracker"), nullptr);
+  EXPECT_EQ(c.find("target"), nullptr);
+  const AgentCheckpoint& a = *c.find("tracker");
+  EXPECT_EQ(a.params, (FloatVec{1, 2, 3}));
+  EXPECT_EQ(a.vmax, (FloatVec{7, 8, 9}));
+  EXPECT_EQ(a.adam_step, 99);
+  EXPECT_EQ(a.observation, (Shape{1, 13, 13}));
+  EXPECT_EQ(a.network_yaml, "encoder: []\nlstm: 4\n");
+  fs::remove_all(dir);
+}
+
+void expect_error(const std::string& path, const std::string& fragment) {
+  try {
+    load_checkpoint(path);
+    FAIL() << "expected an error containing '" << fragment << "'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+TEST(Checkpoint, DamageIsReportedPrecisely) {
+  auto dir = temp_dir("damage");
+  const std::string good = (dir / "good.ckpt").string();
+  save_checkpoint(good, sample_checkpoint());
+  const std::string bytes = read_all(good);
+
+  expect_error((dir / "missing.ckpt").string(), "no such checkpoint");
+
+  const std::string truncated = (dir / "truncated.ckpt").string();
+  write(truncated, bytes.substr(0, bytes.size() - 20));
+  expect_error(truncated, "truncated");
+
+  std::string flipped = bytes;
+  flipped[flipped.size() - 12] ^= 0x40;  // inside the weights
+  const std::string corrupt = (dir / "corrupt.ckpt").string();
+  write(corrupt, flipped);
+  expect_error(corrupt, "checksum");
+
+  const std::string other = (dir / "other.ckpt").string();
+  write(other, "this is some other file entirely");
+  expect_error(other, "not an advat checkpoint");
+
+  std::string future = bytes;
+  future[8] = 7;  // format version
+  const std::string newer = (dir / "newer.ckpt").string();
+  write(newer, future);
+  expect_error(newer, "format v7");
+  fs::remove_all(dir);
+}
+
+// A small AD-VAT or baseline training config in dir; returns its path.
+std::string write_config(const fs::path& dir, const std::string& target_block,
+                         int64_t updates, const std::string& reward = "pzr") {
+  write(dir / "train_scenario.yaml",
+        "world: {name: gridworld, map: block}\n"
+        "reward: {name: " + reward + "}\n"
+        "tracker: {policy: a3c, network: tracker_2d}\n"
+        "target: " + target_block + "\n"
+        "episode: {max_steps: 60}\n");
+  write(dir / "val_scenario.yaml",
+        "world: {name: gridworld, map: block}\n"
+        "reward: {name: pzr}\n"
+        "tracker: {policy: oracle}\n"
+        "target: {policy: navigator}\n"
+        "episode: {max_steps: 60}\n");
+  write(dir / "train.yaml",
+        "scenario: train_scenario.yaml\n"
+        "learner: {name: a3c, workers: 1, global_updates: " + std::to_string(updates) +
+            ", seed: 7, progress_seconds: 1000}\n"
+        "validation: {scenario: val_scenario.yaml, episodes: 3, every: 20}\n");
+  return (dir / "train.yaml").string();
+}
+
+void train_into(const std::string& config, const fs::path& out, bool resume = false,
+                std::vector<std::string> overrides = {}) {
+  TrainRun run = load_train_config(config, overrides);
+  run.out_dir = out.string();
+  run.resume = resume;
+  fs::create_directories(out);
+  Registry::global().learners.get("a3c").make(run.learner)->train(run);
+}
+
+// metrics.csv without the wall-clock column.
+std::vector<std::vector<std::string>> metrics_without_time(const fs::path& dir) {
+  auto rows = read_csv((dir / "metrics.csv").string());
+  for (auto& r : rows) r.erase(r.begin() + 2);
+  return rows;
+}
+
+TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
+  auto dir = temp_dir("determinism");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 60);
+  train_into(cfg, dir / "a");
+  train_into(cfg, dir / "b");
+  auto a = metrics_without_time(dir / "a"), b = metrics_without_time(dir / "b");
+  ASSERT_EQ(a.size(), 4u);  // header + validations at updates 20, 40, 60
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a[0][0], "global_updates");
+  EXPECT_EQ(a[3][0], "60");
+  EXPECT_TRUE(fs::exists(dir / "a" / "best.ckpt"));
+  Checkpoint last = load_checkpoint((dir / "a" / "last.ckpt").string());
+  EXPECT_EQ(last.global_updates, 60);
+  ASSERT_NE(last.find("target"), nullptr) << "an AD-VAT run checkpoints the learning target";
+  EXPECT_TRUE(last.find("target")->tracker_aware);
+  EXPECT_TRUE(last.find("target")->trp);
+  // A different seed gives a different run.
+  train_into(cfg, dir / "c", false, {"learner.seed=8"});
+  EXPECT_NE(metrics_without_time(dir / "c"), a);
+  fs::remove_all(dir);
+}
+
+TEST(A3cTraining, ResumeContinuesCountersAndAppendsMetrics) {
+  auto dir = temp_dir("resume");
+  const std::string cfg = write_config(dir, "{policy: navigator}", 40);
+  train_into(cfg, dir / "run");
+  train_into(cfg, dir / "run", /*resume=*/true, {"learner.global_updates=80"});
+  auto rows = read_csv((dir / "run" / "metrics.csv").string());
+  ASSERT_EQ(rows.size(), 5u);  // header + 20, 40, then 60, 80
+  EXPECT_EQ(rows[4][0], "80");
+  EXPECT_EQ(load_checkpoint((dir / "run" / "last.ckpt").string()).global_updates, 80);
+  EXPECT_EQ(load_checkpoint((dir / "run" / "last.ckpt").string()).find("target"), nullptr)
+      << "a scripted target has nothing to checkpoint";
+  fs::remove_all(dir);
+}
+
+// Scores normally for a while, then NaN: divergence must stop the run with a message that
+// names the agent and the update, and keep the finished results.
+class NanLater : public RewardShape {
+ public:
+  JointReward operator()(const Relation& rel) const override {
+    if (++calls_ > 1000) return {NAN, NAN};
+    return {1.0 - rel.rho / 6.0, rel.rho / 6.0 - 1.0};
+  }
+  double bound() const override { return 1.0; }
+  mutable int calls_ = 0;
+};
+
+TEST(A3cTraining, NanStopsWithAClearMessageAndKeepsResults) {
+  Registry::global().rewards.add(RewardEntry{
+      "nan_later", "test only", {}, nullptr,
+      [](const Params&) -> std::unique_ptr<RewardShape> { return std::make_unique<NanLater>(); }});
+  auto dir = temp_dir("nan");
+  const std::string cfg = write_config(dir, "{policy: navigator}", 500, "nan_later");
+  try {
+    train_into(cfg, dir / "run");
+    FAIL() << "training on NaN rewards must fail";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("tracker"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("NaN"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("global update"), std::string::npos) << msg;
+  }
+  // 1000 good steps is at least 50 updates: validations at 20 and 40 finished and stay.
+  auto rows = read_csv((dir / "run" / "metrics.csv").string());
+  EXPECT_GE(rows.size(), 3u);
+  Checkpoint last = load_checkpoint((dir / "run" / "last.ckpt").string());
+  for (float x : last.find("tracker")->params) ASSERT_TRUE(std::isfinite(x));
+  fs::remove_all(dir);
+}
+
+TEST(A3cPolicy, CheckpointErrorsAreClear) {
+  auto dir = temp_dir("policy");
+  const std::string cfg = write_config(dir, "{policy: navigator}", 20);
+  train_into(cfg, dir / "run");
+  const std::string ckpt = (dir / "run" / "best.ckpt").string();
+  // Plays in eval with the learned weights.
+  Scenario s = load_scenario((dir / "val_scenario.yaml").string(),
+                             {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt});
+  auto m = make_match(s);
+  EXPECT_GT(m->play_episode(1).length, 0);
+  // The checkpoint trained no target.
+  Scenario t = load_scenario((dir / "val_scenario.yaml").string(),
+                             {"target.policy=a3c", "target.checkpoint=" + ckpt});
+  EXPECT_THROW(make_match(t), Error);
+  // A world with other observations does not fit the network.
+  Scenario o = load_scenario((dir / "val_scenario.yaml").string(),
+                             {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
+                              "world.encoding=onehot"});
+  try {
+    make_match(o);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expects 1x13x13"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace advat::a3c

@@ -1,0 +1,402 @@
+#include "a3c/nn/layers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace advat::nn {
+
+// ---------------------------------------------------------------------------------------
+// ParamLayout
+
+size_t ParamLayout::add(ParamBlock b) {
+  b.offset = (size_ + kAlign - 1) / kAlign * kAlign;
+  size_ = b.offset + b.size;
+  blocks_.push_back(b);
+  return b.offset;
+}
+
+size_t ParamLayout::add_weight(const std::string& name, size_t size, int fan_in, int fan_out) {
+  return add({name, 0, size, fan_in, fan_out});
+}
+
+size_t ParamLayout::add_bias(const std::string& name, size_t size) {
+  return add({name, 0, size, 0, 0});
+}
+
+template <typename S>
+void ParamLayout::init(S* params, Rng& rng) const {
+  std::fill(params, params + size_, S(0));
+  for (const ParamBlock& b : blocks_) {
+    if (b.is_bias()) continue;
+    const double limit = std::sqrt(6.0 / (b.fan_in + b.fan_out));
+    for (size_t i = 0; i < b.size; ++i) params[b.offset + i] = S(rng.uniform(-limit, limit));
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Conv2d
+
+template <typename S>
+Conv2d<S>::Conv2d(Shape in, int out_channels, int kernel, int stride, int padding)
+    : in_(in), out_ch_(out_channels), k_(kernel), stride_(stride), pad_(padding) {
+  const int ho = (in.h + 2 * padding - kernel) / stride + 1;
+  const int wo = (in.w + 2 * padding - kernel) / stride + 1;
+  patch_ = kernel * kernel * in.c;
+  positions_ = ho * wo;
+  this->in_size_ = in.size();
+  this->out_shape_ = {out_channels, ho, wo};
+  this->out_size_ = this->out_shape_.size();
+}
+
+template <typename S>
+void Conv2d<S>::declare(ParamLayout& layout, const std::string& prefix) {
+  w_ = layout.add_weight(prefix + ".weight", size_t(out_ch_) * patch_, patch_, out_ch_ * k_ * k_);
+  b_ = layout.add_bias(prefix + ".bias", out_ch_);
+}
+
+template <typename S>
+void Conv2d<S>::im2col(const S* x, S* col) const {
+  const int c = in_.c, wo = this->out_shape_.w, ho = this->out_shape_.h;
+  const int run = k_ * c;  // one kernel row of a patch is contiguous in HWC
+  S* dst = col;
+  for (int oy = 0; oy < ho; ++oy) {
+    for (int ox = 0; ox < wo; ++ox) {
+      const int ix0 = ox * stride_ - pad_;
+      const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
+      for (int ky = 0; ky < k_; ++ky, dst += run) {
+        const int iy = oy * stride_ - pad_ + ky;
+        if (iy < 0 || iy >= in_.h) {
+          std::fill(dst, dst + run, S(0));
+        } else if (cols_in) {
+          const S* src = x + (size_t(iy) * in_.w + ix0) * c;
+          for (int i = 0; i < run; ++i) dst[i] = src[i];
+        } else {
+          for (int kx = 0; kx < k_; ++kx) {
+            const int ix = ix0 + kx;
+            const bool in = ix >= 0 && ix < in_.w;
+            const S* src = x + (size_t(iy) * in_.w + ix) * c;
+            for (int ci = 0; ci < c; ++ci) dst[kx * c + ci] = in ? src[ci] : S(0);
+          }
+        }
+      }
+    }
+  }
+}
+
+template <typename S>
+void Conv2d<S>::col2im(const S* col, S* dx) const {
+  const int c = in_.c, wo = this->out_shape_.w, ho = this->out_shape_.h;
+  const int run = k_ * c;
+  std::fill(dx, dx + in_.size(), S(0));
+  const S* src = col;
+  for (int oy = 0; oy < ho; ++oy) {
+    for (int ox = 0; ox < wo; ++ox) {
+      const int ix0 = ox * stride_ - pad_;
+      const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
+      for (int ky = 0; ky < k_; ++ky, src += run) {
+        const int iy = oy * stride_ - pad_ + ky;
+        if (iy < 0 || iy >= in_.h) continue;
+        if (cols_in) {
+          S* d = dx + (size_t(iy) * in_.w + ix0) * c;
+          for (int i = 0; i < run; ++i) d[i] += src[i];
+          continue;
+        }
+        for (int kx = 0; kx < k_; ++kx) {
+          const int ix = ix0 + kx;
+          if (ix < 0 || ix >= in_.w) continue;
+          S* d = dx + (size_t(iy) * in_.w + ix) * c;
+          for (int ci = 0; ci < c; ++ci) d[ci] += src[kx * c + ci];
+        }
+      }
+    }
+  }
+}
+
+template <typename S>
+void Conv2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
+  const size_t col_size = size_t(patch_) * positions_;
+  for (int j = 0; j < n; ++j) im2col(x + size_t(j) * in_.size(), cache + j * col_size);
+  CMatMap<S> w(params + w_, out_ch_, patch_);
+  CVecMap<S> b(params + b_, out_ch_);
+  CMatMap<S> col(cache, patch_, size_t(positions_) * n);
+  MatMap<S> out(y, out_ch_, size_t(positions_) * n);
+  out.noalias() = w * col;
+  out.colwise() += b;
+}
+
+template <typename S>
+void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
+                         S* dx, S* grads, S* scratch, int n) const {
+  const size_t cols = size_t(positions_) * n;
+  CMatMap<S> d_out(dy, out_ch_, cols);
+  CMatMap<S> col(cache, patch_, cols);
+  MatMap<S>(grads + w_, out_ch_, patch_).noalias() += d_out * col.transpose();
+  VecMap<S>(grads + b_, out_ch_) += d_out.rowwise().sum();
+  if (dx == nullptr) return;
+  MatMap<S> d_col(scratch, patch_, cols);
+  d_col.noalias() = CMatMap<S>(params + w_, out_ch_, patch_).transpose() * d_out;
+  const size_t col_size = size_t(patch_) * positions_;
+  for (int j = 0; j < n; ++j) col2im(scratch + j * col_size, dx + size_t(j) * in_.size());
+}
+
+// ---------------------------------------------------------------------------------------
+// MaxPool2d
+
+template <typename S>
+MaxPool2d<S>::MaxPool2d(Shape in, int kernel, int stride) : in_(in), k_(kernel), stride_(stride) {
+  this->in_size_ = in.size();
+  this->out_shape_ = {in.c, (in.h - kernel) / stride + 1, (in.w - kernel) / stride + 1};
+  this->out_size_ = this->out_shape_.size();
+}
+
+template <typename S>
+void MaxPool2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
+  const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
+  for (int j = 0; j < n; ++j) {
+    const S* xj = x + size_t(j) * this->in_size_;
+    S* yj = y + size_t(j) * this->out_size_;
+    for (int oy = 0; oy < ho; ++oy) {
+      for (int ox = 0; ox < wo; ++ox) {
+        S* out = yj + (size_t(oy) * wo + ox) * c;
+        const S* first = xj + (size_t(oy * stride_) * in_.w + ox * stride_) * c;
+        std::memcpy(out, first, sizeof(S) * c);
+        for (int ky = 0; ky < k_; ++ky) {
+          for (int kx = 0; kx < k_; ++kx) {
+            const S* v = first + (size_t(ky) * in_.w + kx) * c;
+            for (int ci = 0; ci < c; ++ci) out[ci] = v[ci] > out[ci] ? v[ci] : out[ci];
+          }
+        }
+      }
+    }
+  }
+}
+
+template <typename S>
+void MaxPool2d<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
+                            S* dx, S* grads, S* scratch, int n) const {
+  if (dx == nullptr) return;
+  const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
+  std::fill(dx, dx + size_t(n) * this->in_size_, S(0));
+  for (int j = 0; j < n; ++j) {
+    const S* xj = x + size_t(j) * this->in_size_;
+    const S* yj = y + size_t(j) * this->out_size_;
+    const S* dyj = dy + size_t(j) * this->out_size_;
+    S* dxj = dx + size_t(j) * this->in_size_;
+    for (int oy = 0; oy < ho; ++oy) {
+      for (int ox = 0; ox < wo; ++ox) {
+        const size_t o = (size_t(oy) * wo + ox) * c;
+        const size_t base = (size_t(oy * stride_) * in_.w + ox * stride_) * c;
+        for (int ci = 0; ci < c; ++ci) {
+          // The first window element equal to the maximum is the one forward kept.
+          size_t arg = base + ci;
+          for (int q = 0; q < k_ * k_; ++q) {
+            const size_t i = base + (size_t(q / k_) * in_.w + q % k_) * c + ci;
+            if (xj[i] == yj[o + ci]) {
+              arg = i;
+              break;
+            }
+          }
+          dxj[arg] += dyj[o + ci];
+        }
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Relu
+
+template <typename S>
+Relu<S>::Relu(Shape in) {
+  this->in_size_ = this->out_size_ = in.size();
+  this->out_shape_ = in;
+}
+
+template <typename S>
+void Relu<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
+  const Eigen::Index m = Eigen::Index(this->out_size_) * n;
+  VecMap<S>(y, m) = CVecMap<S>(x, m).cwiseMax(S(0));
+}
+
+template <typename S>
+void Relu<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
+                       S* grads, S* scratch, int n) const {
+  if (dx == nullptr) return;
+  const Eigen::Index m = Eigen::Index(this->out_size_) * n;
+  CVecMap<S> out(y, m);
+  VecMap<S>(dx, m) = (out.array() > S(0)).select(CVecMap<S>(dy, m), S(0));
+}
+
+// ---------------------------------------------------------------------------------------
+// Linear
+
+template <typename S>
+Linear<S>::Linear(int in, int out) {
+  this->in_size_ = in;
+  this->out_size_ = out;
+  this->out_shape_ = {out, 1, 1};
+}
+
+template <typename S>
+void Linear<S>::declare(ParamLayout& layout, const std::string& prefix) {
+  w_ = layout.add_weight(prefix + ".weight", size_t(this->out_size_) * this->in_size_,
+                         this->in_size_, this->out_size_);
+  b_ = layout.add_bias(prefix + ".bias", this->out_size_);
+}
+
+template <typename S>
+void Linear<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
+  const int in = this->in_size_, out = this->out_size_;
+  CMatMap<S> w(params + w_, out, in);
+  CVecMap<S> b(params + b_, out);
+  if (n == 1) {
+    VecMap<S> yv(y, out);
+    yv.noalias() = w * CVecMap<S>(x, in);
+    yv += b;
+    return;
+  }
+  MatMap<S> ym(y, out, n);
+  ym.noalias() = w * CMatMap<S>(x, in, n);
+  ym.colwise() += b;
+}
+
+template <typename S>
+void Linear<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
+                         S* dx, S* grads, S* scratch, int n) const {
+  const int in = this->in_size_, out = this->out_size_;
+  CMatMap<S> d_out(dy, out, n);
+  MatMap<S>(grads + w_, out, in).noalias() += d_out * CMatMap<S>(x, in, n).transpose();
+  VecMap<S>(grads + b_, out) += d_out.rowwise().sum();
+  if (dx == nullptr) return;
+  MatMap<S>(dx, in, n).noalias() = CMatMap<S>(params + w_, out, in).transpose() * d_out;
+}
+
+// ---------------------------------------------------------------------------------------
+// LstmCell
+
+template <typename S>
+void LstmCell<S>::declare(ParamLayout& layout, const std::string& prefix) {
+  // Glorot over the gate matrix as a whole: fan_in = I + H inputs, fan_out = 4H gates.
+  w_ = layout.add_weight(prefix + ".weight", size_t(4) * hidden_ * (in_ + hidden_), in_ + hidden_,
+                         4 * hidden_);
+  b_ = layout.add_bias(prefix + ".bias", size_t(4) * hidden_);
+}
+
+template <typename S>
+void LstmCell<S>::forward(const S* params, const S* xh, const S* c_prev, S* gates, S* c, S* tanh_c,
+                          S* h) const {
+  const int H = hidden_;
+  VecMap<S> z(gates, 4 * H);
+  z.noalias() = CMatMap<S>(params + w_, 4 * H, in_ + H) * CVecMap<S>(xh, in_ + H);
+  z += CVecMap<S>(params + b_, 4 * H);
+  auto zi = z.segment(0, H).array();
+  auto zf = z.segment(H, H).array();
+  auto zg = z.segment(2 * H, H).array();
+  auto zo = z.segment(3 * H, H).array();
+  // Sigmoid as 1 / (1 + exp(-z)); exp(-z) may overflow to inf for very negative z, which
+  // still gives the correct limit 0.
+  zi = (S(1) + (-zi).exp()).inverse();
+  zf = (S(1) + (-zf).exp()).inverse();
+  zg = zg.tanh();
+  zo = (S(1) + (-zo).exp()).inverse();
+  VecMap<S> cv(c, H), tc(tanh_c, H);
+  cv.array() = zf * CVecMap<S>(c_prev, H).array() + zi * zg;
+  tc.array() = cv.array().tanh();
+  VecMap<S>(h, H).array() = zo * tc.array();
+}
+
+template <typename S>
+void LstmCell<S>::backward(const S* params, int T, const S* xh, const S* c_prev, const S* gates,
+                           const S* tanh_c, const S* dh, S* dz, S* dx, S* grads) const {
+  const int H = hidden_, I = in_;
+  CMatMap<S> w(params + w_, 4 * H, I + H);
+  // dz holds 4H x T gate gradients followed by 2H of carried state gradients.
+  VecMap<S> dh_next(dz + size_t(4) * H * T, H);
+  VecMap<S> dc_next(dz + size_t(4) * H * T + H, H);
+  dh_next.setZero();
+  dc_next.setZero();
+  for (int t = T - 1; t >= 0; --t) {
+    const S* g = gates + size_t(4) * H * t;
+    auto i = CVecMap<S>(g, H).array();
+    auto f = CVecMap<S>(g + H, H).array();
+    auto gg = CVecMap<S>(g + 2 * H, H).array();
+    auto o = CVecMap<S>(g + 3 * H, H).array();
+    auto tc = CVecMap<S>(tanh_c + size_t(H) * t, H).array();
+    auto cp = CVecMap<S>(c_prev + size_t(H) * t, H).array();
+    S* d = dz + size_t(4) * H * t;
+    dh_next.array() += CVecMap<S>(dh + size_t(H) * t, H).array();
+    auto dhv = dh_next.array();
+    dc_next.array() += dhv * o * (S(1) - tc * tc);
+    auto dc = dc_next.array();
+    VecMap<S>(d, H).array() = dc * gg * i * (S(1) - i);
+    VecMap<S>(d + H, H).array() = dc * cp * f * (S(1) - f);
+    VecMap<S>(d + 2 * H, H).array() = dc * i * (S(1) - gg * gg);
+    VecMap<S>(d + 3 * H, H).array() = dhv * tc * o * (S(1) - o);
+    dc_next.array() *= f;
+    if (t > 0) dh_next.noalias() = w.rightCols(H).transpose() * CVecMap<S>(d, 4 * H);
+  }
+  CMatMap<S> d_gates(dz, 4 * H, T);
+  MatMap<S>(grads + w_, 4 * H, I + H).noalias() += d_gates * CMatMap<S>(xh, I + H, T).transpose();
+  VecMap<S>(grads + b_, 4 * H) += d_gates.rowwise().sum();
+  if (dx != nullptr) MatMap<S>(dx, I, T).noalias() = w.leftCols(I).transpose() * d_gates;
+}
+
+// ---------------------------------------------------------------------------------------
+// Policy-head helpers
+
+template <typename S>
+void log_softmax(const S* logits, int n, S* out) {
+  const S m = *std::max_element(logits, logits + n);
+  S sum = 0;
+  for (int a = 0; a < n; ++a) sum += std::exp(logits[a] - m);
+  const S lse = m + std::log(sum);
+  for (int a = 0; a < n; ++a) out[a] = logits[a] - lse;
+}
+
+template <typename S>
+S softmax_entropy(const S* logits, int n, S* grad) {
+  S lp[kMaxActions];
+  log_softmax(logits, n, lp);
+  S h = 0;
+  for (int a = 0; a < n; ++a) h -= std::exp(lp[a]) * lp[a];
+  if (grad != nullptr) {
+    for (int a = 0; a < n; ++a) grad[a] = -std::exp(lp[a]) * (lp[a] + h);
+  }
+  return h;
+}
+
+template <typename S>
+int sample_action(const S* logits, int n, Rng& rng) {
+  const S m = *std::max_element(logits, logits + n);
+  double sum = 0;
+  for (int a = 0; a < n; ++a) sum += std::exp(double(logits[a] - m));
+  double u = rng.uniform01() * sum;
+  for (int a = 0; a < n; ++a) {
+    u -= std::exp(double(logits[a] - m));
+    if (u < 0) return a;
+  }
+  return n - 1;
+}
+
+template <typename S>
+int argmax_action(const S* logits, int n) {
+  return int(std::max_element(logits, logits + n) - logits);
+}
+
+#define ADVAT_NN_INSTANTIATE(S)                       \
+  template void ParamLayout::init<S>(S*, Rng&) const; \
+  template class Conv2d<S>;                           \
+  template class MaxPool2d<S>;                        \
+  template class Relu<S>;                             \
+  template class Linear<S>;                           \
+  template class LstmCell<S>;                         \
+  template void log_softmax<S>(const S*, int, S*);    \
+  template S softmax_entropy<S>(const S*, int, S*);   \
+  template int sample_action<S>(const S*, int, Rng&); \
+  template int argmax_action<S>(const S*, int);
+ADVAT_NN_INSTANTIATE(float)
+ADVAT_NN_INSTANTIATE(double)
+#undef ADVAT_NN_INSTANTIATE
+
+}  // namespace advat::nn

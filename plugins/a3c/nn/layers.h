@@ -1,0 +1,202 @@
+// Hand-written layers for the small A3C networks (paper 4.3): conv2d, maxpool2d, relu and
+// linear over Eigen, each with its backward pass. A layer owns no weights: it reads them from
+// a flat parameter array at offsets recorded in a ParamLayout, so that a whole network's
+// weights are one contiguous block (Hogwild sharing, one-memcpy sync, one-blob checkpoints).
+//
+// Activations are matrices with one column per image (batch); images are stored HWC
+// (channels fastest) so that im2col copies contiguous runs and a conv's GEMM output is
+// already the next layer's input. Layers are templates on the scalar: float for training,
+// double for the finite-difference tests.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/StdVector>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "advat/rng.h"
+#include "advat/types.h"
+
+namespace advat::nn {
+
+// Buffers that feed Eigen kernels are aligned to Eigen's vector width: with unaligned
+// buffers Eigen peels a different number of leading elements, which changes the summation
+// order and so the low bits of results from one run to the next (breaking "same seed, same
+// result").
+template <typename S>
+using AlignedVec = std::vector<S, Eigen::aligned_allocator<S>>;
+
+template <typename S>
+using Mat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic>;
+template <typename S>
+using Vec = Eigen::Matrix<S, Eigen::Dynamic, 1>;
+template <typename S>
+using MatMap = Eigen::Map<Mat<S>>;
+template <typename S>
+using CMatMap = Eigen::Map<const Mat<S>>;
+template <typename S>
+using VecMap = Eigen::Map<Vec<S>>;
+template <typename S>
+using CVecMap = Eigen::Map<const Vec<S>>;
+
+// One named slice of the flat parameter array.
+struct ParamBlock {
+  std::string name;   // "encoder.0.conv.weight", "lstm.bias", ...
+  size_t offset = 0;  // in scalars from the start of the array
+  size_t size = 0;
+  int fan_in = 0, fan_out = 0;  // for Glorot init; both 0 for a bias
+  bool is_bias() const { return fan_in == 0; }
+};
+
+// Where every layer's parameters live in the flat array. Blocks start on 64-byte
+// boundaries (16 floats); the padding between blocks stays zero and gets zero gradient.
+class ParamLayout {
+ public:
+  static constexpr size_t kAlign = 16;
+  size_t add_weight(const std::string& name, size_t size, int fan_in, int fan_out);
+  size_t add_bias(const std::string& name, size_t size);
+  size_t size() const { return size_; }
+  const std::vector<ParamBlock>& blocks() const { return blocks_; }
+  // Glorot-uniform weights (limit sqrt(6 / (fan_in + fan_out))), zero biases and padding.
+  // Draws the same numbers for float and double, so both instantiations agree.
+  template <typename S>
+  void init(S* params, Rng& rng) const;
+
+ private:
+  size_t add(ParamBlock b);
+  std::vector<ParamBlock> blocks_;
+  size_t size_ = 0;
+};
+
+// A feed-forward layer over a batch of n columns. x is in_size() x n, y is out_size() x n,
+// cache is cache_size() x n (kept from forward for backward), scratch is scratch_size() x n.
+template <typename S>
+class Layer {
+ public:
+  virtual ~Layer() = default;
+  virtual const char* kind() const = 0;
+  int in_size() const { return in_size_; }
+  int out_size() const { return out_size_; }
+  // Output image shape (for conv/pool) or {out_size, 1, 1} for flat layers.
+  Shape out_shape() const { return out_shape_; }
+  virtual int cache_size() const { return 0; }
+  virtual int scratch_size() const { return 0; }
+  // Records this layer's parameter blocks (prefix names them) and their offsets.
+  virtual void declare(ParamLayout& layout, const std::string& prefix) {}
+
+  virtual void forward(const S* params, const S* x, S* y, S* cache, int n) const = 0;
+  // Adds dL/dparams into grads; writes (overwrites) dL/dx into dx unless dx is null.
+  // dx and dy never alias.
+  virtual void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
+                        S* grads, S* scratch, int n) const = 0;
+
+ protected:
+  int in_size_ = 0, out_size_ = 0;
+  Shape out_shape_;
+};
+
+// 2-D convolution with square kernel, stride and zero padding, via im2col + GEMM.
+// Weight: out_ch x (k*k*in_ch) column-major, patch index (ky, kx, ci); bias: out_ch.
+template <typename S>
+class Conv2d : public Layer<S> {
+ public:
+  Conv2d(Shape in, int out_channels, int kernel, int stride, int padding);
+  const char* kind() const override { return "conv"; }
+  int cache_size() const override { return patch_ * positions_; }
+  int scratch_size() const override { return patch_ * positions_; }
+  void declare(ParamLayout& layout, const std::string& prefix) override;
+  void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
+  void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
+                S* grads, S* scratch, int n) const override;
+
+ private:
+  void im2col(const S* x, S* col) const;
+  void col2im(const S* col, S* dx) const;
+  Shape in_;
+  int out_ch_, k_, stride_, pad_, patch_, positions_;
+  size_t w_ = 0, b_ = 0;
+};
+
+// Max pooling (no padding, floor output size as in PyTorch). Ties go to the first maximum
+// in the window, in forward and in backward alike.
+template <typename S>
+class MaxPool2d : public Layer<S> {
+ public:
+  MaxPool2d(Shape in, int kernel, int stride);
+  const char* kind() const override { return "maxpool"; }
+  void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
+  void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
+                S* grads, S* scratch, int n) const override;
+
+ private:
+  Shape in_;
+  int k_, stride_;
+};
+
+template <typename S>
+class Relu : public Layer<S> {
+ public:
+  explicit Relu(Shape in);
+  const char* kind() const override { return "relu"; }
+  void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
+  void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
+                S* grads, S* scratch, int n) const override;
+};
+
+// Fully connected: y = W x + b, W out x in column-major.
+template <typename S>
+class Linear : public Layer<S> {
+ public:
+  Linear(int in, int out);
+  const char* kind() const override { return "fc"; }
+  void declare(ParamLayout& layout, const std::string& prefix) override;
+  void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
+  void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
+                S* grads, S* scratch, int n) const override;
+
+ private:
+  size_t w_ = 0, b_ = 0;
+};
+
+// LSTM cell with PyTorch's gate order (i, f, g, o), one bias (PyTorch's b_ih + b_hh).
+// The weight is [W_ih | W_hh], 4H x (I + H) column-major, applied to [x; h_prev] so one
+// GEMV computes all gates. The cell has no layer interface: the network drives it step by
+// step forward and runs BPTT over a rollout with backward().
+template <typename S>
+class LstmCell {
+ public:
+  LstmCell(int input, int hidden) : in_(input), hidden_(hidden) {}
+  int input_size() const { return in_; }
+  int hidden() const { return hidden_; }
+  void declare(ParamLayout& layout, const std::string& prefix);
+  // xh: [x; h_prev] (I + H); c_prev: H. Writes gates (4H, after the nonlinearities), c,
+  // tanh(c) and h.
+  void forward(const S* params, const S* xh, const S* c_prev, S* gates, S* c, S* tanh_c,
+               S* h) const;
+  // BPTT over T steps. Inputs are per-step columns: xh (I+H) x T, c_prev H x T, gates
+  // 4H x T, tanh_c H x T, dh (dL/dh_t from the layers above) H x T. The state before step 0
+  // is a constant (truncated BPTT). dz is 4H x T + 2H scratch (it ends holding the gate
+  // gradients); writes dL/dx (I x T) into dx unless null; accumulates parameter gradients.
+  void backward(const S* params, int T, const S* xh, const S* c_prev, const S* gates,
+                const S* tanh_c, const S* dh, S* dz, S* dx, S* grads) const;
+
+ private:
+  int in_, hidden_;
+  size_t w_ = 0, b_ = 0;
+};
+
+// Policy-head helpers over logits of n <= kMaxActions actions.
+inline constexpr int kMaxActions = 64;
+template <typename S>
+void log_softmax(const S* logits, int n, S* out);
+// Entropy of softmax(logits) and, if grad is non-null, dEntropy/dlogits.
+template <typename S>
+S softmax_entropy(const S* logits, int n, S* grad);
+// Samples from softmax(logits) with one uniform draw.
+template <typename S>
+int sample_action(const S* logits, int n, Rng& rng);
+template <typename S>
+int argmax_action(const S* logits, int n);
+
+}  // namespace advat::nn

@@ -1,0 +1,143 @@
+// A Conv-LSTM actor-critic network built from a NetSpec, acting at batch 1 and training by
+// BPTT over a rollout (A3C, paper 4.3). The network holds only its architecture and the
+// ParamLayout: parameters and gradients are flat arrays the caller owns (one block each,
+// for Hogwild sharing and one-blob checkpoints); activations live in a Rollout the caller
+// owns (one per worker). A Network is immutable after construction and may be shared by
+// threads; a Rollout and an LstmState may not.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "a3c/nn/layers.h"
+#include "a3c/nn/spec.h"
+#include "advat/types.h"
+
+namespace advat::nn {
+
+// What the world decides: the observation shape (C x H x W, row-major CHW as worlds write
+// it) and the action counts. tracker_num_actions is needed only for a tracker-aware net.
+struct NetIo {
+  Shape observation;
+  int num_actions = 0;
+  int tracker_num_actions = 0;
+};
+
+// The LSTM's carried (h, c); empty for a net without LSTM. reset() at episode start.
+template <typename S>
+struct LstmState {
+  Vec<S> h, c;
+  void reset() {
+    h.setZero();
+    c.setZero();
+  }
+};
+
+template <typename S>
+struct StepInput {
+  const S* observation = nullptr;          // own observation, CHW
+  const S* tracker_observation = nullptr;  // tracker-aware only, CHW, same shape
+  int tracker_action = -1;                 // tracker-aware only, the tracker's action now
+};
+
+// Views into the Rollout's buffers; valid until that step's slot is overwritten.
+template <typename S>
+struct StepOutput {
+  const S* logits = nullptr;  // num_actions values
+  S value = 0;
+  S trp = 0;  // 0 if the net has no TRP head
+};
+
+template <typename S>
+class Network;
+
+// Per-worker activations of up to capacity() steps, kept for backward. Allocated once by
+// Network::make_rollout; clear() starts a new rollout without freeing anything.
+template <typename S>
+class Rollout {
+ public:
+  int size() const { return size_; }
+  int capacity() const { return capacity_; }
+  void clear() { size_ = 0; }
+  // Outputs of the recorded steps, column t = step t: logits num_actions x size() (column
+  // major), values and trp size() each.
+  const S* logits() const { return logits_.data(); }
+  const S* values() const { return values_.data(); }
+  const S* trp() const { return trp_.data(); }
+  // Scratch the caller may fill with dL/d(outputs) for backward (same shapes as above).
+  S* d_logits() { return d_logits_.data(); }
+  S* d_values() { return d_values_.data(); }
+  S* d_trp() { return d_trp_.data(); }
+
+ private:
+  friend class Network<S>;
+  int size_ = 0, capacity_ = 0;
+  AlignedVec<S> input_;  // HWC observations, n_in per step
+  std::vector<AlignedVec<S>> enc_out_, enc_cache_, body_out_;
+  AlignedVec<S> onehot_, embed_, sum_;               // tracker action path
+  AlignedVec<S> xh_, cs_, gates_, tanh_c_, h_, dz_;  // LSTM; cs_ has capacity + 1 columns
+  AlignedVec<S> logits_, values_, trp_;
+  AlignedVec<S> d_logits_, d_values_, d_trp_;
+  AlignedVec<S> grad_a_, grad_b_, scratch_;
+};
+
+template <typename S>
+class Network {
+ public:
+  // Throws advat::Error if the spec does not fit the input (empty conv output, conv after
+  // fc, action counts out of range), naming the spec entry.
+  Network(const NetSpec& spec, const NetIo& io);
+
+  const ParamLayout& layout() const { return layout_; }
+  size_t num_params() const { return layout_.size(); }
+  // Glorot-uniform weights and zero biases into params (num_params() scalars).
+  void init_params(S* params, Rng& rng) const { layout_.init(params, rng); }
+
+  const NetIo& io() const { return io_; }
+  int num_actions() const { return io_.num_actions; }
+  bool tracker_aware() const { return tracker_aware_; }
+  bool has_trp() const { return trp_ != nullptr; }
+  bool has_lstm() const { return lstm_ != nullptr; }
+  int feature_size() const { return feature_size_; }  // encoder output per observation
+  int lstm_input_size() const;
+  // One line per layer: name, kind, input -> output shape, parameter count.
+  std::string summary() const;
+
+  LstmState<S> make_state() const;  // zeros
+  Rollout<S> make_rollout(int max_steps) const;
+
+  // Acts for one step and records it in ro (slot ro.size(), then ro.size() grows by one);
+  // advances state. Throws std::length_error if ro is full. No allocation.
+  StepOutput<S> step(const S* params, const StepInput<S>& in, LstmState<S>& state,
+                     Rollout<S>& ro) const;
+  // Evaluation: same outputs, but records nothing for backward; uses (and clears) scratch,
+  // which may be a Rollout of capacity 1.
+  StepOutput<S> infer(const S* params, const StepInput<S>& in, LstmState<S>& state,
+                      Rollout<S>& scratch) const;
+
+  // BPTT over the ro.size() recorded steps, the state before the first step a constant.
+  // d_logits: num_actions x size() column-major, d_values, d_trp: size() (d_trp may be null
+  // without a TRP head). ADDS dL/dparams into grads (num_params() scalars).
+  void backward(const S* params, Rollout<S>& ro, const S* d_logits, const S* d_values,
+                const S* d_trp, S* grads) const;
+
+ private:
+  StepOutput<S> forward_at(const S* params, const StepInput<S>& in, LstmState<S>& state,
+                           Rollout<S>& ro, int t) const;
+  void copy_observation(const S* chw, S* hwc) const;
+  const S* lstm_input(const Rollout<S>& ro) const;  // column 0 of what feeds the LSTM
+
+  NetIo io_;
+  bool tracker_aware_ = false;
+  int n_in_ = 1;                          // observations per step through the encoder
+  int feature_size_ = 0, body_size_ = 0;  // per observation / after body
+  int per_step_max_ = 0, scratch_per_step_ = 0;
+  ParamLayout layout_;
+  std::vector<std::unique_ptr<Layer<S>>> encoder_, body_;
+  std::unique_ptr<Linear<S>> embed_;  // tracker action one-hot -> body_size_
+  std::unique_ptr<LstmCell<S>> lstm_;
+  std::unique_ptr<Linear<S>> policy_, value_, trp_;
+};
+
+}  // namespace advat::nn

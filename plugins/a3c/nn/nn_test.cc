@@ -1,0 +1,663 @@
+// Finite-difference gradient checks (double precision) for every layer and for whole
+// networks unrolled over a rollout, plus the A3C loss, spec parsing and initialisation.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "a3c/nn/a3c_loss.h"
+#include "a3c/nn/layers.h"
+#include "a3c/nn/network.h"
+#include "a3c/nn/spec.h"
+#include "advat/error.h"
+
+namespace advat::nn {
+namespace {
+
+constexpr double kEps = 1e-6;
+constexpr double kTol = 1e-6;
+
+// Relative error with a floor, so that gradients that are zero up to rounding compare by
+// absolute error instead.
+double rel_err(double a, double b) {
+  return std::abs(a - b) / std::max({std::abs(a), std::abs(b), 1e-3});
+}
+
+std::vector<double> uniform(size_t n, Rng& rng, double lo = -1, double hi = 1) {
+  std::vector<double> v(n);
+  for (auto& x : v) x = rng.uniform(lo, hi);
+  return v;
+}
+
+// Picks up to k indices of [0, n), all of them if n <= k.
+std::vector<size_t> pick(size_t n, size_t k, Rng& rng) {
+  std::vector<size_t> idx;
+  if (n <= k) {
+    for (size_t i = 0; i < n; ++i) idx.push_back(i);
+  } else {
+    for (size_t i = 0; i < k; ++i) idx.push_back(rng.uniform_int(n));
+  }
+  return idx;
+}
+
+// Glorot init, then non-zero biases so that bias gradients are tested meaningfully.
+std::vector<double> random_params(const ParamLayout& layout, Rng& rng) {
+  std::vector<double> p(layout.size());
+  layout.init(p.data(), rng);
+  for (const ParamBlock& b : layout.blocks()) {
+    if (!b.is_bias()) continue;
+    for (size_t i = 0; i < b.size; ++i) p[b.offset + i] = rng.uniform(-0.3, 0.3);
+  }
+  return p;
+}
+
+// Central difference of f with respect to v[i].
+double numeric(std::vector<double>& v, size_t i, const std::function<double()>& f) {
+  const double keep = v[i];
+  v[i] = keep + kEps;
+  const double up = f();
+  v[i] = keep - kEps;
+  const double down = f();
+  v[i] = keep;
+  return (up - down) / (2 * kEps);
+}
+
+// Five-point stencil, error O(h^4): for smooth functions whose rounding noise would swamp
+// a small central-difference step.
+double numeric5(std::vector<double>& v, size_t i, const std::function<double()>& f,
+                double h = 1e-3) {
+  const double keep = v[i];
+  double s = 0;
+  const double w[4] = {1, -8, 8, -1};
+  for (int k = 0; k < 4; ++k) {
+    v[i] = keep + (k - 2 + (k >= 2)) * h;
+    s += w[k] * f();
+  }
+  v[i] = keep;
+  return s / (12 * h);
+}
+
+// L = sum(w .* layer(x)) over n columns; checks dL/dparams and dL/dx.
+void check_layer(Layer<double>& layer, int n, uint64_t seed) {
+  Rng rng(seed);
+  ParamLayout layout;
+  layer.declare(layout, "layer");
+  std::vector<double> p = random_params(layout, rng);
+  std::vector<double> x = uniform(size_t(layer.in_size()) * n, rng);
+  std::vector<double> w = uniform(size_t(layer.out_size()) * n, rng);
+  std::vector<double> y(w.size()), cache(size_t(layer.cache_size()) * n + 1);
+  auto loss = [&] {
+    layer.forward(p.data(), x.data(), y.data(), cache.data(), n);
+    double s = 0;
+    for (size_t i = 0; i < y.size(); ++i) s += w[i] * y[i];
+    return s;
+  };
+  loss();
+  std::vector<double> grads(layout.size(), 0.0), dx(x.size());
+  std::vector<double> scratch(size_t(layer.scratch_size()) * n + 1);
+  layer.backward(p.data(), x.data(), y.data(), cache.data(), w.data(), dx.data(), grads.data(),
+                 scratch.data(), n);
+  double worst = 0;
+  for (size_t i : pick(p.size(), 400, rng)) {
+    const double e = rel_err(grads[i], numeric(p, i, loss));
+    worst = std::max(worst, e);
+    EXPECT_LT(e, kTol) << layer.kind() << " param " << i;
+  }
+  for (size_t i : pick(x.size(), 300, rng)) {
+    const double e = rel_err(dx[i], numeric(x, i, loss));
+    worst = std::max(worst, e);
+    EXPECT_LT(e, kTol) << layer.kind() << " input " << i;
+  }
+  // Accumulation: a second backward adds the same gradient again.
+  loss();  // the difference quotients left y and cache at a perturbed point
+  std::vector<double> twice = grads;
+  layer.backward(p.data(), x.data(), y.data(), cache.data(), w.data(), dx.data(), twice.data(),
+                 scratch.data(), n);
+  for (size_t i = 0; i < grads.size(); ++i) ASSERT_NEAR(twice[i], 2 * grads[i], 1e-12);
+  std::printf("  %s: worst relative error %.2e\n", layer.kind(), worst);
+}
+
+TEST(NnLayers, ConvStridePaddingGradients) {
+  Conv2d<double> conv({3, 7, 6}, 4, 3, 2, 1);
+  EXPECT_EQ(conv.out_shape(), (Shape{4, 4, 3}));
+  check_layer(conv, 2, 1);
+  Conv2d<double> conv2({2, 6, 6}, 3, 4, 1, 0);
+  EXPECT_EQ(conv2.out_shape(), (Shape{3, 3, 3}));
+  check_layer(conv2, 3, 2);
+}
+
+TEST(NnLayers, ConvMatchesDirectConvolution) {
+  // im2col + GEMM against the textbook sum, input and output HWC.
+  const Shape in{2, 5, 5};
+  Conv2d<double> conv(in, 3, 3, 2, 1);
+  ParamLayout layout;
+  conv.declare(layout, "c");
+  Rng rng(3);
+  std::vector<double> p = random_params(layout, rng), x = uniform(in.size(), rng);
+  std::vector<double> y(conv.out_size()), cache(conv.cache_size());
+  conv.forward(p.data(), x.data(), y.data(), cache.data(), 1);
+  const ParamBlock& wb = layout.blocks()[0];
+  const ParamBlock& bb = layout.blocks()[1];
+  const Shape out = conv.out_shape();
+  for (int co = 0; co < 3; ++co) {
+    for (int oy = 0; oy < out.h; ++oy) {
+      for (int ox = 0; ox < out.w; ++ox) {
+        double s = p[bb.offset + co];
+        for (int ky = 0; ky < 3; ++ky) {
+          for (int kx = 0; kx < 3; ++kx) {
+            const int iy = oy * 2 - 1 + ky, ix = ox * 2 - 1 + kx;
+            if (iy < 0 || iy >= in.h || ix < 0 || ix >= in.w) continue;
+            for (int ci = 0; ci < in.c; ++ci) {
+              const int k = (ky * 3 + kx) * in.c + ci;
+              s += p[wb.offset + size_t(k) * 3 + co] * x[(iy * in.w + ix) * in.c + ci];
+            }
+          }
+        }
+        EXPECT_NEAR(y[(oy * out.w + ox) * 3 + co], s, 1e-12);
+      }
+    }
+  }
+}
+
+TEST(NnLayers, MaxPoolGradients) {
+  MaxPool2d<double> pool({3, 7, 6}, 2, 2);
+  EXPECT_EQ(pool.out_shape(), (Shape{3, 3, 3}));  // floor, as PyTorch
+  check_layer(pool, 2, 4);
+  MaxPool2d<double> pool3({2, 7, 7}, 3, 2);
+  EXPECT_EQ(pool3.out_shape(), (Shape{2, 3, 3}));
+  check_layer(pool3, 2, 5);
+}
+
+TEST(NnLayers, ReluGradients) {
+  Relu<double> relu({20, 1, 1});
+  check_layer(relu, 3, 6);
+}
+
+TEST(NnLayers, LinearGradients) {
+  Linear<double> fc(7, 5);
+  check_layer(fc, 1, 7);
+  check_layer(fc, 4, 8);
+}
+
+TEST(NnLayers, LstmBpttGradients) {
+  const int I = 5, H = 4, T = 6;
+  LstmCell<double> lstm(I, H);
+  ParamLayout layout;
+  lstm.declare(layout, "lstm");
+  Rng rng(9);
+  std::vector<double> p = random_params(layout, rng);
+  std::vector<double> x = uniform(size_t(I) * T, rng), w = uniform(size_t(H) * T, rng);
+  const std::vector<double> h0 = uniform(H, rng), c0 = uniform(H, rng);
+  std::vector<double> xh(size_t(I + H) * T), cs(size_t(H) * (T + 1)), gates(size_t(4) * H * T),
+      tc(size_t(H) * T), h(size_t(H) * T);
+  auto loss = [&] {
+    std::copy(c0.begin(), c0.end(), cs.begin());
+    double s = 0;
+    for (int t = 0; t < T; ++t) {
+      double* col = xh.data() + size_t(t) * (I + H);
+      std::copy(x.begin() + t * I, x.begin() + (t + 1) * I, col);
+      const double* hp = t == 0 ? h0.data() : h.data() + size_t(t - 1) * H;
+      std::copy(hp, hp + H, col + I);
+      lstm.forward(p.data(), col, cs.data() + size_t(t) * H, gates.data() + size_t(t) * 4 * H,
+                   cs.data() + size_t(t + 1) * H, tc.data() + size_t(t) * H,
+                   h.data() + size_t(t) * H);
+      for (int j = 0; j < H; ++j) s += w[t * H + j] * h[t * H + j];
+    }
+    return s;
+  };
+  loss();
+  std::vector<double> grads(layout.size(), 0.0), dx(x.size()), dz(size_t(4) * H * T + 2 * H);
+  lstm.backward(p.data(), T, xh.data(), cs.data(), gates.data(), tc.data(), w.data(), dz.data(),
+                dx.data(), grads.data());
+  for (size_t i : pick(p.size(), 400, rng)) {
+    EXPECT_LT(rel_err(grads[i], numeric(p, i, loss)), kTol) << "param " << i;
+  }
+  for (size_t i = 0; i < x.size(); ++i) {
+    EXPECT_LT(rel_err(dx[i], numeric(x, i, loss)), kTol) << "input " << i;
+  }
+}
+
+TEST(NnLayers, SoftmaxHeadGradients) {
+  Rng rng(10);
+  std::vector<double> z = uniform(5, rng, -2, 2);
+  double lp[5], grad[5];
+  log_softmax(z.data(), 5, lp);
+  double sum = 0;
+  for (double v : lp) sum += std::exp(v);
+  EXPECT_NEAR(sum, 1.0, 1e-12);
+  softmax_entropy(z.data(), 5, grad);
+  for (size_t a = 0; a < 5; ++a) {
+    auto h = [&] { return softmax_entropy<double>(z.data(), 5, nullptr); };
+    EXPECT_LT(rel_err(grad[a], numeric(z, a, h)), kTol);
+    // d log p_2 / dz_a = [a == 2] - p_a.
+    auto lp2 = [&] {
+      double out[5];
+      log_softmax(z.data(), 5, out);
+      return out[2];
+    };
+    EXPECT_LT(rel_err((a == 2) - std::exp(lp[a]), numeric(z, a, lp2)), kTol);
+  }
+  // Uniform logits: maximal entropy log(n).
+  const double flat[4] = {0.3, 0.3, 0.3, 0.3};
+  EXPECT_NEAR(softmax_entropy<double>(flat, 4, nullptr), std::log(4.0), 1e-12);
+  EXPECT_EQ(argmax_action(z.data(), 5), int(std::max_element(z.begin(), z.end()) - z.begin()));
+}
+
+TEST(NnLayers, SampleActionFollowsSoftmax) {
+  const double logits[3] = {0.0, std::log(2.0), std::log(7.0)};  // p = 0.1, 0.2, 0.7
+  Rng rng(11);
+  int count[3] = {0, 0, 0};
+  for (int i = 0; i < 20000; ++i) ++count[sample_action(logits, 3, rng)];
+  EXPECT_NEAR(count[0] / 20000.0, 0.1, 0.01);
+  EXPECT_NEAR(count[1] / 20000.0, 0.2, 0.01);
+  EXPECT_NEAR(count[2] / 20000.0, 0.7, 0.01);
+}
+
+// ---------------------------------------------------------------------------------------
+// Whole networks
+
+NetSpec spec_file(const std::string& name) {
+  return NetSpec::load_file("plugins/a3c/nn/specs/" + name);
+}
+
+// A rollout of T steps with a loss that uses every head: sum_t c_t * -log pi(a_t) -
+// 0.01 H_t + beta_t V_t + gamma_t trp_t, from a fixed non-zero carried LSTM state.
+struct NetCase {
+  NetCase(const Network<double>& net, int steps, uint64_t seed) : io(net.io()), T(steps) {
+    Rng rng(seed);
+    params = random_params(net.layout(), rng);
+    const size_t obs = io.observation.size();
+    tracker_aware = net.tracker_aware();
+    own = uniform(obs * T, rng, 0, 4);
+    if (tracker_aware) tracker = uniform(obs * T, rng, 0, 4);
+    for (int t = 0; t < T; ++t) {
+      actions.push_back(int(rng.uniform_int(uint64_t(io.num_actions))));
+      tracker_actions.push_back(
+          tracker_aware ? int(rng.uniform_int(uint64_t(io.tracker_num_actions))) : -1);
+    }
+    c = uniform(T, rng);
+    beta = uniform(T, rng);
+    gamma = uniform(T, rng);
+    start = net.make_state();
+    for (int i = 0; i < start.h.size(); ++i) {
+      start.h[i] = rng.uniform(-0.5, 0.5);
+      start.c[i] = rng.uniform(-0.5, 0.5);
+    }
+  }
+
+  // Runs the rollout into ro; with grads also sets the output gradients and backprops.
+  template <typename S>
+  S run(const Network<S>& net, const std::vector<S>& p, Rollout<S>& ro, S* grads) const {
+    LstmState<S> st{start.h.cast<S>(), start.c.cast<S>()};
+    ro.clear();
+    const size_t obs = io.observation.size();
+    std::vector<S> o(obs), tr(obs);
+    S loss = 0;
+    for (int t = 0; t < T; ++t) {
+      StepInput<S> in;
+      std::copy(own.begin() + t * obs, own.begin() + (t + 1) * obs, o.begin());
+      in.observation = o.data();
+      if (tracker_aware) {
+        std::copy(tracker.begin() + t * obs, tracker.begin() + (t + 1) * obs, tr.begin());
+        in.tracker_observation = tr.data();
+        in.tracker_action = tracker_actions[t];
+      }
+      StepOutput<S> out = net.step(p.data(), in, st, ro);
+      const int A = io.num_actions;
+      S lp[kMaxActions], dh[kMaxActions];
+      log_softmax(out.logits, A, lp);
+      const S h = softmax_entropy(out.logits, A, dh);
+      loss +=
+          -S(c[t]) * lp[actions[t]] - S(0.01) * h + S(beta[t]) * out.value + S(gamma[t]) * out.trp;
+      for (int a = 0; a < A; ++a) {
+        ro.d_logits()[t * A + a] =
+            S(c[t]) * (std::exp(lp[a]) - S(a == actions[t])) - S(0.01) * dh[a];
+      }
+      ro.d_values()[t] = S(beta[t]);
+      ro.d_trp()[t] = S(gamma[t]);
+    }
+    if (grads != nullptr)
+      net.backward(p.data(), ro, ro.d_logits(), ro.d_values(), ro.d_trp(), grads);
+    return loss;
+  }
+
+  NetIo io;
+  bool tracker_aware = false;
+  int T;
+  std::vector<double> params, own, tracker, c, beta, gamma;
+  std::vector<int> actions, tracker_actions;
+  LstmState<double> start;
+};
+
+// Compares an analytic derivative with differences of f(s) = loss at offset s along some
+// direction: central first; if that misses, second-order one-sided stencils on each side.
+// A ReLU or max kink within the step makes the central difference wrong but leaves the
+// other side's stencil exact, and the analytic gradient (the derivative of the active
+// piece) must match that side. Returns the error and whether a one-sided stencil was used.
+std::pair<double, bool> compare(double analytic, const std::function<double(double)>& f, double h,
+                                double* numeric_out) {
+  const double fp = f(h), fm = f(-h);
+  const double central = (fp - fm) / (2 * h);
+  *numeric_out = central;
+  const double e = rel_err(analytic, central);
+  if (e < kTol) return {e, false};
+  const double f0 = f(0), fp2 = f(2 * h), fm2 = f(-2 * h);
+  const double right = (-3 * f0 + 4 * fp - fp2) / (2 * h);
+  const double left = (3 * f0 - 4 * fm + fm2) / (2 * h);
+  const double er = rel_err(analytic, right), el = rel_err(analytic, left);
+  *numeric_out = er < el ? right : left;
+  return {std::min(er, el), true};
+}
+
+// Analytic gradients against differences (h = 1e-5, double) at `per_block` random
+// coordinates of every parameter block, plus one random unit direction per block (the
+// directional derivative checks the whole block's gradient at once). Rounding makes the
+// differences accurate to about 1e-10 absolute, hence the 1e-3 floor in rel_err.
+void check_network(const NetSpec& spec, const NetIo& io, int T, int per_block, uint64_t seed) {
+  constexpr double kStep = 1e-5;
+  Network<double> net(spec, io);
+  NetCase cs(net, T, seed);
+  Rollout<double> ro = net.make_rollout(T);
+  std::vector<double> grads(net.num_params(), 0.0);
+  cs.run(net, cs.params, ro, grads.data());
+  std::vector<double>& p = cs.params;
+  auto loss = [&] { return cs.run(net, p, ro, static_cast<double*>(nullptr)); };
+  Rng rng(seed + 100);
+  double worst = 0;
+  int checked = 0, one_sided = 0;
+  auto record = [&](const std::string& what, double analytic, std::pair<double, bool> r,
+                    double num) {
+    worst = std::max(worst, r.first);
+    ++checked;
+    one_sided += r.second;
+    EXPECT_LT(r.first, kTol) << what << ": analytic " << analytic << " numeric " << num;
+  };
+  for (const ParamBlock& b : net.layout().blocks()) {
+    for (size_t k : pick(b.size, per_block, rng)) {
+      const size_t i = b.offset + k;
+      const double keep = p[i];
+      auto f = [&](double s) {
+        p[i] = keep + s;
+        const double l = loss();
+        p[i] = keep;
+        return l;
+      };
+      double num = 0;
+      const auto r = compare(grads[i], f, kStep, &num);
+      record(b.name + "[" + std::to_string(k) + "]", grads[i], r, num);
+    }
+    std::vector<double> dir(b.size);
+    double norm = 0, analytic = 0;
+    for (double& d : dir) {
+      d = rng.uniform(-1, 1);
+      norm += d * d;
+    }
+    for (size_t k = 0; k < b.size; ++k) {
+      dir[k] /= std::sqrt(norm);
+      analytic += dir[k] * grads[b.offset + k];
+    }
+    auto along = [&](double s) {
+      std::vector<double> keep(p.begin() + b.offset, p.begin() + b.offset + b.size);
+      for (size_t k = 0; k < b.size; ++k) p[b.offset + k] += s * dir[k];
+      const double l = loss();
+      std::copy(keep.begin(), keep.end(), p.begin() + b.offset);
+      return l;
+    };
+    double num = 0;
+    const auto r = compare(analytic, along, kStep, &num);
+    record(b.name + " along a random direction", analytic, r, num);
+  }
+  EXPECT_LE(one_sided, checked / 4) << "suspiciously many checks needed a one-sided stencil";
+  std::printf("  %d checks over %zu blocks (%d one-sided at a kink): worst relative error %.2e\n",
+              checked, net.layout().blocks().size(), one_sided, worst);
+}
+
+TEST(NnNetwork, Tracker2dGradientsOver20Steps) {
+  check_network(spec_file("tracker_2d.yaml"), {{1, 13, 13}, 4}, 20, 30, 21);
+}
+
+TEST(NnNetwork, Tracker2dNoFcGradientsOver20Steps) {
+  check_network(spec_file("tracker_2d_nofc.yaml"), {{1, 13, 13}, 4}, 20, 30, 22);
+}
+
+TEST(NnNetwork, TrackerAwareTargetWithTrpGradientsOver20Steps) {
+  const NetIo io{{1, 13, 13}, 4, 4};
+  Network<double> net(spec_file("target_2d.yaml"), io);
+  ASSERT_TRUE(net.tracker_aware());
+  ASSERT_TRUE(net.has_trp());
+  check_network(spec_file("target_2d.yaml"), io, 20, 25, 23);
+}
+
+TEST(NnNetwork, Tracker3dGradientsOnSmallInput) {
+  // The 3D spec on 24x24 (24 -> 12 -> 5 -> 2 -> 1) keeps every layer kind but runs fast.
+  Network<double> net(spec_file("tracker_3d.yaml"), {{1, 24, 24}, 7});
+  EXPECT_EQ(net.feature_size(), 64);
+  check_network(spec_file("tracker_3d.yaml"), {{1, 24, 24}, 7}, 20, 12, 24);
+}
+
+TEST(NnNetwork, MultiChannelInputWithoutLstmGradients) {
+  // CHW -> HWC input conversion, maxpool in the encoder, a body, no LSTM.
+  const NetSpec spec = NetSpec::parse(
+      "encoder: [{conv: 4, kernel: 3, padding: 1}, maxpool, relu]\n"
+      "body: [{fc: 8}, relu]\ntrp: true\n",
+      "inline");
+  Network<double> net(spec, {{3, 6, 6}, 3});
+  EXPECT_FALSE(net.has_lstm());
+  check_network(spec, {{3, 6, 6}, 3}, 5, 40, 25);
+}
+
+size_t sum_blocks(const ParamLayout& layout) {
+  size_t n = 0;
+  for (const auto& b : layout.blocks()) n += b.size;
+  return n;
+}
+
+TEST(NnNetwork, ShapesFromSpecs) {
+  Network<float> nofc(spec_file("tracker_2d_nofc.yaml"), {{1, 13, 13}, 4});
+  EXPECT_EQ(nofc.feature_size(), 512);  // 13x13 -> 7x7 -> 4x4x32
+  EXPECT_EQ(nofc.lstm_input_size(), 512);
+
+  Network<float> tracker(spec_file("tracker_2d.yaml"), {{1, 13, 13}, 4});
+  EXPECT_EQ(tracker.feature_size(), 256);
+  const size_t conv = (16 * 9 + 16) + (32 * 144 + 32);
+  const size_t lstm = 4 * 128 * (256 + 128) + 4 * 128;
+  EXPECT_EQ(sum_blocks(tracker.layout()), conv + (512 * 256 + 256) + lstm + (128 * 4 + 4) + 129);
+
+  // Tracker-aware: ONE copy of the conv weights serves both observations.
+  Network<float> target(spec_file("target_2d.yaml"), {{1, 13, 13}, 4, 4});
+  EXPECT_EQ(target.feature_size(), 512);
+  EXPECT_EQ(sum_blocks(target.layout()),
+            conv + (1024 * 256 + 256) + (4 * 256 + 256) + lstm + (128 * 4 + 4) + 129 + 129);
+
+  Network<float> t3d(spec_file("tracker_3d.yaml"), {{1, 80, 80}, 7});
+  EXPECT_EQ(t3d.feature_size(), 1024);  // 80 -> 40 -> 19 -> 9 -> 4, x64
+  EXPECT_EQ(t3d.lstm_input_size(), 1024);
+  for (const auto& b : t3d.layout().blocks()) EXPECT_EQ(b.offset % ParamLayout::kAlign, 0u);
+}
+
+TEST(NnNetwork, InitIsDeterministicGlorotWithZeroBiases) {
+  Network<float> net(spec_file("target_2d.yaml"), {{1, 13, 13}, 4, 4});
+  Network<double> netd(spec_file("target_2d.yaml"), {{1, 13, 13}, 4, 4});
+  std::vector<float> a(net.num_params()), b(net.num_params()), c(net.num_params());
+  std::vector<double> d(net.num_params());
+  Rng r1(5), r2(5), r3(6), r4(5);
+  net.init_params(a.data(), r1);
+  net.init_params(b.data(), r2);
+  net.init_params(c.data(), r3);
+  netd.init_params(d.data(), r4);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  for (size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], float(d[i]));
+  for (const ParamBlock& blk : net.layout().blocks()) {
+    const double limit = std::sqrt(6.0 / (blk.fan_in + blk.fan_out));
+    double max_abs = 0;
+    for (size_t i = 0; i < blk.size; ++i)
+      max_abs = std::max(max_abs, double(std::abs(a[blk.offset + i])));
+    if (blk.is_bias()) {
+      EXPECT_EQ(max_abs, 0.0) << blk.name;
+    } else {
+      EXPECT_LE(max_abs, limit) << blk.name;
+      EXPECT_GT(max_abs, 0.8 * limit) << blk.name;  // really spread over the range
+    }
+  }
+}
+
+TEST(NnNetwork, StepInferAndFloatAgree) {
+  const NetSpec spec = spec_file("target_2d.yaml");
+  Network<double> netd(spec, {{1, 13, 13}, 4, 4});
+  Network<float> netf(spec, {{1, 13, 13}, 4, 4});
+  NetCase cs(netd, 3, 31);
+  std::vector<float> pf(cs.params.begin(), cs.params.end());
+  Rollout<double> ro = netd.make_rollout(3), scratch = netd.make_rollout(1);
+  Rollout<float> rof = netf.make_rollout(1);
+  LstmState<double> s1 = cs.start, s2 = cs.start;
+  LstmState<float> s3 = netf.make_state();
+  s3.h = cs.start.h.cast<float>();
+  s3.c = cs.start.c.cast<float>();
+  for (int t = 0; t < 3; ++t) {
+    std::vector<float> own(cs.own.begin() + t * 169, cs.own.begin() + (t + 1) * 169);
+    std::vector<float> trk(cs.tracker.begin() + t * 169, cs.tracker.begin() + (t + 1) * 169);
+    StepInput<double> in{cs.own.data() + t * 169, cs.tracker.data() + t * 169,
+                         cs.tracker_actions[t]};
+    StepInput<float> inf{own.data(), trk.data(), cs.tracker_actions[t]};
+    const StepOutput<double> a = netd.step(cs.params.data(), in, s1, ro);
+    const StepOutput<double> b = netd.infer(cs.params.data(), in, s2, scratch);
+    const StepOutput<float> f = netf.infer(pf.data(), inf, s3, rof);
+    EXPECT_EQ(scratch.size(), 0);
+    EXPECT_EQ(a.value, b.value);
+    EXPECT_EQ(a.trp, b.trp);
+    EXPECT_NEAR(f.value, a.value, 1e-4);
+    for (int k = 0; k < 4; ++k) {
+      EXPECT_EQ(a.logits[k], b.logits[k]);
+      EXPECT_NEAR(f.logits[k], a.logits[k], 1e-4);
+    }
+  }
+  EXPECT_EQ(ro.size(), 3);
+  EXPECT_EQ(s1.h, s2.h);
+  EXPECT_THROW(netd.step(cs.params.data(), {cs.own.data(), cs.tracker.data(), 0}, s1, ro),
+               std::length_error);
+  // The tracker's action matters (it is added before the LSTM).
+  LstmState<double> s4 = cs.start, s5 = cs.start;
+  const double v0 =
+      netd.infer(cs.params.data(), {cs.own.data(), cs.tracker.data(), 0}, s4, scratch).value;
+  const double v1 =
+      netd.infer(cs.params.data(), {cs.own.data(), cs.tracker.data(), 1}, s5, scratch).value;
+  EXPECT_NE(v0, v1);
+}
+
+// ---------------------------------------------------------------------------------------
+// A3C loss
+
+TEST(NnA3cLoss, HandComputedOneStep) {
+  const double logits[2] = {0.0, 0.0};
+  const int action = 1;
+  const double value = 0.25, reward = 1.0, trp = 0.5, trp_target = 0.0;
+  double dl[2], dv, dt;
+  A3cLossConfig cfg;  // gamma 0.9
+  const A3cLossTerms l = a3c_loss<double>(cfg, 1, 2, logits, &action, &value, &reward, 2.0, &trp,
+                                          &trp_target, dl, &dv, &dt);
+  const double ret = 1.0 + 0.9 * 2.0, adv = ret - value;  // gae = delta = adv here
+  EXPECT_NEAR(l.value_loss, 0.5 * adv * adv, 1e-12);
+  EXPECT_NEAR(l.entropy, std::log(2.0), 1e-12);
+  EXPECT_NEAR(l.policy_loss, -std::log(0.5) * adv - 0.01 * std::log(2.0), 1e-12);
+  EXPECT_NEAR(l.trp_loss, 0.5, 1e-12);
+  EXPECT_NEAR(l.total, l.policy_loss + 0.5 * l.value_loss + 0.5, 1e-12);
+  EXPECT_NEAR(dv, -0.5 * adv, 1e-12);
+  EXPECT_NEAR(dl[1], adv * (0.5 - 1), 1e-12);
+  EXPECT_EQ(dt, 1.0);
+}
+
+TEST(NnA3cLoss, GradientsMatchFiniteDifferences) {
+  const int T = 20, A = 5;
+  Rng rng(41);
+  std::vector<double> logits = uniform(size_t(A) * T, rng, -2, 2), values = uniform(T, rng),
+                      rewards = uniform(T, rng), trp = uniform(T, rng), target = uniform(T, rng);
+  std::vector<int> actions;
+  for (int t = 0; t < T; ++t) actions.push_back(int(rng.uniform_int(uint64_t(A))));
+  A3cLossConfig cfg;
+  cfg.gamma = 0.95;
+  cfg.tau = 0.9;
+  cfg.entropy_weight = 0.2;
+  const double R = 0.7;
+  std::vector<double> dl(logits.size()), dv(T), dt(T), tmp_l(logits.size()), tmp_v(T), tmp_t(T);
+  a3c_loss<double>(cfg, T, A, logits.data(), actions.data(), values.data(), rewards.data(), R,
+                   trp.data(), target.data(), dl.data(), dv.data(), dt.data());
+  auto terms = [&] {
+    return a3c_loss<double>(cfg, T, A, logits.data(), actions.data(), values.data(), rewards.data(),
+                            R, trp.data(), target.data(), tmp_l.data(), tmp_v.data(), tmp_t.data());
+  };
+  for (size_t i = 0; i < logits.size(); ++i) {
+    EXPECT_LT(rel_err(dl[i], numeric5(logits, i, [&] { return terms().total; })), kTol);
+  }
+  // GAE treats the values as constants, so the values' gradient is the critic term's.
+  for (int t = 0; t < T; ++t) {
+    EXPECT_LT(
+        rel_err(dv[t], numeric5(values, t, [&] { return cfg.value_weight * terms().value_loss; })),
+        kTol);
+    EXPECT_LT(rel_err(dt[t], numeric5(trp, t, [&] { return terms().total; })), kTol);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Specs
+
+std::string spec_error(const std::string& yaml) {
+  try {
+    NetSpec spec = NetSpec::parse(yaml, "net.yaml");
+    Network<float> net(spec, {{1, 13, 13}, 4});
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(NnSpec, ErrorsNameTheKeyAndPlace) {
+  EXPECT_NE(spec_error("encoder: [relu]\nlstn: 128\n").find("net.yaml:2:1: "), std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu]\nlstn: 128\n").find("unknown key 'lstn'"),
+            std::string::npos);
+  const std::string strid = spec_error("encoder:\n  - {conv: 16, kernel: 3, strid: 2}\n");
+  EXPECT_NE(strid.find("net.yaml:2:"), std::string::npos) << strid;
+  EXPECT_NE(strid.find("unknown key 'strid' in conv layer"), std::string::npos) << strid;
+  EXPECT_NE(
+      spec_error("encoder:\n  - {conv: 16, kernel: -3}\n").find("'kernel' must be an integer >= 1"),
+      std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu]\nlstm: many\n").find("'lstm' must be an integer"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu]\ntrp: maybe\n").find("'trp' must be true or false"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu, sigmoid]\n").find("unknown layer 'sigmoid'"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [{conv: 8}]\n").find("conv layer needs 'kernel'"),
+            std::string::npos);
+  EXPECT_NE(spec_error("lstm: 8\n").find("missing key 'encoder'"), std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu]\nbody: [{conv: 8, kernel: 3}]\n").find("'body' takes fc"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [{fc: 8}, {conv: 8, kernel: 3}]\n").find("conv after fc"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [{conv: 8, kernel: 20}]\n").find("does not fit its input 1x13x13"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu\n").find("bad YAML"), std::string::npos);
+  EXPECT_EQ(spec_error("encoder: [relu]\ntracker_aware: true\n").find("no error"),
+            std::string::npos);  // needs the tracker's action count
+  EXPECT_NE(spec_error("encoder: [relu]\ntracker_aware: true\n").find("tracker_aware"),
+            std::string::npos);
+  EXPECT_THROW(NetSpec::load_file("plugins/a3c/nn/specs/missing.yaml"), Error);
+}
+
+TEST(NnSpec, MaxpoolDefaultsAndOptions) {
+  const NetSpec s =
+      NetSpec::parse("encoder: [maxpool, {maxpool: 3}, {maxpool: 3, stride: 1}]\n", "x");
+  ASSERT_EQ(s.encoder.size(), 3u);
+  EXPECT_EQ(s.encoder[0].kernel, 2);
+  EXPECT_EQ(s.encoder[0].stride, 2);
+  EXPECT_EQ(s.encoder[1].stride, 3);
+  EXPECT_EQ(s.encoder[2].stride, 1);
+  EXPECT_EQ(s.lstm, 0);
+  EXPECT_FALSE(s.trp);
+}
+
+}  // namespace
+}  // namespace advat::nn

@@ -1,0 +1,33 @@
+// Adam over one flat parameter block shared by every A3C worker (the paper's "shared Adam").
+// Workers apply their gradients without a global lock (Hogwild, as the PyTorch reference):
+// concurrent updates of the same float may interleave, which A3C tolerates by design.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace advat::a3c {
+
+// Weights, gradients and moments: aligned for Eigen (see nn::AlignedVec).
+using FloatVec = std::vector<float, Eigen::aligned_allocator<float>>;
+
+struct AdamConfig {
+  double lr = 1e-3, beta1 = 0.9, beta2 = 0.999, eps = 1e-3;
+  bool amsgrad = true;
+};
+
+// The shared state of one learning agent: weights and Adam moments, each one contiguous block.
+class SharedParams {
+ public:
+  explicit SharedParams(size_t n) : params(n, 0.f), m(n, 0.f), v(n, 0.f), vmax(n, 0.f) {}
+  FloatVec params, m, v, vmax;
+  std::atomic<int64_t> step{0};  // Adam's t, shared like the reference's state['step']
+
+  // One Adam step with gradient g (size params.size()), in place on the shared block.
+  void adam_update(const float* g, const AdamConfig& c);
+};
+
+}  // namespace advat::a3c
