@@ -9,12 +9,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# -march=native would make results machine-dependent; AVX2/FMA are on every CI machine.
-option(ADVAT_NATIVE "Tune for this CPU (-march=native)" OFF)
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG")
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-if(ADVAT_NATIVE)
-  add_compile_options(-march=native)
+# The instruction set is fixed (x86-64-v3: AVX2 + FMA, on every machine this project runs
+# on), not -march=native, so that a given build gives the same numbers on any machine.
+option(ADVAT_PORTABLE "Build for baseline x86-64 (SSE2) instead of x86-64-v3" OFF)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-math-errno)
+if(NOT ADVAT_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  add_compile_options(-march=x86-64-v3)
 endif()
 
 option(ADVAT_BUILD_TESTS "Build the tests" ON)
@@ -45,6 +46,9 @@ add_subdirectory(core/cli)
 
 if(ADVAT_BUILD_TESTS)
   add_subdirectory(tests)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/notebooks_export/CMakeLists.txt)
+    add_subdirectory(notebooks_export)  # Python tests of the CSV -> plot/notebook exporter
+  endif()
 endif()
 if(ADVAT_BUILD_BENCH)
   add_subdirectory(bench)

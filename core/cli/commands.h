@@ -42,6 +42,7 @@ struct TrainOptions {
   Inputs inputs;  // one training config, then overrides
   std::string out = "runs/train";
   std::string resume;  // a run directory to continue
+  bool overwrite = false;
   int workers = 0;     // > 0: overrides learner.workers
   int64_t budget = 0;  // > 0: overrides learner.global_updates
 };

@@ -8,6 +8,7 @@
 #include "advat/error.h"
 #include "advat/plugin.h"
 #include "commands.h"
+#include "render_frames.h"
 
 int main(int argc, char** argv) {
   using namespace advat::cli;
@@ -45,6 +46,13 @@ int main(int argc, char** argv) {
   add_inputs(rd, render_words);
   rd->add_option("--seed", render.seed, "episode seed");
   rd->add_option("--out,-o", render.out, "output PNG file");
+  FrameOptions frames;
+  rd->add_option("--frames", frames.dir,
+                 "also write both agents' first-person views, the final top-down view and a "
+                 "contact sheet as PNGs into this directory")
+      ->type_name("DIR");
+  rd->add_option("--every", frames.every, "with --frames: the views of every N-th step")
+      ->check(CLI::PositiveNumber);
 
   TrainOptions train;
   std::vector<std::string> train_words;
@@ -53,6 +61,8 @@ int main(int argc, char** argv) {
   tn->add_option("--out,-o", train.out, "run directory");
   tn->add_option("--resume", train.resume, "continue the run in this directory")
       ->type_name("DIR");
+  tn->add_flag("--overwrite", train.overwrite,
+               "start afresh even if --out already holds a run (its files are replaced)");
   tn->add_option("--workers", train.workers, "worker threads (overrides learner.workers)")
       ->check(CLI::PositiveNumber);
   tn->add_option("--budget", train.budget,
@@ -105,7 +115,7 @@ int main(int argc, char** argv) {
     }
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
-      return run_render(render);
+      return run_render(render, frames);
     }
   } catch (const advat::Error& e) {
     std::fprintf(stderr, "advat: error: %s\n", e.what());

@@ -11,6 +11,7 @@
 #include "advat/evaluate.h"
 #include "advat/metrics.h"
 #include "commands.h"
+#include "render_frames.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
@@ -97,17 +98,24 @@ int run_trace(const TraceOptions& o) {
   return 0;
 }
 
-int run_render(const RenderOptions& o) {
+int run_render(const RenderOptions& o) { return run_render(o, FrameOptions{}); }
+
+int run_render(const RenderOptions& o, const FrameOptions& frame_options) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "render");
   auto match = make_match(s);
   StepRecorder rec;
-  EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &rec);
+  FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &frames);
+  if (int n = frames.write(match->world()))  // before the reset below: the final state
+    fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n",
+               n, frame_options.dir);
   // Draw on the map of this episode (reset again with the same seed: same map and starts).
   match->reset(derive_seed(o.seed, 0));
   TopDown td = match->world().top_down();
   const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
-  const int thick = std::max(1, int(std::lround(td.pixels_per_unit / 3)));
+  const double unit = trajectory_marker_unit(match->world().spec(), td);
+  const int thick = std::max(1, int(std::lround(unit / 3)));
   auto draw = [&](Role r, Rgb c) {
     Pose prev = rec.start_[r];
     for (const auto& tr : rec.steps_) {
@@ -116,8 +124,8 @@ int run_render(const RenderOptions& o) {
       prev = p;
     }
     const Pose& start = rec.start_[r];
-    td.image.fill_circle(td.px(start.x), td.py(start.y), td.pixels_per_unit * 0.9, c);
-    td.image.fill_circle(td.px(prev.x), td.py(prev.y), td.pixels_per_unit * 0.6, {20, 20, 20});
+    td.image.fill_circle(td.px(start.x), td.py(start.y), unit * 0.9, c);
+    td.image.fill_circle(td.px(prev.x), td.py(prev.y), unit * 0.6, {20, 20, 20});
   };
   draw(Role::kTarget, target_color);
   draw(Role::kTracker, tracker_color);

@@ -52,10 +52,15 @@ TrainRun run_train_only(TrainOptions o) {
   TrainRun run = load_train_config(o.inputs.files[0], o.inputs.overrides);
   run.out_dir = o.out;
   run.resume = !o.resume.empty();
-  if (!run.resume && fs::exists(fs::path(o.out) / "last.ckpt"))
-    throw Error(fmt::format("{} already holds a training run; continue it with --resume {} or "
-                            "choose another --out",
-                            o.out, o.out));
+  if (!run.resume && fs::exists(fs::path(o.out) / "last.ckpt")) {
+    if (!o.overwrite)
+      throw Error(fmt::format("{} already holds a training run; continue it with --resume {}, "
+                              "replace it with --overwrite, or choose another --out",
+                              o.out, o.out));
+    for (const char* f : {"last.ckpt", "best.ckpt", "metrics.csv", "done"})
+      fs::remove(fs::path(o.out) / f);
+    fs::remove_all(fs::path(o.out) / "test");
+  }
   make_dirs(o.out);
   if (!run.resume) save_command(o);
   {
