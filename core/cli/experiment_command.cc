@@ -91,8 +91,13 @@ int run_experiment(const ExperimentOptions& o) {
 
   const YAML::Node ev = root["evaluate"];
   check_keys(doc, ev, "evaluate", {"episodes", "seed", "settings"});
-  const int episodes = ev["episodes"].IsDefined() ? ev["episodes"].as<int>() : 100;
-  const uint64_t seed = ev["seed"].IsDefined() ? ev["seed"].as<uint64_t>() : 1;
+  const Params ep = resolve_params(
+      doc, ev, "evaluate",
+      {ParamSpec::Int("episodes", 100, 1, 1000000, "episodes per tracker and setting"),
+       ParamSpec::Int("seed", 1, 0, int64_t(1) << 62, "evaluation seed")},
+      "evaluate", {"settings"});
+  const int episodes = int(ep.get_int("episodes"));
+  const uint64_t seed = uint64_t(ep.get_int("seed"));
   std::vector<SettingSpec> settings;
   const YAML::Node sn = ev["settings"];
   if (!sn.IsSequence() || sn.size() == 0)
@@ -160,6 +165,8 @@ int run_experiment(const ExperimentOptions& o) {
   fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", runs.size(),
              settings.size(), episodes);
   auto results = evaluate(scenarios, episodes, seed, o.out);
+  if (results.size() != scenarios.size())
+    throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
 
   // Table 1's shape: one row per (map, target), AR and EL columns per trained tracker.
   std::vector<std::string> header = {"map", "target"};

@@ -1,5 +1,6 @@
 // `advat list`: every registered name with its parameters and defaults.
 #include <cstdio>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -27,6 +28,28 @@ void print_params(const ParamSpecs& specs, bool md) {
   }
 }
 
+// Defaults that differ when the policy plays the target (e.g. a learned target's entropy).
+void print_role_defaults(const PolicyEntry& e, bool md) {
+  if (!e.adapt_role_defaults) return;
+  for (WorldFamily family : {WorldFamily::kGrid2d, WorldFamily::kPhysics3d}) {
+    WorldSpec w;
+    w.family = family;
+    ParamSpecs base = e.params, target = e.params;
+    if (e.adapt_defaults) e.adapt_defaults(w, base), e.adapt_defaults(w, target);
+    e.adapt_role_defaults(Role::kTarget, w, target);
+    std::vector<std::string> diff;
+    for (size_t i = 0; i < base.size(); ++i)
+      if (base[i].default_value != target[i].default_value)
+        diff.push_back(target[i].name + "=" + format_param_value(target[i].default_value));
+    if (diff.empty()) continue;
+    const char* fam = family == WorldFamily::kGrid2d ? "2D" : "3D";
+    if (md)
+      fmt::print("\nAs the target in {} worlds: {}\n", fam, fmt::join(diff, ", "));
+    else
+      fmt::print("    (as the target in {} worlds: {})\n", fam, fmt::join(diff, ", "));
+  }
+}
+
 template <typename Table, typename Extra>
 void print_table(const Table& table, const char* title, bool md, Extra extra) {
   fmt::print(fmt::runtime(md ? "\n## {}\n" : "\n{}:\n"), title);
@@ -40,6 +63,7 @@ void print_table(const Table& table, const char* title, bool md, Extra extra) {
       fmt::print("  {}{} - {}\n", name, extra(e), e.summary);
     }
     print_params(e.params, md);
+    if constexpr (std::is_same_v<std::decay_t<decltype(e)>, PolicyEntry>) print_role_defaults(e, md);
   }
 }
 

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
                  "contact sheet as PNGs into this directory")
       ->type_name("DIR");
   rd->add_option("--every", frames.every, "with --frames: the views of every N-th step")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
 
   TrainOptions train;
   std::vector<std::string> train_words;

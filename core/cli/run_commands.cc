@@ -108,8 +108,8 @@ int run_render(const RenderOptions& o, const FrameOptions& frame_options) {
   FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
   EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &frames);
   if (int n = frames.write(match->world()))  // before the reset below: the final state
-    fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n",
-               n, frame_options.dir);
+    fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n", n,
+               frame_options.dir);
   // Draw on the map of this episode (reset again with the same seed: same map and starts).
   match->reset(derive_seed(o.seed, 0));
   TopDown td = match->world().top_down();

@@ -325,6 +325,10 @@ std::string ConfigDoc::where(const YAML::Node& node, const std::string& path) co
     const YAML::Mark m = node.Mark();
     if (!m.is_null()) return fmt::format("{}:{}:{}: ", source_, m.line + 1, m.column + 1);
   }
+  // A node with no position that an override lies below was created by that override
+  // (e.g. `rewards.mu=1` makes a new top-level map 'rewards').
+  for (const auto& [p, a] : overrides_)
+    if (p.rfind(path + ".", 0) == 0) return kCommandLine + a + "': ";
   return source_ + ": ";
 }
 
@@ -486,7 +490,15 @@ namespace {
 std::unique_ptr<Policy> build_policy(const Scenario& s, Role role, const WorldSpec* spec) {
   const Component& c = s.agent[role];
   const PolicyEntry& e = Registry::global().policies.get(c.name);
-  std::unique_ptr<Policy> p = e.make(c.params, PolicyContext{spec, role});
+  std::unique_ptr<Policy> p;
+  try {
+    p = e.make(c.params, PolicyContext{spec, role});
+  } catch (const Error& err) {
+    // Say which agent of which scenario, unless the message already does.
+    const std::string msg = err.what(), who = std::string(role_name(role)) + " policy";
+    if (msg.find(who) != std::string::npos) throw;
+    throw Error(fmt::format("{}: {} '{}': {}", s.source, who, c.name, msg));
+  }
   if (!p)
     throw Error(fmt::format("policy '{}' for the {}: its factory returned nothing", c.name,
                             role_name(role)));

@@ -15,7 +15,8 @@ const std::vector<std::string> kTopKeys = {"description", "scenario", "learner",
                                            "test"};
 
 bool goes_to_config(const std::string& assignment) {
-  for (const char* p : {"learner.", "validation.", "test.", "scenario=", "description="})
+  for (const char* p : {"learner.", "validation.", "test.", "learner=", "validation=", "test=",
+                        "scenario=", "description="})
     if (assignment.rfind(p, 0) == 0) return true;
   return false;
 }

@@ -1,8 +1,6 @@
 #include "a3c/shared_adam.h"
 
 #include <algorithm>
-
-#include <Eigen/Core>
 #include <cmath>
 
 namespace advat::a3c {
@@ -14,19 +12,29 @@ void SharedParams::adam_update(const float* g, const AdamConfig& c) {
   const float step_size = float(c.lr * std::sqrt(bc2) / bc1);
   const float b1 = float(c.beta1), b2 = float(c.beta2), eps = float(c.eps);
   const float ob1 = 1.f - b1, ob2 = 1.f - b2;
-  using Arr = Eigen::Map<Eigen::ArrayXf>;
-  const Eigen::Index n = Eigen::Index(params.size());
-  Arr p(params.data(), n), mm(m.data(), n), vv(v.data(), n), vx(vmax.data(), n);
-  Eigen::Map<const Eigen::ArrayXf> gg(g, n);
-  // One pass per moment, vectorised by Eigen; the reference's (PyTorch 0.4) Adam form:
+  // One fused pass (the update is memory-bound: each array is read and written once);
+  // -O3 with -fno-math-errno vectorises it. The reference's (PyTorch 0.4) Adam form:
   // denominator sqrt(v) + eps, bias corrections folded into the step size.
-  mm = b1 * mm + ob1 * gg;
-  vv = b2 * vv + ob2 * gg.square();
+  float* __restrict p = params.data();
+  float* __restrict mm = m.data();
+  float* __restrict vv = v.data();
+  float* __restrict vx = vmax.data();
+  const size_t n = params.size();
   if (c.amsgrad) {
-    vx = vx.max(vv);
-    p -= step_size * mm / (vx.sqrt() + eps);
+    for (size_t i = 0; i < n; ++i) {
+      const float mi = b1 * mm[i] + ob1 * g[i];
+      const float vi = b2 * vv[i] + ob2 * g[i] * g[i];
+      const float xi = std::max(vx[i], vi);
+      mm[i] = mi, vv[i] = vi, vx[i] = xi;
+      p[i] -= step_size * mi / (std::sqrt(xi) + eps);
+    }
   } else {
-    p -= step_size * mm / (vv.sqrt() + eps);
+    for (size_t i = 0; i < n; ++i) {
+      const float mi = b1 * mm[i] + ob1 * g[i];
+      const float vi = b2 * vv[i] + ob2 * g[i] * g[i];
+      mm[i] = mi, vv[i] = vi;
+      p[i] -= step_size * mi / (std::sqrt(vi) + eps);
+    }
   }
 }
 

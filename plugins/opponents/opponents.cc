@@ -151,6 +151,21 @@ int OraclePolicy::hold(const WorldView& w, Role self, Cell at, Rng& rng) const {
 
 int OraclePolicy::act(const PolicyInput& in, Rng& rng) {
   const WorldView& w = privileged(in, "oracle");
+  if (standoff_.usable()) {
+    const Relation rel = w.relation();
+    if (rel.rho <= standoff_.distance + standoff_.band) {
+      if (std::abs(rel.theta) > standoff_.face_deg)
+        return rel.theta > 0 ? standoff_.turn_left : standoff_.turn_right;
+      if (rel.rho < standoff_.distance - standoff_.band && standoff_.backward >= 0)
+        return standoff_.backward;
+      return standoff_.noop;
+    }
+    // In sight: head straight for it (the cell path zigzags off the bearing).
+    if (rel.in_view) {
+      const Pose t = w.pose(other(in.role));
+      return w.action_toward(in.role, t.x, t.y);
+    }
+  }
   const Occupancy& occ = w.occupancy();
   const Pose me = w.pose(in.role);
   const Pose target = w.pose(other(in.role));
@@ -265,14 +280,31 @@ PolicyEntry navigator_entry() {
 PolicyEntry oracle_entry() {
   PolicyEntry e = entry("oracle",
                         "privileged tracker: A* to the target's current cell every step "
-                        "(reference upper bound, not a learned policy)",
-                        {});
+                        "(reference, not a learned policy); in 3D it keeps a standoff distance",
+                        {ParamSpec::Double("standoff", 0.0, 0.0, 1e9,
+                                           "distance to keep from the target, facing it (needs "
+                                           "turn_left/turn_right/noop actions); 0: drive onto "
+                                           "it. 3D default: rho* = 2.5 m")});
   e.for_target = false;
-  e.make = [](const Params&, const PolicyContext& ctx) -> std::unique_ptr<Policy> {
+  e.adapt_defaults = [](const WorldSpec& ws, ParamSpecs& specs) {
+    if (ws.family == WorldFamily::kPhysics3d) set_default(specs, "standoff", 2.5);
+  };
+  e.make = [](const Params& p, const PolicyContext& ctx) -> std::unique_ptr<Policy> {
     if (ctx.role != Role::kTracker) {
       throw Error("policy 'oracle' plays only the tracker; it was asked to play the target");
     }
-    return std::make_unique<OraclePolicy>(actions_of(ctx, "oracle"));
+    OracleStandoff st;
+    st.distance = p.get_double("standoff");
+    const auto& names = spec_of(ctx, "oracle").action_names[ctx.role];
+    auto find = [&](const char* n) {
+      for (size_t i = 0; i < names.size(); ++i)
+        if (names[i] == n) return int(i);
+      return -1;
+    };
+    st.turn_left = find("turn_left"), st.turn_right = find("turn_right");
+    st.backward = find("backward");
+    st.noop = ctx.world->noop_action;
+    return std::make_unique<OraclePolicy>(actions_of(ctx, "oracle"), st);
   };
   return e;
 }

@@ -100,14 +100,26 @@ class NavigatorPolicy : public Policy {
 // along the path. On the target's cell it holds: the no-op if the world has one, else a move
 // into a blocked neighbour, else a random move. When no path exists (the target is cut off,
 // or stands in a cell the map calls blocked) it heads straight for the target.
+// With standoff > 0 (3D, where rho* = 2.5 m) the oracle keeps that distance instead of
+// driving onto the target: near it, it turns to face it, backs up when too close and
+// otherwise waits. This needs the world's turn_left, turn_right, backward and no-op actions;
+// without them it only approaches.
+struct OracleStandoff {
+  double distance = 0, band = 0.5, face_deg = 15;  // half a 30-degree turn: no overshoot
+  int turn_left = -1, turn_right = -1, backward = -1, noop = -1;
+  bool usable() const { return distance > 0 && turn_left >= 0 && turn_right >= 0 && noop >= 0; }
+};
+
 class OraclePolicy : public Policy {
  public:
-  explicit OraclePolicy(int num_actions) : num_actions_(num_actions) {}
+  explicit OraclePolicy(int num_actions, OracleStandoff standoff = {})
+      : num_actions_(num_actions), standoff_(standoff) {}
   int act(const PolicyInput& in, Rng& rng) override;
 
  private:
   int hold(const WorldView& w, Role self, Cell at, Rng& rng) const;
   int num_actions_;
+  OracleStandoff standoff_;
   AStar astar_;
 };
 

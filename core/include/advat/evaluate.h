@@ -17,8 +17,8 @@ struct SettingResult {
 
 // Plays `episodes` episodes of every scenario; episode i of every scenario uses the seed
 // derive_seed(seed, i), so all settings meet the same maps and starts. Writes
-// out_dir/eval.csv and out_dir/summary.csv (rows flushed as they finish) and returns one
-// result per (scenario, map kind).
+// out_dir/eval.csv (each row flushed as its episode ends) and, at the end,
+// out_dir/summary.csv; returns one result per (scenario, map kind).
 std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
                                     uint64_t seed, const std::string& out_dir);
 // Prints the results as a Table-1-like text table.

@@ -25,7 +25,9 @@ struct TrainRun {
   // replaced by it), test_episodes each.
   std::vector<Scenario> test;
   int test_episodes = 100;
-  YAML::Node resolved;      // the whole resolved config, stored in every checkpoint
+  // The whole resolved config (scenarios inlined, every default filled in), stored in
+  // resolved.yaml and every checkpoint as a record; rerun a run from its command.yaml.
+  YAML::Node resolved;
 };
 
 class Learner {
@@ -37,7 +39,7 @@ class Learner {
 };
 
 // Loads a training config (YAML): top-level keys `scenario` (a path, relative to the
-// config file, or an inline scenario), `learner` (name: + params), `validation`
+// config file), `learner` (name: + params), `validation`
 // (scenario, episodes, every) and `test` (scenarios, episodes). Overrides `learner.x=..`, `validation.x=..`, `test.x=..` go to the config,
 // all others (world., reward., tracker., target., episode.) to the training scenario.
 TrainRun load_train_config(const std::string& path, const std::vector<std::string>& overrides);
