@@ -1,0 +1,196 @@
+// End-to-end tests of the `advat` executable: every bad input gives exit code 2 and one line
+// on stderr that names the problem; the happy paths write the files the docs promise.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "advat/csv.h"
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path scratch() {
+  static fs::path d = [] {
+    fs::path p = fs::temp_directory_path() / ("advat_cli_test_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs advat with the given arguments (a shell fragment) from the source root.
+Result advat(const std::string& args) {
+  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  const std::string cmd =
+      std::string(ADVAT_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+
+// A user error: exit 2, exactly one line on stderr, containing every fragment.
+void expect_user_error(const Result& r, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(r.code, 2) << r.err;
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line:\n" << r.err;
+  EXPECT_EQ(r.err.rfind("advat: error: ", 0), 0u) << r.err;
+  for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingScenarioFile) {
+  expect_user_error(advat("eval /nonexistent/s.yaml --episodes 1 --out " +
+                          (scratch() / "e0").string()),
+                    {"/nonexistent/s.yaml", "cannot read"});
+}
+
+TEST(Cli, UnknownKeyNamesFileLineAndSuggestion) {
+  const fs::path s = scratch() / "typo.yaml";
+  write(s, "world: {name: gridworld}\nreward:\n  name: pzr\n  zeat: 2\ntracker: {policy: oracle}\n"
+           "target: {policy: navigator}\n");
+  expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "e1").string()),
+                    {s.string() + ":4:3", "unknown key 'zeat'", "did you mean 'zeta'"});
+}
+
+TEST(Cli, MalformedYaml) {
+  const fs::path s = scratch() / "bad.yaml";
+  write(s, "world: {name: gridworld\nreward: [\n");
+  expect_user_error(advat("eval " + s.string()), {s.string() + ":", "invalid YAML"});
+}
+
+TEST(Cli, BadOverrideIsBlamedOnTheCommandLine) {
+  expect_user_error(advat("eval scenarios/grid_block_nav.yaml reward.mu=abc --out " +
+                          (scratch() / "e2").string()),
+                    {"command line 'reward.mu=abc'", "must be a number"});
+  expect_user_error(advat("eval scenarios/grid_block_nav.yaml world.map=mase"),
+                    {"world.map=mase", "did you mean 'maze'"});
+}
+
+TEST(Cli, UnknownPolicySuggestsTheClosest) {
+  expect_user_error(advat("eval scenarios/grid_block_nav.yaml target.policy=navigatr"),
+                    {"unknown policy 'navigatr'", "did you mean 'navigator'"});
+}
+
+TEST(Cli, PluginErrors) {
+  expect_user_error(advat("--plugin /nonexistent/p.so list"), {"/nonexistent/p.so", "not found"});
+  expect_user_error(advat(std::string("--plugin ") + NO_ENTRY_PLUGIN + " list"),
+                    {"not an advat plugin"});
+  expect_user_error(advat(std::string("--plugin ") + WRONG_API_PLUGIN + " list"),
+                    {"plugin API", "rebuild"});
+}
+
+TEST(Cli, PluginPolicyPlaysThroughTheFlag) {
+  Result r = advat(std::string("--plugin ") + SAMPLE_PLUGIN +
+                   " eval scenarios/grid_block_nav.yaml target.policy=sample_scripted "
+                   "--episodes 2 --out " + (scratch() / "plugin").string());
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("sample_scripted"), std::string::npos) << r.out;
+}
+
+TEST(Cli, MissingCheckpointIsAClearError) {
+  expect_user_error(advat("eval scenarios/grid_block_nav.yaml tracker.checkpoint=/no/such.ckpt"),
+                    {"/no/such.ckpt", "no such checkpoint", "tracker"});
+}
+
+TEST(Cli, EvalWritesCsvResolvedConfigAndTable) {
+  const fs::path out = scratch() / "eval";
+  Result r = advat("eval scenarios/grid_block_nav.yaml --episodes 5 --seed 3 --out " +
+                   out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("oracle"), std::string::npos);
+  EXPECT_NE(r.out.find("AR"), std::string::npos);
+  auto eval = advat::read_csv((out / "eval.csv").string());
+  ASSERT_EQ(eval.size(), 6u);
+  EXPECT_EQ(eval[0], (std::vector<std::string>{"scenario", "world", "map_kind", "tracker",
+                                               "target", "seed", "episode", "ar", "el",
+                                               "terminated", "truncated", "success"}));
+  auto summary = advat::read_csv((out / "summary.csv").string());
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[1][5], "5");
+  // The resolved scenario reproduces the run: same seed, same eval.csv.
+  const fs::path again = scratch() / "eval_again";
+  ASSERT_EQ(advat("eval " + (out / "resolved.yaml").string() + " --episodes 5 --seed 3 --out " +
+                  again.string())
+                .code,
+            0);
+  auto eval2 = advat::read_csv((again / "eval.csv").string());
+  for (size_t i = 1; i < eval.size(); ++i)
+    EXPECT_EQ(std::vector<std::string>(eval[i].begin() + 5, eval[i].end()),
+              std::vector<std::string>(eval2[i].begin() + 5, eval2[i].end()));
+}
+
+TEST(Cli, OracleTracksAndRandomDoesNot) {
+  auto summary_ar = [](const fs::path& dir) {
+    return std::stod(advat::read_csv((dir / "summary.csv").string())[1][6]);
+  };
+  ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml --episodes 10 --out " +
+                  (scratch() / "oracle").string()).code, 0);
+  ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml tracker.policy=random --episodes 10 --out " +
+                  (scratch() / "random").string()).code, 0);
+  EXPECT_GT(summary_ar(scratch() / "oracle"), 200);
+  EXPECT_LT(summary_ar(scratch() / "random"), 50);
+}
+
+TEST(Cli, OracleKeepsTheTargetIn3d) {
+  const fs::path out = scratch() / "ode";
+  ASSERT_EQ(advat("eval scenarios/ode_dr_room.yaml --episodes 2 episode.max_steps=200 --out " +
+                  out.string()).code, 0);
+  const auto summary = advat::read_csv((out / "summary.csv").string());
+  EXPECT_GT(std::stod(summary[1][6]), 100) << "AR of the 3D standoff oracle vs Nav";
+}
+
+TEST(Cli, TraceWritesOneRowPerStep) {
+  const fs::path out = scratch() / "trace";
+  Result r = advat("trace scenarios/grid_maze_ram.yaml --seed 2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto rows = advat::read_csv((out / "steps.csv").string());
+  ASSERT_GE(rows.size(), 2u);
+  EXPECT_EQ(rows[0][0], "t");
+  EXPECT_EQ(rows[0].size(), 15u);
+  EXPECT_EQ(rows[1][0], "0");
+  // The last row ends the episode one way or the other.
+  EXPECT_TRUE(rows.back()[13] == "1" || rows.back()[14] == "1");
+}
+
+TEST(Cli, RenderWritesAPng) {
+  const fs::path png = scratch() / "map.png";
+  ASSERT_EQ(advat("render scenarios/grid_block_nav.yaml --out " + png.string()).code, 0);
+  const std::string bytes = slurp(png);
+  ASSERT_GT(bytes.size(), 100u);
+  EXPECT_EQ(bytes.substr(1, 3), "PNG");
+}
+
+TEST(Cli, TrainRefusesToOverwriteARunAndExperimentChecksSettings) {
+  const fs::path out = scratch() / "train";
+  fs::create_directories(out);
+  write(out / "last.ckpt", "x");
+  expect_user_error(advat("train configs/quick_2d.yaml --out " + out.string()),
+                    {"already holds a training run", "--resume", "--overwrite"});
+  expect_user_error(advat("experiment configs/paper_2d.yaml evaluate.episodes=0 --out " +
+                          (scratch() / "exp").string()),
+                    {"evaluate.episodes=0", "must be an integer in [1, 1000000]"});
+}
+
+}  // namespace
