@@ -2,9 +2,8 @@
 # are randomised at every reset (domain randomisation); target: Navigator (Nav, paper 4.2).
 # The reward is the partial zero-sum reward with Table 2's 3D parameters (rho* 2.5 m,
 # rho_max 5 m, theta_max 90 deg), applied automatically for an odeworld.
-# The tracker is the privileged oracle (A* toward the target's position), a reference only:
-# it plans position, not distance or heading, so it drives onto the target instead of
-# keeping rho* and facing it. Train a learned tracker with tracker.policy=a3c; evaluate one
+# The tracker is the privileged oracle, a reference only: it approaches the target (A*, or
+# straight at it when in sight) and keeps rho* = 2.5 m while facing it (oracle.standoff). Train a learned tracker with tracker.policy=a3c; evaluate one
 # with tracker.checkpoint=RUN/best.ckpt.
 world:
   name: odeworld

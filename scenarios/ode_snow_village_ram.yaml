@@ -4,9 +4,8 @@
 # randomisation): the tracker is tested on looks it never trained on.
 # The reward is the partial zero-sum reward with Table 2's 3D parameters, applied
 # automatically for an odeworld.
-# The tracker is the privileged oracle (A* toward the target's position), a reference only:
-# it plans position, not distance or heading, so it drives onto the target instead of
-# keeping rho* and facing it. Evaluate a learned tracker with
+# The tracker is the privileged oracle, a reference only: it approaches the target (A*, or
+# straight at it when in sight) and keeps rho* = 2.5 m while facing it (oracle.standoff). Evaluate a learned tracker with
 # tracker.checkpoint=RUN/best.ckpt.
 world:
   name: odeworld

@@ -193,4 +193,20 @@ TEST(Cli, TrainRefusesToOverwriteARunAndExperimentChecksSettings) {
                     {"evaluate.episodes=0", "must be an integer in [1, 1000000]"});
 }
 
+TEST(Cli, Short3dAdvatTrainingRunsEndToEnd) {
+  const fs::path out = scratch() / "train3d";
+  Result r = advat("train configs/advat_3d.yaml --budget 4 --workers 2 episode.max_steps=40 "
+                   "validation.episodes=1 validation.every=2 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto metrics = advat::read_csv((out / "metrics.csv").string());
+  ASSERT_EQ(metrics.size(), 3u);  // validations at updates 2 and 4
+  EXPECT_EQ(metrics[2][0], "4");
+  EXPECT_TRUE(fs::exists(out / "best.ckpt"));
+  // The trained 3D tracker plays from its checkpoint.
+  Result e = advat("eval scenarios/ode_snow_village_nav.yaml --episodes 1 episode.max_steps=30 "
+                   "tracker.checkpoint=" + (out / "best.ckpt").string() + " --out " +
+                   (scratch() / "eval3d").string());
+  EXPECT_EQ(e.code, 0) << e.err;
+}
+
 }  // namespace

@@ -1,0 +1,19 @@
+# The paper's 3D experiment (section 4.5, figure 4): trackers trained in the DR Room against
+# Ram, against Nav and with AD-VAT, then tested in the DR Room and the three unseen scenes
+# (urban street, snow village, parking lot), 100 episodes each.
+#   advat experiment configs/paper_3d.yaml --budget 2000 --workers 2 --out runs/paper_3d
+description: figure 4, 3D
+runs:
+  Ram: ram_3d.yaml
+  Nav: nav_3d.yaml
+  AD-VAT: advat_3d.yaml
+evaluate:
+  episodes: 100
+  settings:
+    - {map: DR-Room, target: Nav, scenario: ../scenarios/ode_dr_room.yaml}
+    - {map: Urban, target: Nav, scenario: ../scenarios/ode_urban_street_nav.yaml}
+    - {map: Urban, target: Ram, scenario: ../scenarios/ode_urban_street_ram.yaml}
+    - {map: Snow, target: Nav, scenario: ../scenarios/ode_snow_village_nav.yaml}
+    - {map: Snow, target: Ram, scenario: ../scenarios/ode_snow_village_ram.yaml}
+    - {map: Parking, target: Nav, scenario: ../scenarios/ode_parking_lot_nav.yaml}
+    - {map: Parking, target: Ram, scenario: ../scenarios/ode_parking_lot_ram.yaml}
