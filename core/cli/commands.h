@@ -43,6 +43,7 @@ struct TrainOptions {
   std::string out = "runs/train";
   std::string resume;  // a run directory to continue
   bool overwrite = false;
+  std::vector<std::string> plugins;  // --plugin libraries, recorded for --resume
   int workers = 0;     // > 0: overrides learner.workers
   int64_t budget = 0;  // > 0: overrides learner.global_updates
 };

@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
       for (const auto& w : train_words)
         (w.find('=') != std::string::npos ? train.inputs.overrides : train.inputs.files)
             .push_back(w);
+      train.plugins = plugins;
       return run_train(train);
     }
     if (ex->parsed()) {

@@ -8,6 +8,7 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/learner.h"
+#include "advat/plugin.h"
 #include "advat/registry.h"
 #include "commands.h"
 
@@ -21,6 +22,7 @@ void save_command(const TrainOptions& o) {
   YAML::Node n;
   n["config"] = o.inputs.files[0];
   for (const auto& ov : o.inputs.overrides) n["overrides"].push_back(ov);
+  for (const auto& p : o.plugins) n["plugins"].push_back(fs::absolute(p).string());
   YAML::Emitter e;
   e << n;
   write_file_atomic((fs::path(o.out) / "command.yaml").string(), std::string(e.c_str()) + "\n");
@@ -35,6 +37,7 @@ void load_command(TrainOptions& o) {
   std::vector<std::string> extra = o.inputs.overrides;
   o.inputs.overrides.clear();
   for (const auto& ov : n["overrides"]) o.inputs.overrides.push_back(ov.as<std::string>());
+  for (const auto& p : n["plugins"]) load_plugin(p.as<std::string>());
   for (const auto& ov : extra) o.inputs.overrides.push_back(ov);
   o.out = o.resume;
 }
