@@ -1,5 +1,5 @@
 # Shared test support: the world conformance harness every world must pass.
-add_library(advat_testing STATIC world_conformance.cc)
+add_library(advat_testing STATIC world_conformance.cc allocation_counter.cc)
 target_link_libraries(advat_testing PUBLIC advat_core GTest::gtest)
 target_include_directories(advat_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 

@@ -13,21 +13,9 @@
 
 #include "advat/error.h"
 #include "advat/registry.h"
+#include "allocation_counter.h"
 #include "world_conformance.h"
 
-// Counts heap allocations so that tests can assert the hot path never allocates.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-// GCC cannot tell that these pair with the operator new above.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace advat {
 namespace {
@@ -686,7 +674,7 @@ TEST(GridCost, StepObserveAndWarmResetDoNotAllocate) {
     Rng rng(5);
     w.reset(rng);
     std::vector<float> a(169), b(169);
-    const long before = g_allocations.load();
+    const long before = advat::testing::allocations();
     for (int i = 0; i < 1000; ++i) {
       w.step({i % 4, (i / 3) % 4});
       w.observe(Role::kTracker, a.data());
@@ -695,7 +683,7 @@ TEST(GridCost, StepObserveAndWarmResetDoNotAllocate) {
       (void)w.action_toward(Role::kTracker, 40, 40);
       if (i % 250 == 0) w.reset(rng);
     }
-    EXPECT_EQ(g_allocations.load() - before, 0) << w.map_kind();
+    EXPECT_EQ(advat::testing::allocations() - before, 0) << w.map_kind();
   }
 }
 

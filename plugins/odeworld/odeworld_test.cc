@@ -18,20 +18,9 @@
 #include "advat/error.h"
 #include "advat/registry.h"
 #include "odeworld/renderer.h"
+#include "allocation_counter.h"
 #include "world_conformance.h"
 
-// Counts heap allocations so that tests can assert the hot path never allocates.
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
 
 namespace advat::odeworld {
 namespace {
@@ -464,14 +453,14 @@ TEST(OdeWorld, StepAndObserveDoNotAllocate) {
       w.observe(Role::kTracker, obs.data());
       w.observe(Role::kTarget, obs.data());
     }
-    const long before = g_allocations.load();
+    const long before = advat::testing::allocations();
     for (int t = 0; t < 100; ++t) {
       w.step({t % 7, (t + 3) % 7});
       w.observe(Role::kTracker, obs.data());
       w.observe(Role::kTarget, obs.data());
       (void)w.relation();
     }
-    EXPECT_EQ(g_allocations.load(), before) << scene_kind_name(kind);
+    EXPECT_EQ(advat::testing::allocations(), before) << scene_kind_name(kind);
   }
 }
 

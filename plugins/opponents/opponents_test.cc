@@ -14,20 +14,9 @@
 
 #include "advat/error.h"
 #include "advat/registry.h"
+#include "allocation_counter.h"
 #include "opponents/astar.h"
 
-// Counts heap allocations, to check that planning allocates nothing after warm-up. GCC
-// warns about free() on memory from operator new once it inlines these replacements; they
-// are a matching pair, so the warning is off for this file.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace advat {
 namespace {
@@ -557,9 +546,9 @@ TEST(ScriptedPolicies, NoAllocationPerStepAfterWarmUp) {
     }
   };
   play(2000);
-  const long before = g_allocations.load();
+  const long before = advat::testing::allocations();
   play(2000);
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(advat::testing::allocations() - before, 0);
   EXPECT_GT(dynamic_cast<NavigatorPolicy&>(*nav).goals_set(), 100);
 }
 
