@@ -87,12 +87,13 @@ int run_trace(const TraceOptions& o) {
   CsvWriter csv((fs::path(o.out) / "steps.csv").string(),
                 {"t", "tracker_x", "tracker_y", "target_x", "target_y", "tracker_action",
                  "target_action", "rho", "theta", "in_view", "r_tracker", "r_target",
-                 "lost_steps", "terminated", "truncated"});
+                 "lost_steps", "terminated", "truncated", "tracker_yaw", "target_yaw"});
   for (const auto& tr : rec.steps_)
     csv.row() << tr.t << tr.pose.tracker.x << tr.pose.tracker.y << tr.pose.target.x
               << tr.pose.target.y << tr.action.tracker << tr.action.target << tr.relation.rho
               << tr.relation.theta << tr.relation.in_view << tr.reward.tracker << tr.reward.target
-              << tr.lost_steps << tr.terminated << tr.truncated;
+              << tr.lost_steps << tr.terminated << tr.truncated << tr.pose.tracker.yaw_deg
+              << tr.pose.target.yaw_deg;
   fmt::print("{} steps, AR {:.1f}, {}; wrote {}\n", e.length, e.tracker_return,
              e.terminated ? "terminated (target lost)" : "truncated (max length)", csv.path());
   return 0;

@@ -168,7 +168,8 @@ TEST(Cli, TraceWritesOneRowPerStep) {
   auto rows = advat::read_csv((out / "steps.csv").string());
   ASSERT_GE(rows.size(), 2u);
   EXPECT_EQ(rows[0][0], "t");
-  EXPECT_EQ(rows[0].size(), 15u);
+  EXPECT_EQ(rows[0].size(), 17u);
+  EXPECT_EQ(rows[0][16], "target_yaw");
   EXPECT_EQ(rows[1][0], "0");
   // The last row ends the episode one way or the other.
   EXPECT_TRUE(rows.back()[13] == "1" || rows.back()[14] == "1");
