@@ -10,6 +10,7 @@
 #include "odeworld/odeworld.h"
 
 #include <ode/ode.h>
+#include <ode/threading_impl.h>
 
 #include <algorithm>
 #include <cmath>
@@ -166,6 +167,10 @@ void OdeWorldConfig::validate() const {
 
 struct OdeWorld::Physics {
   dWorldID world = nullptr;
+  // A world's own threading implementation: without one dWorldStep uses ODE's process-wide
+  // default, whose job list is not safe when two threads step their worlds at once (seen as
+  // "ODE INTERNAL ERROR 1 ... ReleaseAJob" and a crash with two training workers).
+  dThreadingImplementationID threading = nullptr;
   dSpaceID statics = nullptr;  // footprint prisms the agents collide with
   dJointGroupID contacts = nullptr;
   std::vector<dGeomID> occluders;  // true shapes for line-of-sight rays, in no space
@@ -175,6 +180,9 @@ struct OdeWorld::Physics {
 
   Physics() {
     world = dWorldCreate();
+    threading = dThreadingAllocateSelfThreadedImplementation();
+    dWorldSetStepThreadingImplementation(world, dThreadingImplementationGetFunctions(threading),
+                                         threading);
     dWorldSetGravity(world, 0, 0, 0);  // heights are kinematic
     contacts = dJointGroupCreate(0);
     ray = dCreateRay(nullptr, 1);
@@ -188,7 +196,9 @@ struct OdeWorld::Physics {
     }
     dGeomDestroy(ray);
     dJointGroupDestroy(contacts);
+    dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
     dWorldDestroy(world);  // destroys the bodies
+    dThreadingFreeImplementation(threading);
   }
   void clear_statics() {
     if (statics) dSpaceDestroy(statics);  // destroys the geoms it holds

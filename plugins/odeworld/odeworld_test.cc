@@ -1,6 +1,8 @@
 #include "odeworld/odeworld.h"
 
 #include <gtest/gtest.h>
+
+#include <thread>
 #include <ode/ode.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -407,6 +409,34 @@ TEST(OdeWorld, TwoWorldsWithTheSameSeedAreBitIdentical) {
     }
   }
   EXPECT_EQ(trajectory_hash(c, 9, 100, false), trajectory_hash(c, 9, 100, true));
+}
+
+// Training runs one world per worker thread: worlds stepping at the same time in different
+// threads must neither crash (ODE's shared default threading object did) nor change each
+// other's trajectories.
+TEST(OdeWorld, WorldsInConcurrentThreadsMatchASequentialRun) {
+  OdeWorldConfig c = config(SceneKind::kParkingLot);
+  c.obs_size = 16;
+  auto run = [&](uint64_t seed) {
+    OdeWorld w(c);
+    Rng r(seed), actions(seed + 1);
+    uint64_t h = 1469598103934665603ull;
+    for (int t = 0; t < 6000; ++t) {
+      if (t % 300 == 0) w.reset(r);
+      w.step({int(actions.uniform_int(uint64_t(kNumActions))),
+              int(actions.uniform_int(uint64_t(kNumActions)))});
+      for (Role role : kRoles)
+        h = (h ^ std::bit_cast<uint64_t>(w.pose(role).x + 7 * w.pose(role).y)) * 1099511628211ull;
+    }
+    return h;
+  };
+  const uint64_t sequential_a = run(5), sequential_b = run(6);
+  uint64_t a = 0, b = 0;
+  std::thread ta([&] { a = run(5); }), tb([&] { b = run(6); });
+  ta.join();
+  tb.join();
+  EXPECT_EQ(a, sequential_a);
+  EXPECT_EQ(b, sequential_b);
 }
 
 TEST(OdeWorld, SameSeedGivesTheSameTrajectoryInAnotherProcess) {
