@@ -5,11 +5,11 @@ scenario: ../scenarios/grid_block_advat.yaml
 learner:
   name: a3c
   workers: 2
-  global_updates: 12000
+  global_updates: 30000
 validation:
   scenario: ../scenarios/grid_block_nav.yaml
   episodes: 50
-  every: 2000
+  every: 5000
 test:
   scenarios:
     - ../scenarios/grid_block_nav.yaml

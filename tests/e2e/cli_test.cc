@@ -51,6 +51,13 @@ Result advat(const std::string& args) {
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
+// Removes the scratch directory when the test program ends.
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(scratch()); }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
 // A user error: exit 2, exactly one line on stderr, containing every fragment.
 void expect_user_error(const Result& r, const std::vector<std::string>& fragments) {
   EXPECT_EQ(r.code, 2) << r.err;
