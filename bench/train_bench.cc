@@ -37,9 +37,17 @@ void BM_Train(benchmark::State& state, const char* config) {
 }
 
 BENCHMARK_CAPTURE(BM_Train, advat_2d, "configs/advat_2d.yaml")
-    ->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 BENCHMARK_CAPTURE(BM_Train, tracker_vs_nav_2d, "configs/nav_2d.yaml")
-    ->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
 
 }  // namespace
 

@@ -44,8 +44,8 @@ struct TrainOptions {
   std::string resume;  // a run directory to continue
   bool overwrite = false;
   std::vector<std::string> plugins;  // --plugin libraries, recorded for --resume
-  int workers = 0;     // > 0: overrides learner.workers
-  int64_t budget = 0;  // > 0: overrides learner.global_updates
+  int workers = 0;                   // > 0: overrides learner.workers
+  int64_t budget = 0;                // > 0: overrides learner.global_updates
 };
 int run_train(TrainOptions o);
 // Trains without the config's test phase; returns the resolved run (out_dir filled in).

@@ -1,12 +1,12 @@
 // `advat experiment`: several trainings, then every trained tracker evaluated in every
 // setting, written as a Table-1-shaped summary (paper 4.4). The paper's Table 1 and its
 // ablation (fig. 3 right) are configs of this command.
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <map>
-
-#include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include "advat/config.h"
 #include "advat/csv.h"
@@ -30,8 +30,9 @@ struct SettingSpec {
 
 std::string relative_to(const std::string& base_file, const std::string& p) {
   fs::path path(p);
-  return path.is_absolute() ? p
-                            : (fs::path(base_file).parent_path() / path).lexically_normal().string();
+  return path.is_absolute()
+             ? p
+             : (fs::path(base_file).parent_path() / path).lexically_normal().string();
 }
 
 std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& n,
@@ -50,8 +51,8 @@ void check_keys(const ConfigDoc& doc, const YAML::Node& n, const std::string& pa
     const std::string k = kv.first.Scalar();
     if (std::find(known.begin(), known.end(), k) == known.end())
       throw Error(fmt::format("{}unknown key '{}' in {}{}; known keys: {}",
-                              doc.where(kv.first, path + "." + k), k, path,
-                              did_you_mean(k, known), fmt::join(known, ", ")));
+                              doc.where(kv.first, path + "." + k), k, path, did_you_mean(k, known),
+                              fmt::join(known, ", ")));
   }
 }
 
@@ -194,9 +195,10 @@ int run_experiment(const ExperimentOptions& o) {
     table.write(row);
     fmt::print("{}\n", line);
   }
-  fmt::print("\nresults: {0}/table.csv (Table 1 shape), {0}/summary.csv, {0}/eval.csv; "
-             "training curves: {0}/<run>/metrics.csv\n",
-             o.out);
+  fmt::print(
+      "\nresults: {0}/table.csv (Table 1 shape), {0}/summary.csv, {0}/eval.csv; "
+      "training curves: {0}/<run>/metrics.csv\n",
+      o.out);
   return 0;
 }
 

@@ -1,8 +1,8 @@
 // `advat list`: every registered name with its parameters and defaults.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <type_traits>
-
-#include <fmt/format.h>
 
 #include "advat/match.h"
 #include "advat/registry.h"
@@ -63,7 +63,8 @@ void print_table(const Table& table, const char* title, bool md, Extra extra) {
       fmt::print("  {}{} - {}\n", name, extra(e), e.summary);
     }
     print_params(e.params, md);
-    if constexpr (std::is_same_v<std::decay_t<decltype(e)>, PolicyEntry>) print_role_defaults(e, md);
+    if constexpr (std::is_same_v<std::decay_t<decltype(e)>, PolicyEntry>)
+      print_role_defaults(e, md);
   }
 }
 
@@ -81,8 +82,10 @@ int run_list(bool md) {
     return std::string(e.for_tracker ? " [tracker only]" : " [target only]");
   });
   print_table(r.learners, "learners", md, no_extra);
-  fmt::print("{}", md ? "\n## episode\n\n| param | type | default | range | meaning |\n|---|---|---|---|---|\n"
-                : "\nepisode (2D defaults):\n");
+  fmt::print(
+      "{}",
+      md ? "\n## episode\n\n| param | type | default | range | meaning |\n|---|---|---|---|---|\n"
+         : "\nepisode (2D defaults):\n");
   print_params(EpisodeRules::specs(WorldFamily::kGrid2d), md);
   return 0;
 }

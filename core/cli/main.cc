@@ -1,9 +1,9 @@
 // advat: command-line front end. Every user error ends as one line on stderr and exit code 2.
-#include <cstdio>
-#include <exception>
+#include <yaml-cpp/exceptions.h>
 
 #include <CLI/CLI.hpp>
-#include <yaml-cpp/exceptions.h>
+#include <cstdio>
+#include <exception>
 
 #include "advat/error.h"
 #include "advat/plugin.h"
@@ -19,8 +19,7 @@ int main(int argc, char** argv) {
       ->type_name("PATH");
 
   auto add_inputs = [](CLI::App* sub, std::vector<std::string>& words) {
-    sub->add_option("inputs", words, "scenario files, then key.path=value overrides")
-        ->required();
+    sub->add_option("inputs", words, "scenario files, then key.path=value overrides")->required();
   };
 
   bool markdown = false;
@@ -31,7 +30,8 @@ int main(int argc, char** argv) {
   EvalOptions eval;
   auto* ev = app.add_subcommand("eval", "play episodes and write eval.csv and summary.csv");
   add_inputs(ev, eval_words);
-  ev->add_option("--episodes,-n", eval.episodes, "episodes per scenario")->check(CLI::PositiveNumber);
+  ev->add_option("--episodes,-n", eval.episodes, "episodes per scenario")
+      ->check(CLI::PositiveNumber);
   ev->add_option("--seed", eval.seed, "base seed; episode i uses a seed derived from (seed, i)");
   ev->add_option("--out,-o", eval.out, "output directory");
 
@@ -59,8 +59,7 @@ int main(int argc, char** argv) {
   auto* tn = app.add_subcommand("train", "train the learning agents of a training config");
   tn->add_option("inputs", train_words, "training config, then key.path=value overrides");
   tn->add_option("--out,-o", train.out, "run directory");
-  tn->add_option("--resume", train.resume, "continue the run in this directory")
-      ->type_name("DIR");
+  tn->add_option("--resume", train.resume, "continue the run in this directory")->type_name("DIR");
   tn->add_flag("--overwrite", train.overwrite,
                "start afresh even if --out already holds a run (its files are replaced)");
   tn->add_option("--workers", train.workers, "worker threads (overrides learner.workers)")
@@ -108,9 +107,12 @@ int main(int argc, char** argv) {
     }
     if (ex->parsed()) {
       for (const auto& w : exp_words)
-        if (w.find('=') != std::string::npos) exp.overrides.push_back(w);
-        else if (exp.config.empty()) exp.config = w;
-        else throw advat::Error("advat experiment takes one experiment config");
+        if (w.find('=') != std::string::npos)
+          exp.overrides.push_back(w);
+        else if (exp.config.empty())
+          exp.config = w;
+        else
+          throw advat::Error("advat experiment takes one experiment config");
       if (exp.config.empty()) throw advat::Error("advat experiment needs an experiment config");
       return run_experiment(exp);
     }

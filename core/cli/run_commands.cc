@@ -1,9 +1,9 @@
 // `advat eval`, `advat trace`, `advat render`: play scenarios and write results.
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <map>
-
-#include <fmt/format.h>
 
 #include "advat/config.h"
 #include "advat/csv.h"
@@ -18,13 +18,15 @@ namespace fs = std::filesystem;
 
 Inputs Inputs::split(const std::vector<std::string>& words) {
   Inputs in;
-  for (const auto& w : words) (w.find('=') != std::string::npos ? in.overrides : in.files).push_back(w);
+  for (const auto& w : words)
+    (w.find('=') != std::string::npos ? in.overrides : in.files).push_back(w);
   if (in.files.empty()) throw Error("no scenario file given (overrides look like key.path=value)");
   // `tracker.checkpoint=RUN/best.ckpt` alone means: play that learned a3c agent.
   for (const char* role : {"tracker", "target"}) {
     const std::string ck = std::string(role) + ".checkpoint=", pol = std::string(role) + ".policy=";
     bool has_ck = false, has_pol = false;
-    for (const auto& o : in.overrides) has_ck |= o.rfind(ck, 0) == 0, has_pol |= o.rfind(pol, 0) == 0;
+    for (const auto& o : in.overrides)
+      has_ck |= o.rfind(ck, 0) == 0, has_pol |= o.rfind(pol, 0) == 0;
     if (has_ck && !has_pol) in.overrides.insert(in.overrides.begin(), pol + "a3c");
   }
   return in;
@@ -86,8 +88,8 @@ int run_trace(const TraceOptions& o) {
   EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &rec);
   CsvWriter csv((fs::path(o.out) / "steps.csv").string(),
                 {"t", "tracker_x", "tracker_y", "target_x", "target_y", "tracker_action",
-                 "target_action", "rho", "theta", "in_view", "r_tracker", "r_target",
-                 "lost_steps", "terminated", "truncated", "tracker_yaw", "target_yaw"});
+                 "target_action", "rho", "theta", "in_view", "r_tracker", "r_target", "lost_steps",
+                 "terminated", "truncated", "tracker_yaw", "target_yaw"});
   for (const auto& tr : rec.steps_)
     csv.row() << tr.t << tr.pose.tracker.x << tr.pose.tracker.y << tr.pose.target.x
               << tr.pose.target.y << tr.action.tracker << tr.action.target << tr.relation.rho
@@ -133,9 +135,10 @@ int run_render(const RenderOptions& o, const FrameOptions& frame_options) {
   const fs::path out(o.out);
   if (out.has_parent_path()) make_dirs(out.parent_path().string());
   write_png(o.out, td.image);
-  fmt::print("{} steps, AR {:.1f}; tracker blue, target red (filled circle: start, dark dot: "
-             "end); wrote {}\n",
-             e.length, e.tracker_return, o.out);
+  fmt::print(
+      "{} steps, AR {:.1f}; tracker blue, target red (filled circle: start, dark dot: "
+      "end); wrote {}\n",
+      e.length, e.tracker_return, o.out);
   return 0;
 }
 

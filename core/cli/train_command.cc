@@ -1,8 +1,8 @@
 // `advat train`: trains, keeps checkpoints and metrics.csv, then tests the best tracker.
-#include <filesystem>
-
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
+
+#include <filesystem>
 
 #include "advat/csv.h"
 #include "advat/error.h"
@@ -57,9 +57,10 @@ TrainRun run_train_only(TrainOptions o) {
   run.resume = !o.resume.empty();
   if (!run.resume && fs::exists(fs::path(o.out) / "last.ckpt")) {
     if (!o.overwrite)
-      throw Error(fmt::format("{} already holds a training run; continue it with --resume {}, "
-                              "replace it with --overwrite, or choose another --out",
-                              o.out, o.out));
+      throw Error(
+          fmt::format("{} already holds a training run; continue it with --resume {}, "
+                      "replace it with --overwrite, or choose another --out",
+                      o.out, o.out));
     for (const char* f : {"last.ckpt", "best.ckpt", "metrics.csv", "done"})
       fs::remove(fs::path(o.out) / f);
     fs::remove_all(fs::path(o.out) / "test");

@@ -1,14 +1,14 @@
 #include "advat/csv.h"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
-#include <unistd.h>
 
 #include "advat/error.h"
 
@@ -17,7 +17,8 @@ namespace advat {
 std::string format_number(double v) {
   if (std::isnan(v)) return "nan";
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  if (v == std::floor(v) && std::fabs(v) < 1e15) return fmt::format("{}", static_cast<long long>(v));
+  if (v == std::floor(v) && std::fabs(v) < 1e15)
+    return fmt::format("{}", static_cast<long long>(v));
   return fmt::format("{}", v);  // fmt prints the shortest text that reads back exactly
 }
 
@@ -52,8 +53,8 @@ CsvWriter::~CsvWriter() {
 
 void CsvWriter::write(const std::vector<std::string>& fields) {
   if (fields.size() != header_.size())
-    throw Error(fmt::format("{}: row has {} fields, header has {}", path_, fields.size(),
-                            header_.size()));
+    throw Error(
+        fmt::format("{}: row has {} fields, header has {}", path_, fields.size(), header_.size()));
   std::string line;
   for (size_t i = 0; i < fields.size(); ++i) {
     if (i) line += ',';
@@ -93,18 +94,24 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
   for (size_t i = 0; i < text.size(); ++i) {
     char c = text[i];
     if (quoted) {
-      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') field += '"', ++i;
-      else if (c == '"') quoted = false;
-      else field += c;
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"')
+        field += '"', ++i;
+      else if (c == '"')
+        quoted = false;
+      else
+        field += c;
       continue;
     }
-    if (c == '"') quoted = true, any = true;
-    else if (c == ',') row.push_back(field), field.clear(), any = true;
+    if (c == '"')
+      quoted = true, any = true;
+    else if (c == ',')
+      row.push_back(field), field.clear(), any = true;
     else if (c == '\n') {
       row.push_back(field);
       rows.push_back(row);
       row.clear(), field.clear(), any = false;
-    } else if (c != '\r') field += c, any = true;
+    } else if (c != '\r')
+      field += c, any = true;
   }
   if (any || !row.empty()) row.push_back(field), rows.push_back(row);
   return rows;

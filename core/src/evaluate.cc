@@ -1,9 +1,9 @@
 #include "advat/evaluate.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <map>
-
-#include <fmt/format.h>
 
 #include "advat/csv.h"
 #include "advat/error.h"

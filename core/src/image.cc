@@ -1,14 +1,14 @@
 #include "advat/image.h"
 
+#include <fmt/format.h>
+#include <png.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-
-#include <fmt/format.h>
-#include <png.h>
-#include <unistd.h>
 
 #include "advat/error.h"
 

@@ -35,8 +35,11 @@ EpisodeRules EpisodeRules::from(const Params& p) {
 
 Match::Match(std::unique_ptr<World> world, std::unique_ptr<RewardShape> reward,
              std::unique_ptr<Policy> tracker, std::unique_ptr<Policy> target, EpisodeRules rules)
-    : world_(std::move(world)), reward_(std::move(reward)), tracker_(std::move(tracker)),
-      target_(std::move(target)), rules_(rules) {
+    : world_(std::move(world)),
+      reward_(std::move(reward)),
+      tracker_(std::move(tracker)),
+      target_(std::move(target)),
+      rules_(rules) {
   if (!world_ || !reward_ || !tracker_ || !target_)
     throw Error("a match needs a world, a reward shape and two policies");
   for (Role r : kRoles) obs_[r].assign(world_->spec().observation[r].size(), 0.0f);

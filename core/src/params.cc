@@ -1,8 +1,8 @@
 #include "advat/params.h"
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "advat/csv.h"
 #include "advat/error.h"
@@ -11,11 +11,16 @@ namespace advat {
 
 const char* param_type_name(ParamType t) {
   switch (t) {
-    case ParamType::kInt: return "int";
-    case ParamType::kDouble: return "number";
-    case ParamType::kBool: return "bool";
-    case ParamType::kString: return "string";
-    case ParamType::kChoice: return "choice";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kDouble:
+      return "number";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kChoice:
+      return "choice";
   }
   return "?";
 }
@@ -44,8 +49,8 @@ ParamSpec ParamSpec::String(std::string name, std::string def, std::string help)
 }
 ParamSpec ParamSpec::Choice(std::string name, std::string def, std::vector<std::string> choices,
                             std::string help) {
-  return {std::move(name), ParamType::kChoice, std::move(def), 0, 0, std::move(choices),
-          std::move(help)};
+  return {std::move(name),    ParamType::kChoice, std::move(def), 0, 0,
+          std::move(choices), std::move(help)};
 }
 
 std::string ParamSpec::expected() const {
@@ -54,9 +59,12 @@ std::string ParamSpec::expected() const {
       return fmt::format("an integer in [{}, {}]", format_number(min), format_number(max));
     case ParamType::kDouble:
       return fmt::format("a number in [{}, {}]", format_number(min), format_number(max));
-    case ParamType::kBool: return "true or false";
-    case ParamType::kString: return "a string";
-    case ParamType::kChoice: return "one of " + fmt::format("{}", fmt::join(choices, ", "));
+    case ParamType::kBool:
+      return "true or false";
+    case ParamType::kString:
+      return "a string";
+    case ParamType::kChoice:
+      return "one of " + fmt::format("{}", fmt::join(choices, ", "));
   }
   return "?";
 }
@@ -70,14 +78,19 @@ std::string ParamSpec::check(const ParamValue& v) const {
     }
     case ParamType::kDouble: {
       double d;
-      if (auto* i = std::get_if<int64_t>(&v)) d = double(*i);
-      else if (auto* p = std::get_if<double>(&v)) d = *p;
-      else return expected();
+      if (auto* i = std::get_if<int64_t>(&v))
+        d = double(*i);
+      else if (auto* p = std::get_if<double>(&v))
+        d = *p;
+      else
+        return expected();
       if (!std::isfinite(d) || d < min || d > max) return expected();
       return "";
     }
-    case ParamType::kBool: return std::holds_alternative<bool>(v) ? "" : expected();
-    case ParamType::kString: return std::holds_alternative<std::string>(v) ? "" : expected();
+    case ParamType::kBool:
+      return std::holds_alternative<bool>(v) ? "" : expected();
+    case ParamType::kString:
+      return std::holds_alternative<std::string>(v) ? "" : expected();
     case ParamType::kChoice: {
       auto* s = std::get_if<std::string>(&v);
       if (!s) return expected();

@@ -1,7 +1,7 @@
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <filesystem>
-
-#include <fmt/format.h>
 
 #include "advat/error.h"
 #include "advat/learner.h"
@@ -15,8 +15,8 @@ const std::vector<std::string> kTopKeys = {"description", "scenario", "learner",
                                            "test"};
 
 bool goes_to_config(const std::string& assignment) {
-  for (const char* p : {"learner.", "validation.", "test.", "learner=", "validation=", "test=",
-                        "scenario=", "description="})
+  for (const char* p : {"learner.", "validation.", "test.",
+                        "learner=", "validation=", "test=", "scenario=", "description="})
     if (assignment.rfind(p, 0) == 0) return true;
   return false;
 }
@@ -41,8 +41,10 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   ConfigDoc doc = ConfigDoc::load_file(path);
   std::vector<std::string> scenario_overrides;
   for (const auto& o : overrides)
-    if (goes_to_config(o)) doc.apply_override(o);
-    else scenario_overrides.push_back(o);
+    if (goes_to_config(o))
+      doc.apply_override(o);
+    else
+      scenario_overrides.push_back(o);
   const YAML::Node& root = doc.root();
   if (!root.IsMap()) throw Error(doc.where(root, "") + "a training config must be a map");
   for (const auto& kv : root) {
@@ -76,8 +78,8 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
       ParamSpec::Int("episodes", 100, 1, 1000000, "greedy episodes per validation"),
       ParamSpec::Int("every", 1000, 1, int64_t(1) << 50, "global updates between validations"),
   };
-  Params v = resolve_params(doc, root["validation"], "validation", validation_specs,
-                            "validation", {});
+  Params v =
+      resolve_params(doc, root["validation"], "validation", validation_specs, "validation", {});
   if (v.get_string("scenario").empty())
     throw Error(doc.where(root["validation"], "validation") +
                 "validation.scenario is required (paper: block maps against the Nav target)");

@@ -19,16 +19,14 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir(const std::string& name) {
-  fs::path d = fs::temp_directory_path() / ("advat_a3c_test_" + name + "_" +
-                                            std::to_string(::getpid()));
+  fs::path d =
+      fs::temp_directory_path() / ("advat_a3c_test_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -135,14 +133,18 @@ TEST(Checkpoint, DamageIsReportedPrecisely) {
 }
 
 // A small AD-VAT or baseline training config in dir; returns its path.
-std::string write_config(const fs::path& dir, const std::string& target_block,
-                         int64_t updates, const std::string& reward = "pzr") {
+std::string write_config(const fs::path& dir, const std::string& target_block, int64_t updates,
+                         const std::string& reward = "pzr") {
   write(dir / "train_scenario.yaml",
         "world: {name: gridworld, map: block}\n"
-        "reward: {name: " + reward + "}\n"
-        "tracker: {policy: a3c, network: tracker_2d}\n"
-        "target: " + target_block + "\n"
-        "episode: {max_steps: 60}\n");
+        "reward: {name: " +
+            reward +
+            "}\n"
+            "tracker: {policy: a3c, network: tracker_2d}\n"
+            "target: " +
+            target_block +
+            "\n"
+            "episode: {max_steps: 60}\n");
   write(dir / "val_scenario.yaml",
         "world: {name: gridworld, map: block}\n"
         "reward: {name: pzr}\n"
@@ -151,9 +153,10 @@ std::string write_config(const fs::path& dir, const std::string& target_block,
         "episode: {max_steps: 60}\n");
   write(dir / "train.yaml",
         "scenario: train_scenario.yaml\n"
-        "learner: {name: a3c, workers: 1, global_updates: " + std::to_string(updates) +
+        "learner: {name: a3c, workers: 1, global_updates: " +
+            std::to_string(updates) +
             ", seed: 7, progress_seconds: 1000}\n"
-        "validation: {scenario: val_scenario.yaml, episodes: 3, every: 20}\n");
+            "validation: {scenario: val_scenario.yaml, episodes: 3, every: 20}\n");
   return (dir / "train.yaml").string();
 }
 
@@ -223,8 +226,9 @@ class NanLater : public RewardShape {
 
 TEST(A3cTraining, NanStopsWithAClearMessageAndKeepsResults) {
   Registry::global().rewards.add(RewardEntry{
-      "nan_later", "test only", {}, nullptr,
-      [](const Params&) -> std::unique_ptr<RewardShape> { return std::make_unique<NanLater>(); }});
+      "nan_later", "test only", {}, nullptr, [](const Params&) -> std::unique_ptr<RewardShape> {
+        return std::make_unique<NanLater>();
+      }});
   auto dir = temp_dir("nan");
   const std::string cfg = write_config(dir, "{policy: navigator}", 500, "nan_later");
   try {
@@ -259,9 +263,9 @@ TEST(A3cPolicy, CheckpointErrorsAreClear) {
                              {"target.policy=a3c", "target.checkpoint=" + ckpt});
   EXPECT_THROW(make_match(t), Error);
   // A world with other observations does not fit the network.
-  Scenario o = load_scenario((dir / "val_scenario.yaml").string(),
-                             {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
-                              "world.encoding=onehot"});
+  Scenario o =
+      load_scenario((dir / "val_scenario.yaml").string(),
+                    {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt, "world.encoding=onehot"});
   try {
     make_match(o);
     FAIL();

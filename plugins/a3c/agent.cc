@@ -1,11 +1,11 @@
 #include "a3c/agent.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "a3c/builtin_specs.h"
 #include "a3c/checkpoint.h"
@@ -28,9 +28,10 @@ std::string read_network_text(const std::string& network, const std::string& own
   if (!in) {
     std::vector<std::string> names;
     for (const auto& [k, v] : builtins) names.push_back(k);
-    throw Error(fmt::format("{}: network '{}' is neither a built-in spec{} nor a readable file; "
-                            "built-in: {}",
-                            owner, network, did_you_mean(network, names), fmt::join(names, ", ")));
+    throw Error(
+        fmt::format("{}: network '{}' is neither a built-in spec{} nor a readable file; "
+                    "built-in: {}",
+                    owner, network, did_you_mean(network, names), fmt::join(names, ", ")));
   }
   std::stringstream ss;
   ss << in.rdbuf();
@@ -48,21 +49,23 @@ AgentSetup agent_setup(const Component& agent, Role role, const WorldSpec& world
   const std::string owner = fmt::format("{} policy 'a3c'", role_name(role));
   AgentSetup s;
   s.role = role;
-  s.network = p.get_string("network").empty() ? default_network(role, world)
-                                              : p.get_string("network");
+  s.network =
+      p.get_string("network").empty() ? default_network(role, world) : p.get_string("network");
   s.network_yaml = read_network_text(s.network, owner);
   s.spec = nn::NetSpec::parse(s.network_yaml, s.network);
   s.spec.tracker_aware = p.get_bool("tracker_aware");
   s.spec.trp = p.get_bool("trp");
   if (role == Role::kTracker && (s.spec.tracker_aware || s.spec.trp))
-    throw Error(owner + ": the tracker cannot be tracker-aware or predict its own reward; it "
-                        "acts on its own observation only (paper 3.3)");
+    throw Error(owner +
+                ": the tracker cannot be tracker-aware or predict its own reward; it "
+                "acts on its own observation only (paper 3.3)");
   s.io.observation = world.observation[role];
   s.io.num_actions = world.num_actions[role];
   s.io.tracker_num_actions = world.num_actions.tracker;
   if (s.spec.tracker_aware && world.observation.tracker != world.observation.target)
-    throw Error(owner + ": a tracker-aware target needs the tracker's observation to have the "
-                        "shape of its own");
+    throw Error(owner +
+                ": a tracker-aware target needs the tracker's observation to have the "
+                "shape of its own");
   s.lr = p.get_double("lr");
   s.entropy = p.get_double("entropy");
   s.trp_weight = p.get_double("trp_weight");
@@ -97,8 +100,11 @@ int sample_action(const float* logits, int n, Rng& rng) {
 }
 
 NetPolicy::NetPolicy(std::shared_ptr<const Net> net, FloatVec params, bool greedy)
-    : net_(std::move(net)), params_(std::move(params)), greedy_(greedy),
-      state_(net_->make_state()), scratch_(net_->make_rollout(1)) {
+    : net_(std::move(net)),
+      params_(std::move(params)),
+      greedy_(greedy),
+      state_(net_->make_state()),
+      scratch_(net_->make_rollout(1)) {
   if (params_.size() != net_->num_params())
     throw Error(fmt::format("network has {} parameters, weights have {}", net_->num_params(),
                             params_.size()));
@@ -113,8 +119,11 @@ int NetPolicy::act(const PolicyInput& in, Rng& rng) {
 
 LearningPolicy::LearningPolicy(std::shared_ptr<const Net> net, const float* local_params,
                                int rollout_steps)
-    : net_(std::move(net)), params_(local_params), state_(net_->make_state()),
-      rollout_(net_->make_rollout(rollout_steps)), scratch_(net_->make_rollout(1)) {
+    : net_(std::move(net)),
+      params_(local_params),
+      state_(net_->make_state()),
+      rollout_(net_->make_rollout(rollout_steps)),
+      scratch_(net_->make_rollout(1)) {
   actions_.reserve(rollout_steps);
 }
 

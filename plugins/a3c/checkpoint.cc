@@ -1,11 +1,11 @@
 #include "a3c/checkpoint.h"
 
+#include <fmt/format.h>
+
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "advat/csv.h"
 #include "advat/error.h"
@@ -78,8 +78,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
   header << YAML::Key << "global_updates" << YAML::Value << c.global_updates;
   header << YAML::Key << "env_steps" << YAML::Value << c.env_steps;
   header << YAML::Key << "wall_seconds" << YAML::Value << format_number(c.wall_seconds);
-  header << YAML::Key << "best_validation_ar" << YAML::Value
-         << format_number(c.best_validation_ar);
+  header << YAML::Key << "best_validation_ar" << YAML::Value << format_number(c.best_validation_ar);
   header << YAML::Key << "validations" << YAML::Value << c.validations;
   header << YAML::Key << "agents" << YAML::Value << YAML::BeginSeq;
   for (const auto& a : c.agents) {
@@ -108,8 +107,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& c) {
     if (a.m.size() != a.params.size() || a.v.size() != a.params.size() ||
         a.vmax.size() != a.params.size())
       throw Error(path + ": inconsistent optimiser state for the " + a.role);
-    put_floats(out, a.params), put_floats(out, a.m), put_floats(out, a.v),
-        put_floats(out, a.vmax);
+    put_floats(out, a.params), put_floats(out, a.m), put_floats(out, a.v), put_floats(out, a.vmax);
   }
   put(out, fnv1a(out.data(), out.size()));
   write_file_atomic(path, out);

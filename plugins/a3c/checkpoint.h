@@ -7,11 +7,11 @@
 // float blobs (per agent: params, m, v, vmax) | u64 FNV-1a hash of all preceding bytes.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "a3c/shared_adam.h"
 #include "advat/types.h"

@@ -4,6 +4,12 @@
 // learns; the target learns too when it is an a3c agent (AD-VAT), else it plays its
 // scripted policy (the paper's Ram / Nav baselines). A "global update" is one worker's
 // rollout update (of every learning agent at once).
+#include "advat/learner.h"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <Eigen/Core>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -11,10 +17,6 @@
 #include <filesystem>
 #include <mutex>
 #include <thread>
-#include <unistd.h>
-
-#include <Eigen/Core>
-#include <fmt/format.h>
 
 #include "a3c/agent.h"
 #include "a3c/checkpoint.h"
@@ -22,7 +24,6 @@
 #include "a3c/shared_adam.h"
 #include "advat/csv.h"
 #include "advat/error.h"
-#include "advat/learner.h"
 #include "advat/metrics.h"
 #include "advat/registry.h"
 
@@ -149,9 +150,10 @@ void A3cLearner::setup(const TrainRun& run) {
   cfg_ = LearnerConfig::from(run.learner);
   const Scenario& s = run.train;
   if (!learns(s.agent.tracker))
-    throw Error(fmt::format("{}: the tracker must learn: set tracker.policy to a3c without a "
-                            "checkpoint (it is '{}')",
-                            s.source, s.agent.tracker.name));
+    throw Error(
+        fmt::format("{}: the tracker must learn: set tracker.policy to a3c without a "
+                    "checkpoint (it is '{}')",
+                    s.source, s.agent.tracker.name));
   for (Role r : kRoles) {
     if (!learns(s.agent[r])) continue;
     auto a = std::make_unique<LearningAgent>();
@@ -171,9 +173,10 @@ void A3cLearner::setup(const TrainRun& run) {
     for (auto& a : agents_) {
       const AgentCheckpoint* ac = c.find(role_name(a->setup.role));
       if (!ac || ac->params.size() != a->shared->params.size())
-        throw Error(fmt::format("{}: does not match this run's {} network; resume needs the "
-                                "same config",
-                                path, role_name(a->setup.role)));
+        throw Error(
+            fmt::format("{}: does not match this run's {} network; resume needs the "
+                        "same config",
+                        path, role_name(a->setup.role)));
       a->shared->params = ac->params, a->shared->m = ac->m, a->shared->v = ac->v,
       a->shared->vmax = ac->vmax;
       a->shared->step = ac->adam_step;
@@ -209,8 +212,8 @@ Checkpoint A3cLearner::snapshot(int64_t update) const {
     ac.adam_step = a->shared->step.load();
     for (float x : ac.params)
       if (!std::isfinite(x))
-        throw Error(fmt::format("the {}'s weights hold NaN or inf at update {}; not saved",
-                                ac.role, update));
+        throw Error(fmt::format("the {}'s weights hold NaN or inf at update {}; not saved", ac.role,
+                                update));
     c.agents.push_back(std::move(ac));
   }
   return c;
@@ -280,10 +283,9 @@ bool A3cLearner::update_agent(WorkerAgent& wa, bool done, const Match& match, in
   lc.trp_weight = wa.agent->setup.trp_weight;
   const bool trp = net.has_trp();
   nn::A3cLossTerms terms = nn::a3c_loss<float>(
-      lc, T, net.num_actions(), ro.logits(), pol.actions().data(), ro.values(),
-      wa.rewards.data(), bootstrap, trp ? ro.trp() : nullptr,
-      trp ? wa.trp_targets.data() : nullptr, ro.d_logits(), ro.d_values(),
-      trp ? ro.d_trp() : nullptr);
+      lc, T, net.num_actions(), ro.logits(), pol.actions().data(), ro.values(), wa.rewards.data(),
+      bootstrap, trp ? ro.trp() : nullptr, trp ? wa.trp_targets.data() : nullptr, ro.d_logits(),
+      ro.d_values(), trp ? ro.d_trp() : nullptr);
   std::fill(wa.grads.begin(), wa.grads.end(), 0.f);
   net.backward(wa.local.data(), ro, ro.d_logits(), ro.d_values(), trp ? ro.d_trp() : nullptr,
                wa.grads.data());
@@ -292,12 +294,12 @@ bool A3cLearner::update_agent(WorkerAgent& wa, bool done, const Match& match, in
           .cast<double>()
           .squaredNorm();
   if (!std::isfinite(terms.total) || !std::isfinite(norm2)) {
-    fail(fmt::format("the {}'s {} became {} at global update {} (worker {}); stopped. The last "
-                     "good checkpoint is {}/last.ckpt and every finished row of metrics.csv is "
-                     "kept",
-                     role_name(role), std::isfinite(terms.total) ? "gradient" : "loss",
-                     std::isnan(terms.total) || std::isnan(norm2) ? "NaN" : "inf", update, w,
-                     run_->out_dir));
+    fail(fmt::format(
+        "the {}'s {} became {} at global update {} (worker {}); stopped. The last "
+        "good checkpoint is {}/last.ckpt and every finished row of metrics.csv is "
+        "kept",
+        role_name(role), std::isfinite(terms.total) ? "gradient" : "loss",
+        std::isnan(terms.total) || std::isnan(norm2) ? "NaN" : "inf", update, w, run_->out_dir));
     return false;
   }
   if (cfg_.grad_clip > 0 && norm2 > cfg_.grad_clip * cfg_.grad_clip) {
@@ -340,8 +342,8 @@ void A3cLearner::worker_loop(int w) {
     uint64_t episode = 0;
     const uint64_t resume_round = uint64_t(start_updates_);
     auto next_episode = [&] {
-      match.reset(derive_seed(cfg_.seed, kWorkerStream, uint64_t(w) * 1000003 + resume_round,
-                              episode++));
+      match.reset(
+          derive_seed(cfg_.seed, kWorkerStream, uint64_t(w) * 1000003 + resume_round, episode++));
     };
     next_episode();
     const int64_t validate_every = run_->validation_every;
@@ -392,13 +394,17 @@ void A3cLearner::progress_line(bool final) {
   const double frac = double(u) / double(cfg_.global_updates);
   const double eta = done_u > 0 ? secs * double(cfg_.global_updates - u) / double(done_u) : 0;
   const double ar = last_val_ar_.load(), el = last_val_el_.load();
-  std::string val = std::isnan(ar) ? "val AR -   EL -  " : fmt::format("val AR {:6.1f} EL {:5.1f}", ar, el);
-  std::string line = fmt::format("updates {:>8}/{} ({:3.0f}%)  env steps {:>10}  {:>7.0f} steps/s  "
-                                 "{}  ETA {:.0f}s",
-                                 u, cfg_.global_updates, 100 * frac, env_steps_.load(),
-                                 secs > 0 ? steps / secs : 0.0, val, final ? 0.0 : eta);
-  if (tty_) std::fprintf(stderr, "\r%s%s", line.c_str(), final ? "\n" : "");
-  else std::fprintf(stderr, "%s\n", line.c_str());
+  std::string val =
+      std::isnan(ar) ? "val AR -   EL -  " : fmt::format("val AR {:6.1f} EL {:5.1f}", ar, el);
+  std::string line = fmt::format(
+      "updates {:>8}/{} ({:3.0f}%)  env steps {:>10}  {:>7.0f} steps/s  "
+      "{}  ETA {:.0f}s",
+      u, cfg_.global_updates, 100 * frac, env_steps_.load(), secs > 0 ? steps / secs : 0.0, val,
+      final ? 0.0 : eta);
+  if (tty_)
+    std::fprintf(stderr, "\r%s%s", line.c_str(), final ? "\n" : "");
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
 }
 
@@ -412,7 +418,8 @@ void A3cLearner::train(const TrainRun& run) {
                                "val_success_rate", "target_trp_loss", "best"},
       run.resume);
   tty_ = ::isatty(2);
-  fmt::print(stderr, "training {} with {} worker(s), {} global updates; tracker: {} ({} weights){}\n",
+  fmt::print(stderr,
+             "training {} with {} worker(s), {} global updates; tracker: {} ({} weights){}\n",
              run.train.source, cfg_.workers, cfg_.global_updates, tracker_->setup.network,
              tracker_->net->num_params(),
              target_ ? fmt::format("; target learns: {} ({} weights, tracker_aware={}, trp={})",

@@ -3,11 +3,10 @@
 // concurrent updates of the same float may interleave, which A3C tolerates by design.
 #pragma once
 
+#include <Eigen/Core>
 #include <atomic>
 #include <cstdint>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace advat::a3c {
 

@@ -50,8 +50,14 @@ TEST(Csv, WrongColumnCountThrows) {
 
 TEST(Csv, AppendChecksHeader) {
   const std::string path = temp_path("advat_csv_append.csv");
-  { CsvWriter w(path, {"a", "b"}); w.row() << 1 << 2; }
-  { CsvWriter w(path, {"a", "b"}, /*append=*/true); w.row() << 3 << 4; }
+  {
+    CsvWriter w(path, {"a", "b"});
+    w.row() << 1 << 2;
+  }
+  {
+    CsvWriter w(path, {"a", "b"}, /*append=*/true);
+    w.row() << 3 << 4;
+  }
   EXPECT_EQ(read_csv(path).size(), 3u);
   EXPECT_THROW(CsvWriter(path, {"a", "c"}, true), Error);
   std::filesystem::remove(path);

@@ -97,8 +97,7 @@ TEST(Match, TargetSeesTheTrackersActionOfThisStep) {
 
 TEST(Match, TruncatesAtMaxStepsWhenTargetStaysClose) {
   Match m(std::make_unique<LineWorld>(), std::make_unique<DistanceReward>(),
-          std::make_unique<ScriptedPolicy>(1), std::make_unique<ScriptedPolicy>(1),
-          rules(7, 3, 2));
+          std::make_unique<ScriptedPolicy>(1), std::make_unique<ScriptedPolicy>(1), rules(7, 3, 2));
   EpisodeStats e = m.play_episode(3);
   EXPECT_EQ(e.length, 7);
   EXPECT_TRUE(e.truncated);
@@ -167,8 +166,7 @@ TEST(Match, SameSeedSameEpisodeAndAgentsHaveSeparateStreams) {
 
 TEST(Match, OutOfRangeActionIsAClearError) {
   Match m(std::make_unique<LineWorld>(), std::make_unique<DistanceReward>(),
-          std::make_unique<ScriptedPolicy>(9), std::make_unique<ScriptedPolicy>(0),
-          rules(5, 5, 5));
+          std::make_unique<ScriptedPolicy>(9), std::make_unique<ScriptedPolicy>(0), rules(5, 5, 5));
   m.reset(1);
   try {
     m.step();
@@ -179,14 +177,14 @@ TEST(Match, OutOfRangeActionIsAClearError) {
 }
 
 TEST(EpisodeRules, FamilyDefaultsFollowThePaper) {
-  EpisodeRules grid = EpisodeRules::from(
-      Params::defaults(EpisodeRules::specs(WorldFamily::kGrid2d), "episode"));
+  EpisodeRules grid =
+      EpisodeRules::from(Params::defaults(EpisodeRules::specs(WorldFamily::kGrid2d), "episode"));
   EXPECT_EQ(grid.max_steps, 500);
   EXPECT_EQ(grid.lost_steps, 10);
   EXPECT_EQ(grid.lost_rule, EpisodeRules::LostRule::kDistance);
   EXPECT_DOUBLE_EQ(grid.lost_distance, 6.0);
-  EpisodeRules three = EpisodeRules::from(
-      Params::defaults(EpisodeRules::specs(WorldFamily::kPhysics3d), "episode"));
+  EpisodeRules three =
+      EpisodeRules::from(Params::defaults(EpisodeRules::specs(WorldFamily::kPhysics3d), "episode"));
   EXPECT_EQ(three.lost_rule, EpisodeRules::LostRule::kReward);
   EXPECT_EQ(three.lost_steps, 20);
 }

@@ -11,8 +11,8 @@ namespace {
 TEST(Rng, SameSeedSameStreamDifferentSeedDifferentStream) {
   Rng a(42), b(42), c(43);
   std::vector<uint64_t> va, vb, vc;
-  for (int i = 0; i < 100; ++i) va.push_back(a.next_u64()), vb.push_back(b.next_u64()),
-                                vc.push_back(c.next_u64());
+  for (int i = 0; i < 100; ++i)
+    va.push_back(a.next_u64()), vb.push_back(b.next_u64()), vc.push_back(c.next_u64());
   EXPECT_EQ(va, vb);
   EXPECT_NE(va, vc);
 }

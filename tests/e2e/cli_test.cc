@@ -1,7 +1,6 @@
 // End-to-end tests of the `advat` executable: every bad input gives exit code 2 and one line
 // on stderr that names the problem; the happy paths write the files the docs promise.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -68,15 +67,16 @@ void expect_user_error(const Result& r, const std::vector<std::string>& fragment
 }
 
 TEST(Cli, MissingScenarioFile) {
-  expect_user_error(advat("eval /nonexistent/s.yaml --episodes 1 --out " +
-                          (scratch() / "e0").string()),
-                    {"/nonexistent/s.yaml", "cannot read"});
+  expect_user_error(
+      advat("eval /nonexistent/s.yaml --episodes 1 --out " + (scratch() / "e0").string()),
+      {"/nonexistent/s.yaml", "cannot read"});
 }
 
 TEST(Cli, UnknownKeyNamesFileLineAndSuggestion) {
   const fs::path s = scratch() / "typo.yaml";
-  write(s, "world: {name: gridworld}\nreward:\n  name: pzr\n  zeat: 2\ntracker: {policy: oracle}\n"
-           "target: {policy: navigator}\n");
+  write(s,
+        "world: {name: gridworld}\nreward:\n  name: pzr\n  zeat: 2\ntracker: {policy: oracle}\n"
+        "target: {policy: navigator}\n");
   expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "e1").string()),
                     {s.string() + ":4:3", "unknown key 'zeat'", "did you mean 'zeta'"});
 }
@@ -111,7 +111,8 @@ TEST(Cli, PluginErrors) {
 TEST(Cli, PluginPolicyPlaysThroughTheFlag) {
   Result r = advat(std::string("--plugin ") + SAMPLE_PLUGIN +
                    " eval scenarios/grid_block_nav.yaml target.policy=sample_scripted "
-                   "--episodes 2 --out " + (scratch() / "plugin").string());
+                   "--episodes 2 --out " +
+                   (scratch() / "plugin").string());
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("sample_scripted"), std::string::npos) << r.out;
 }
@@ -123,16 +124,16 @@ TEST(Cli, MissingCheckpointIsAClearError) {
 
 TEST(Cli, EvalWritesCsvResolvedConfigAndTable) {
   const fs::path out = scratch() / "eval";
-  Result r = advat("eval scenarios/grid_block_nav.yaml --episodes 5 --seed 3 --out " +
-                   out.string());
+  Result r =
+      advat("eval scenarios/grid_block_nav.yaml --episodes 5 --seed 3 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("oracle"), std::string::npos);
   EXPECT_NE(r.out.find("AR"), std::string::npos);
   auto eval = advat::read_csv((out / "eval.csv").string());
   ASSERT_EQ(eval.size(), 6u);
-  EXPECT_EQ(eval[0], (std::vector<std::string>{"scenario", "world", "map_kind", "tracker",
-                                               "target", "seed", "episode", "ar", "el",
-                                               "terminated", "truncated", "success"}));
+  EXPECT_EQ(eval[0], (std::vector<std::string>{"scenario", "world", "map_kind", "tracker", "target",
+                                               "seed", "episode", "ar", "el", "terminated",
+                                               "truncated", "success"}));
   auto summary = advat::read_csv((out / "summary.csv").string());
   ASSERT_EQ(summary.size(), 2u);
   EXPECT_EQ(summary[1][5], "5");
@@ -153,9 +154,13 @@ TEST(Cli, OracleTracksAndRandomDoesNot) {
     return std::stod(advat::read_csv((dir / "summary.csv").string())[1][6]);
   };
   ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml --episodes 10 --out " +
-                  (scratch() / "oracle").string()).code, 0);
+                  (scratch() / "oracle").string())
+                .code,
+            0);
   ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml tracker.policy=random --episodes 10 --out " +
-                  (scratch() / "random").string()).code, 0);
+                  (scratch() / "random").string())
+                .code,
+            0);
   EXPECT_GT(summary_ar(scratch() / "oracle"), 200);
   EXPECT_LT(summary_ar(scratch() / "random"), 50);
 }
@@ -163,7 +168,9 @@ TEST(Cli, OracleTracksAndRandomDoesNot) {
 TEST(Cli, OracleKeepsTheTargetIn3d) {
   const fs::path out = scratch() / "ode";
   ASSERT_EQ(advat("eval scenarios/ode_dr_room.yaml --episodes 2 episode.max_steps=200 --out " +
-                  out.string()).code, 0);
+                  out.string())
+                .code,
+            0);
   const auto summary = advat::read_csv((out / "summary.csv").string());
   EXPECT_GT(std::stod(summary[1][6]), 100) << "AR of the 3D standoff oracle vs Nav";
 }
@@ -203,17 +210,20 @@ TEST(Cli, TrainRefusesToOverwriteARunAndExperimentChecksSettings) {
 
 TEST(Cli, Short3dAdvatTrainingRunsEndToEnd) {
   const fs::path out = scratch() / "train3d";
-  Result r = advat("train configs/advat_3d.yaml --budget 4 --workers 2 episode.max_steps=40 "
-                   "validation.episodes=1 validation.every=2 --out " + out.string());
+  Result r = advat(
+      "train configs/advat_3d.yaml --budget 4 --workers 2 episode.max_steps=40 "
+      "validation.episodes=1 validation.every=2 --out " +
+      out.string());
   ASSERT_EQ(r.code, 0) << r.err;
   auto metrics = advat::read_csv((out / "metrics.csv").string());
   ASSERT_EQ(metrics.size(), 3u);  // validations at updates 2 and 4
   EXPECT_EQ(metrics[2][0], "4");
   EXPECT_TRUE(fs::exists(out / "best.ckpt"));
   // The trained 3D tracker plays from its checkpoint.
-  Result e = advat("eval scenarios/ode_snow_village_nav.yaml --episodes 1 episode.max_steps=30 "
-                   "tracker.checkpoint=" + (out / "best.ckpt").string() + " --out " +
-                   (scratch() / "eval3d").string());
+  Result e = advat(
+      "eval scenarios/ode_snow_village_nav.yaml --episodes 1 episode.max_steps=30 "
+      "tracker.checkpoint=" +
+      (out / "best.ckpt").string() + " --out " + (scratch() / "eval3d").string());
   EXPECT_EQ(e.code, 0) << e.err;
 }
 

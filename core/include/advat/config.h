@@ -9,12 +9,12 @@
 // "command line 'key=value': ", and says what was expected.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "advat/match.h"
 #include "advat/params.h"
@@ -30,7 +30,7 @@ struct Component {
 struct Scenario {
   std::string source;  // path it was read from
   Component world, reward, episode;
-  PerRole<Component> agent;  // agent[Role::kTracker].name is the tracker's policy
+  PerRole<Component> agent;          // agent[Role::kTracker].name is the tracker's policy
   std::vector<std::string> plugins;  // as resolved paths
   WorldSpec world_spec;
 };

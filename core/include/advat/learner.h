@@ -17,10 +17,10 @@ struct TrainRun {
   Scenario validation;      // where the tracker is validated (greedy), e.g. vs Nav on blocks
   int validation_episodes = 100;
   int64_t validation_every = 0;  // global updates between validations
-  Params learner;           // the learner's resolved parameters
+  Params learner;                // the learner's resolved parameters
   std::string learner_name;
   std::string out_dir;
-  bool resume = false;      // continue from out_dir's last checkpoint
+  bool resume = false;  // continue from out_dir's last checkpoint
   // After training: the best tracker is evaluated in these scenarios (their trackers are
   // replaced by it), test_episodes each.
   std::vector<Scenario> test;
@@ -40,8 +40,9 @@ class Learner {
 
 // Loads a training config (YAML): top-level keys `scenario` (a path, relative to the
 // config file), `learner` (name: + params), `validation`
-// (scenario, episodes, every) and `test` (scenarios, episodes). Overrides `learner.x=..`, `validation.x=..`, `test.x=..` go to the config,
-// all others (world., reward., tracker., target., episode.) to the training scenario.
+// (scenario, episodes, every) and `test` (scenarios, episodes). Overrides `learner.x=..`,
+// `validation.x=..`, `test.x=..` go to the config, all others (world., reward., tracker., target.,
+// episode.) to the training scenario.
 TrainRun load_train_config(const std::string& path, const std::vector<std::string>& overrides);
 
 }  // namespace advat

@@ -29,12 +29,12 @@ struct EpisodeRules {
 };
 
 struct Transition {
-  int t = 0;                  // index of this step, from 0
+  int t = 0;  // index of this step, from 0
   JointAction action;
   JointReward reward;
-  Relation relation;          // after the move
-  PerRole<Pose> pose;         // after the move
-  int lost_steps = 0;         // consecutive lost steps so far
+  Relation relation;   // after the move
+  PerRole<Pose> pose;  // after the move
+  int lost_steps = 0;  // consecutive lost steps so far
   bool terminated = false, truncated = false;
   bool done() const { return terminated || truncated; }
 };
@@ -42,9 +42,9 @@ struct Transition {
 struct EpisodeStats {
   double tracker_return = 0;  // AR: summed tracker reward
   double target_return = 0;
-  int length = 0;             // EL
+  int length = 0;  // EL
   bool terminated = false, truncated = false;
-  bool success = false;       // the episode reached max_steps
+  bool success = false;  // the episode reached max_steps
 };
 
 class StepObserver {

@@ -18,8 +18,12 @@ class Occupancy {
   Occupancy() = default;
   Occupancy(int width, int height, double cell_size = 1.0, double origin_x = 0.0,
             double origin_y = 0.0)
-      : width_(width), height_(height), cell_size_(cell_size), origin_x_(origin_x),
-        origin_y_(origin_y), blocked_(static_cast<size_t>(width) * height, 0) {}
+      : width_(width),
+        height_(height),
+        cell_size_(cell_size),
+        origin_x_(origin_x),
+        origin_y_(origin_y),
+        blocked_(static_cast<size_t>(width) * height, 0) {}
 
   int width() const { return width_; }
   int height() const { return height_; }

@@ -12,8 +12,8 @@ namespace advat {
 
 struct PolicyInput {
   Role role = Role::kTracker;
-  int t = 0;                          // step index within the episode, from 0
-  const float* observation = nullptr; // own observation, spec().observation[role] floats
+  int t = 0;                           // step index within the episode, from 0
+  const float* observation = nullptr;  // own observation, spec().observation[role] floats
   // Only for the target: the tracker's observation and chosen action of this step.
   const float* tracker_observation = nullptr;
   int tracker_action = -1;

@@ -35,7 +35,7 @@ struct RewardEntry {
 struct PolicyEntry {
   std::string name, summary;
   ParamSpecs params;
-  bool for_tracker = true, for_target = true;  // which roles it may play
+  bool for_tracker = true, for_target = true;                         // which roles it may play
   std::function<void(const WorldSpec&, ParamSpecs&)> adapt_defaults;  // optional
   // Optional: role-dependent defaults (e.g. a learned target's higher entropy weight);
   // applied after adapt_defaults.
@@ -78,16 +78,18 @@ class Registry {
 namespace detail {
 struct Registrar {
   template <typename F>
-  explicit Registrar(F&& f) { f(Registry::global()); }
+  explicit Registrar(F&& f) {
+    f(Registry::global());
+  }
 };
 }  // namespace detail
 
 #define ADVAT_CONCAT_INNER(a, b) a##b
 #define ADVAT_CONCAT(a, b) ADVAT_CONCAT_INNER(a, b)
 // Usage: ADVAT_REGISTER(worlds, WorldEntry{...});  at namespace scope in a .cc file.
-#define ADVAT_REGISTER(table, ...)                                              \
-  static const ::advat::detail::Registrar ADVAT_CONCAT(advat_registrar_, __LINE__)( \
-      [](::advat::Registry& r) { r.table.add(__VA_ARGS__); })
+#define ADVAT_REGISTER(table, ...)                      \
+  static const ::advat::detail::Registrar ADVAT_CONCAT( \
+      advat_registrar_, __LINE__)([](::advat::Registry& r) { r.table.add(__VA_ARGS__); })
 #define ADVAT_REGISTER_WORLD(...) ADVAT_REGISTER(worlds, __VA_ARGS__)
 #define ADVAT_REGISTER_REWARD(...) ADVAT_REGISTER(rewards, __VA_ARGS__)
 #define ADVAT_REGISTER_POLICY(...) ADVAT_REGISTER(policies, __VA_ARGS__)

@@ -19,14 +19,14 @@ enum class WorldFamily { kGrid2d, kPhysics3d };
 const char* family_name(WorldFamily f);
 
 struct WorldSpec {
-  std::string name;                       // registry name, e.g. "gridworld"
+  std::string name;  // registry name, e.g. "gridworld"
   WorldFamily family = WorldFamily::kGrid2d;
-  PerRole<Shape> observation;             // per-role observation tensor shape
-  PerRole<int> num_actions;               // discrete actions per role
+  PerRole<Shape> observation;  // per-role observation tensor shape
+  PerRole<int> num_actions;    // discrete actions per role
   PerRole<std::vector<std::string>> action_names;
-  std::string distance_unit = "cells";    // "cells" or "m"
-  double max_move_per_step = 1.0;         // bound on |pose change| per step, world units
-  int noop_action = -1;                   // the action that leaves an agent in place, or -1
+  std::string distance_unit = "cells";  // "cells" or "m"
+  double max_move_per_step = 1.0;       // bound on |pose change| per step, world units
+  int noop_action = -1;                 // the action that leaves an agent in place, or -1
 };
 
 // What a scripted policy may read of the true state. Worlds implement it; policies get a
