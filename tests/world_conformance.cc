@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "advat/registry.h"
 #include "advat/rng.h"
 
 namespace advat {
@@ -437,6 +438,13 @@ void check_world_conformance(const WorldFactory& make_world, const RewardFactory
   ASSERT_NO_FATAL_FAILURE(check_episode_rules(make_world, make_reward, opts));
   ASSERT_NO_FATAL_FAILURE(check_world_replay(make_world, opts));
   ASSERT_NO_FATAL_FAILURE(check_view_hooks(make_world, opts));
+}
+
+std::unique_ptr<RewardShape> registered_reward(const std::string& name, const WorldSpec& world) {
+  const RewardEntry& e = Registry::global().rewards.get(name);
+  ParamSpecs specs = e.params;
+  if (e.adapt_defaults) e.adapt_defaults(world, specs);
+  return e.make(Params::defaults(specs, "reward '" + name + "'"));
 }
 
 }  // namespace advat

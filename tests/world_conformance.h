@@ -45,4 +45,8 @@ class ConformanceRandomPolicy : public Policy {
   int num_actions_;
 };
 
+// The registered reward `name` with the defaults of `world`'s family (e.g. Table 2's 3D
+// row for a 3D world); the test must link the plugin that registers it.
+std::unique_ptr<RewardShape> registered_reward(const std::string& name, const WorldSpec& world);
+
 }  // namespace advat

@@ -26,24 +26,8 @@ using StartRule = GridWorldConfig::StartRule;
 
 constexpr int kView = 13, kHalf = 6;
 
-// Stand-in for the rewards plugin's pzr (2D reference form) when that plugin is not built.
-class LocalPzr : public RewardShape {
- public:
-  JointReward operator()(const Relation& rel) const override {
-    const double r1 = std::clamp(1.0 - 2.0 * rel.rho / 6.0, -1.0, 1.0);
-    const double r2 = std::clamp(-r1 - std::max(rel.rho - 6.0, 0.0) / 6.0, -1.0, 1.0);
-    return {r1, r2};
-  }
-  double bound() const override { return 1.0; }
-};
-
 std::unique_ptr<RewardShape> make_reward() {
-  const auto& rewards = Registry::global().rewards;
-  if (rewards.has("pzr")) {
-    const RewardEntry& e = rewards.get("pzr");
-    return e.make(Params::defaults(e.params, "reward 'pzr'"));
-  }
-  return std::make_unique<LocalPzr>();
+  return registered_reward("pzr", GridWorld().spec());
 }
 
 GridWorldConfig config(MapKind map, Encoding enc = Encoding::kRaw) {

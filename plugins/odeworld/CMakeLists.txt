@@ -6,10 +6,6 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 advat_plugin(advat_odeworld SOURCES odeworld.cc scene.cc renderer.cc
              LIBS PkgConfig::ODE PkgConfig::OSMESA)
 
-set(odeworld_test_libs advat_odeworld)
-if(TARGET advat_rewards)
-  list(APPEND odeworld_test_libs advat_rewards)
-endif()
-advat_test(odeworld_test SOURCES odeworld_test.cc LIBS ${odeworld_test_libs})
+advat_test(odeworld_test SOURCES odeworld_test.cc LIBS advat_odeworld advat_rewards)
 
 advat_bench(ode_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/ode_bench.cc LIBS advat_odeworld)

@@ -29,29 +29,8 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-// Table 2's 3D PZR, for when the rewards plugin is not linked.
-class LocalPzr3d : public RewardShape {
- public:
-  JointReward operator()(const Relation& rel) const override {
-    const double r1 = std::clamp(
-        1.0 - 2.0 * std::fabs(rel.rho - 2.5) / 5.0 - 2.0 * std::fabs(rel.theta) / 90.0, -1.0, 1.0);
-    const double r2 = std::clamp(
-        -r1 - 2.0 * std::max(rel.rho - 5.0, 0.0) - 2.0 * std::max(std::fabs(rel.theta) - 45.0, 0.0),
-        -1.0, 1.0);
-    return {r1, r2};
-  }
-  double bound() const override { return 1.0; }
-};
-
 std::unique_ptr<RewardShape> make_reward() {
-  const auto& rewards = Registry::global().rewards;
-  if (rewards.has("pzr")) {
-    const RewardEntry& e = rewards.get("pzr");
-    ParamSpecs specs = e.params;
-    if (e.adapt_defaults) e.adapt_defaults(OdeWorld().spec(), specs);
-    return e.make(Params::defaults(specs, "reward 'pzr'"));
-  }
-  return std::make_unique<LocalPzr3d>();
+  return registered_reward("pzr", OdeWorld().spec());
 }
 
 OdeWorldConfig config(SceneKind kind, bool randomize = false) {
