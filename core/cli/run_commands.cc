@@ -44,6 +44,9 @@ std::vector<Scenario> load_all(const Inputs& in) {
 
 int run_eval(const EvalOptions& o) {
   const std::vector<Scenario> scenarios = load_all(o.inputs);
+  // Build every match once first, so a bad checkpoint or policy fails before anything is
+  // written into the output directory.
+  for (const auto& s : scenarios) make_match(s);
   make_dirs(o.out);
   for (const auto& s : scenarios) {
     const std::string name =

@@ -118,8 +118,12 @@ TEST(Cli, PluginPolicyPlaysThroughTheFlag) {
 }
 
 TEST(Cli, MissingCheckpointIsAClearError) {
-  expect_user_error(advat("eval scenarios/grid_block_nav.yaml tracker.checkpoint=/no/such.ckpt"),
+  const fs::path out = scratch() / "no_ckpt";
+  expect_user_error(advat("eval scenarios/grid_block_nav.yaml tracker.checkpoint=/no/such.ckpt "
+                          "--out " +
+                          out.string()),
                     {"/no/such.ckpt", "no such checkpoint", "tracker"});
+  EXPECT_FALSE(fs::exists(out)) << "a failed eval must not write into its output directory";
 }
 
 TEST(Cli, EvalWritesCsvResolvedConfigAndTable) {
