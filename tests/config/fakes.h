@@ -3,6 +3,11 @@
 // defaults, and scripted policies with role restrictions.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 namespace advat::testing {
@@ -23,5 +28,23 @@ inline constexpr const char* kFakeOther = "fake_other";
 
 // A minimal valid scenario over the fakes.
 std::string fake_scenario_text();
+
+// A fresh directory per test (removed afterwards) for scenario files and their plugins.
+class TempDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("advat_config_test_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+    return (dir_ / name).string();
+  }
+  std::filesystem::path dir_;
+};
 
 }  // namespace advat::testing

@@ -28,22 +28,7 @@ std::string load_error(const std::string& path) {
   return "";
 }
 
-class PluginTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("advat_plugin_test_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    std::ofstream(dir_ / name) << text;
-    return (dir_ / name).string();
-  }
-  fs::path dir_;
-};
+using PluginTest = testing::TempDirTest;
 
 TEST_F(PluginTest, ScenarioPluginsListMakesItsNamesUsable) {
   // Relative to the scenario file, not to the working directory.
