@@ -178,6 +178,12 @@ void MaxPool2d<S>::backward(const S* params, const S* x, const S* y, const S* ca
   if (dx == nullptr) return;
   const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
   std::fill(dx, dx + size_t(n) * this->in_size_, S(0));
+  // The gradient goes to the first window element equal to the maximum, the one forward
+  // kept. Channels are contiguous in HWC, so the window is walked in forward's order with
+  // the channel loop innermost and a per-channel 0/1 "still open" mask: branch-free and
+  // vectorised. (A search per channel mispredicted on every window and cost a fifth of a
+  // 3D update.)
+  constexpr int kChunk = 64;
   for (int j = 0; j < n; ++j) {
     const S* xj = x + size_t(j) * this->in_size_;
     const S* yj = y + size_t(j) * this->out_size_;
@@ -187,17 +193,20 @@ void MaxPool2d<S>::backward(const S* params, const S* x, const S* y, const S* ca
       for (int ox = 0; ox < wo; ++ox) {
         const size_t o = (size_t(oy) * wo + ox) * c;
         const size_t base = (size_t(oy * stride_) * in_.w + ox * stride_) * c;
-        for (int ci = 0; ci < c; ++ci) {
-          // The first window element equal to the maximum is the one forward kept.
-          size_t arg = base + ci;
-          for (int q = 0; q < k_ * k_; ++q) {
-            const size_t i = base + (size_t(q / k_) * in_.w + q % k_) * c + ci;
-            if (xj[i] == yj[o + ci]) {
-              arg = i;
-              break;
+        for (int c0 = 0; c0 < c; c0 += kChunk) {
+          const int len = std::min(kChunk, c - c0);
+          const S* ym = yj + o + c0;
+          const S* g = dyj + o + c0;
+          Eigen::Array<S, Eigen::Dynamic, 1, 0, kChunk, 1> open, hit;  // no heap: max kChunk
+          open.setOnes(len);
+          for (int ky = 0; ky < k_; ++ky) {
+            for (int kx = 0; kx < k_; ++kx) {
+              const size_t i = base + (size_t(ky) * in_.w + kx) * c + c0;
+              hit = (CArrMap<S>(xj + i, len) == CArrMap<S>(ym, len)).select(open, S(0));
+              ArrMap<S>(dxj + i, len) += (hit > S(0)).select(CArrMap<S>(g, len), S(0));
+              open -= hit;
             }
           }
-          dxj[arg] += dyj[o + ci];
         }
       }
     }

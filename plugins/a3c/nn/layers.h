@@ -39,6 +39,10 @@ template <typename S>
 using VecMap = Eigen::Map<Vec<S>>;
 template <typename S>
 using CVecMap = Eigen::Map<const Vec<S>>;
+template <typename S>
+using ArrMap = Eigen::Map<Eigen::Array<S, Eigen::Dynamic, 1>>;
+template <typename S>
+using CArrMap = Eigen::Map<const Eigen::Array<S, Eigen::Dynamic, 1>>;
 
 // One named slice of the flat parameter array.
 struct ParamBlock {

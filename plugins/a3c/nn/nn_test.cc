@@ -171,6 +171,28 @@ TEST(NnLayers, MaxPoolGradients) {
   check_layer(pool3, 2, 5);
 }
 
+TEST(NnLayers, MaxPoolGradientGoesToTheFirstOfTiedMaxima) {
+  // 70 channels: more than one 64-channel chunk of the backward pass. A constant input ties
+  // every window; forward keeps the first element, so only it gets the gradient.
+  const Shape in{70, 4, 4};
+  MaxPool2d<double> pool(in, 2, 2);
+  std::vector<double> x(in.size(), 0.5), y(pool.out_size()), dx(in.size(), -1.0);
+  std::vector<double> dy(pool.out_size());
+  for (size_t i = 0; i < dy.size(); ++i) dy[i] = 1.0 + double(i);
+  pool.forward(nullptr, x.data(), y.data(), nullptr, 1);
+  pool.backward(nullptr, x.data(), y.data(), nullptr, dy.data(), dx.data(), nullptr, nullptr, 1);
+  for (int iy = 0; iy < in.h; ++iy)
+    for (int ix = 0; ix < in.w; ++ix)
+      for (int c = 0; c < in.c; ++c) {
+        const double got = dx[(size_t(iy) * in.w + ix) * in.c + c];
+        const bool first = iy % 2 == 0 && ix % 2 == 0;
+        const double want = first ? dy[(size_t(iy / 2) * 2 + ix / 2) * in.c + c] : 0.0;
+        ASSERT_EQ(got, want) << "y " << iy << " x " << ix << " channel " << c;
+      }
+  MaxPool2d<double> wide({70, 5, 4}, 2, 2);
+  check_layer(wide, 2, 7);
+}
+
 TEST(NnLayers, ReluGradients) {
   Relu<double> relu({20, 1, 1});
   check_layer(relu, 3, 6);
