@@ -24,9 +24,11 @@ struct EvalOptions {
 };
 int run_eval(const EvalOptions& o);
 
+// trace and render replay episode `episode` of `advat eval --seed seed` exactly.
 struct TraceOptions {
   Inputs inputs;
   uint64_t seed = 1;
+  uint64_t episode = 0;
   std::string out = "runs/trace";
 };
 int run_trace(const TraceOptions& o);
@@ -34,6 +36,7 @@ int run_trace(const TraceOptions& o);
 struct RenderOptions {
   Inputs inputs;
   uint64_t seed = 1;
+  uint64_t episode = 0;
   std::string out = "runs/render.png";
 };
 int run_render(const RenderOptions& o);

@@ -38,13 +38,15 @@ int main(int argc, char** argv) {
   TraceOptions trace;
   auto* tr = app.add_subcommand("trace", "play one episode and write steps.csv");
   add_inputs(tr, trace_words);
-  tr->add_option("--seed", trace.seed, "episode seed");
+  tr->add_option("--seed", trace.seed, "base seed, as in eval");
+  tr->add_option("--episode", trace.episode, "which episode of `eval --seed` to replay");
   tr->add_option("--out,-o", trace.out, "output directory");
 
   RenderOptions render;
   auto* rd = app.add_subcommand("render", "draw one episode's map and trajectories as PNG");
   add_inputs(rd, render_words);
-  rd->add_option("--seed", render.seed, "episode seed");
+  rd->add_option("--seed", render.seed, "base seed, as in eval");
+  rd->add_option("--episode", render.episode, "which episode of `eval --seed` to replay");
   rd->add_option("--out,-o", render.out, "output PNG file");
   FrameOptions frames;
   rd->add_option("--frames", frames.dir,

@@ -88,7 +88,7 @@ int run_trace(const TraceOptions& o) {
   write_resolved(s, (fs::path(o.out) / "resolved.yaml").string());
   auto match = make_match(s);
   StepRecorder rec;
-  EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &rec);
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), &rec);
   CsvWriter csv((fs::path(o.out) / "steps.csv").string(),
                 {"t", "tracker_x", "tracker_y", "target_x", "target_y", "tracker_action",
                  "target_action", "rho", "theta", "in_view", "r_tracker", "r_target", "lost_steps",
@@ -112,12 +112,12 @@ int run_render(const RenderOptions& o, const FrameOptions& frame_options) {
   auto match = make_match(s);
   StepRecorder rec;
   FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
-  EpisodeStats e = match->play_episode(derive_seed(o.seed, 0), &frames);
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), &frames);
   if (int n = frames.write(match->world()))  // before the reset below: the final state
     fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n", n,
                frame_options.dir);
   // Draw on the map of this episode (reset again with the same seed: same map and starts).
-  match->reset(derive_seed(o.seed, 0));
+  match->reset(derive_seed(o.seed, o.episode));
   TopDown td = match->world().top_down();
   const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
   const double unit = trajectory_marker_unit(match->world().spec(), td);

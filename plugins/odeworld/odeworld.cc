@@ -588,7 +588,9 @@ Image OdeWorld::view_image(Role r) const {
 TopDown OdeWorld::top_down() const {
   ensure_renderer();
   TopDown td;
-  td.pixels_per_unit = 320.0 / std::max(scene_.size_x, scene_.size_y);
+  const double margin = kWallThickness;  // the outer walls stand just outside [0, size]
+  td.pixels_per_unit = 320.0 / (std::max(scene_.size_x, scene_.size_y) + 2 * margin);
+  td.origin_x = td.origin_y = -margin;
   AgentDraw agents[2];
   for (Role r : kRoles) {
     const Pose& p = pose_[r];
@@ -596,7 +598,7 @@ TopDown OdeWorld::top_down() const {
     a.x = p.x, a.y = p.y, a.z = scene_.ground_height(p.x, p.y), a.yaw_deg = p.yaw_deg;
     a.material = r == Role::kTracker ? kTrackerSkin : kTargetSkin;
   }
-  td.image = renderer_->render_top_down(scene_, agents, 2, td.pixels_per_unit);
+  td.image = renderer_->render_top_down(scene_, agents, 2, td.pixels_per_unit, margin);
   for (Role r : kRoles) {  // heading marks
     const Pose& p = pose_[r];
     const double len = 2 * cfg_.agent_radius;

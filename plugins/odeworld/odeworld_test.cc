@@ -1,8 +1,6 @@
 #include "odeworld/odeworld.h"
 
 #include <gtest/gtest.h>
-
-#include <thread>
 #include <ode/ode.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -15,23 +13,21 @@
 #include <cstring>
 #include <new>
 #include <numbers>
+#include <thread>
 #include <vector>
 
 #include "advat/error.h"
 #include "advat/registry.h"
-#include "odeworld/renderer.h"
 #include "allocation_counter.h"
+#include "odeworld/renderer.h"
 #include "world_conformance.h"
-
 
 namespace advat::odeworld {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-std::unique_ptr<RewardShape> make_reward() {
-  return registered_reward("pzr", OdeWorld().spec());
-}
+std::unique_ptr<RewardShape> make_reward() { return registered_reward("pzr", OdeWorld().spec()); }
 
 OdeWorldConfig config(SceneKind kind, bool randomize = false) {
   OdeWorldConfig c;
@@ -478,7 +474,13 @@ TEST(OdeWorld, TopDownShowsTheScene) {
   Rng rng(2);
   w.reset(rng);
   const TopDown td = w.top_down();
-  EXPECT_EQ(td.image.width, int(std::lround(w.scene().size_x * td.pixels_per_unit)));
+  // The picture spans the scene plus the outer walls, which stand outside [0, size].
+  EXPECT_EQ(td.origin_x, -kWallThickness);
+  EXPECT_EQ(td.origin_y, -kWallThickness);
+  EXPECT_EQ(td.image.width,
+            int(std::lround((w.scene().size_x + 2 * kWallThickness) * td.pixels_per_unit)));
+  EXPECT_EQ(td.image.height,
+            int(std::lround((w.scene().size_y + 2 * kWallThickness) * td.pixels_per_unit)));
   // Not a blank picture: buildings, street and agents give many colours.
   std::vector<uint32_t> colours;
   for (int i = 0; i < td.image.width * td.image.height; i += 7) {
@@ -487,6 +489,28 @@ TEST(OdeWorld, TopDownShowsTheScene) {
   }
   std::sort(colours.begin(), colours.end());
   EXPECT_GT(std::unique(colours.begin(), colours.end()) - colours.begin(), 20);
+}
+
+TEST(OdeWorld, TopDownDrawsTheRoomsWalls) {
+  // The DR room's walls are drawn in the margin: its mean colour differs from the floor's
+  // just inside the wall.
+  OdeWorld w(config(SceneKind::kDrRoom));
+  Rng rng(4);
+  w.reset(rng);
+  const TopDown td = w.top_down();
+  auto mean_grey = [&](double x0, double x1) {
+    double sum = 0;
+    int n = 0;
+    for (int px = int(td.px(x0)); px < int(td.px(x1)); ++px)
+      for (int py = td.image.height / 4; py < 3 * td.image.height / 4; ++py, ++n) {
+        const Rgb c = td.image.get(px, py);
+        sum += (c.r + c.g + c.b) / 3.0;
+      }
+    return sum / std::max(n, 1);
+  };
+  const double wall = mean_grey(-kWallThickness + 0.05, -0.05);
+  const double floor = mean_grey(0.05, kWallThickness - 0.05);
+  EXPECT_GT(std::abs(wall - floor), 10) << "wall " << wall << " floor " << floor;
 }
 
 TEST(OdeWorld, CoreProfileContext) {

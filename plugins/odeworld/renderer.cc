@@ -551,14 +551,17 @@ void Renderer::render_view(const Scene& scene, const Camera& cam, const AgentDra
 }
 
 Image Renderer::render_top_down(const Scene& scene, const AgentDraw* agents, int n,
-                                double pixels_per_unit) {
+                                double pixels_per_unit, double margin) {
   make_current();
   sync(scene);
-  const int w = std::max(1, int(std::lround(scene.size_x * pixels_per_unit)));
-  const int h = std::max(1, int(std::lround(scene.size_y * pixels_per_unit)));
+  const double span_x = scene.size_x + 2 * margin, span_y = scene.size_y + 2 * margin;
+  const int w = std::max(1, int(std::lround(span_x * pixels_per_unit)));
+  const int h = std::max(1, int(std::lround(span_y * pixels_per_unit)));
   Target t;
   make_target(t, w, h);
-  const float sx = float(2 / scene.size_x), sy = float(2 / scene.size_y);
+  // x in [-margin, size_x + margin] -> [-1, 1]; likewise y.
+  const float sx = float(2 / span_x), sy = float(2 / span_y);
+  const float tx = float(-1 + 2 * margin / span_x), ty = float(-1 + 2 * margin / span_y);
   const float top = 40, bottom = -1;  // z range, higher is nearer
   const float view_proj[16] = {sx,
                                0,
@@ -572,8 +575,8 @@ Image Renderer::render_top_down(const Scene& scene, const AgentDraw* agents, int
                                0,
                                -2 / (top - bottom),
                                0,
-                               -1,
-                               -1,
+                               tx,
+                               ty,
                                (top + bottom) / (top - bottom),
                                1};
   glViewport(0, 0, w, h);

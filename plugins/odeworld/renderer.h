@@ -36,9 +36,11 @@ class Renderer {
   // Uploads the scene's geometry or look first if they changed. Allocation-free once warmed up.
   void render_view(const Scene& scene, const Camera& cam, const AgentDraw* agents, int n,
                    uint8_t* rgba);
-  // Orthographic picture from above, pixel row r covering world y in
-  // [r / ppu, (r + 1) / ppu); no ceiling.
-  Image render_top_down(const Scene& scene, const AgentDraw* agents, int n, double pixels_per_unit);
+  // Orthographic picture from above of [-margin, size + margin] in x and y (the margin shows
+  // the outer walls, which stand outside [0, size]); pixel row r covers world y in
+  // [r / ppu - margin, (r + 1) / ppu - margin); no ceiling.
+  Image render_top_down(const Scene& scene, const AgentDraw* agents, int n, double pixels_per_unit,
+                        double margin);
 
   int width() const { return width_; }
   int height() const { return height_; }

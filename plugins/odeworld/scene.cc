@@ -11,8 +11,6 @@ namespace {
 
 using Color = std::array<float, 3>;
 
-constexpr double kWallThickness = 0.5;
-
 struct Defaults {
   double size_x, size_y, wall_height;
   bool ceiling;

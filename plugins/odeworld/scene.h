@@ -37,7 +37,8 @@ enum Material : int {
   kNumMaterials
 };
 
-inline constexpr int kTextureSize = 64;  // texels per side of every procedural texture
+inline constexpr int kTextureSize = 64;        // texels per side of every procedural texture
+inline constexpr double kWallThickness = 0.5;  // outer walls span [-t, 0] and [size, size + t]
 
 // A static solid. Positions in metres, z up, (x, y) inside [0, size_x] x [0, size_y].
 struct Solid {

@@ -75,6 +75,7 @@ bool NavigatorPolicy::new_goal(const Occupancy& occ, const Pose& me, Cell from, 
     if (p.size() < 2) continue;
     path_.assign(p.begin(), p.end());
     pos_ = 0;
+    best_left_ = path_.size() - 1;
     goal_ = g;
     has_goal_ = true;
     since_progress_ = 0;
@@ -115,9 +116,14 @@ int NavigatorPolicy::act(const PolicyInput& in, Rng& rng) {
   if (free_w_ != occ.width() || free_h_ != occ.height()) collect_free_cells(occ);
 
   if (has_goal_) {
-    const size_t before = pos_;
     const bool on_path = locate(cur);
-    since_progress_ = on_path && pos_ > before ? 0 : since_progress_ + 1;
+    const size_t left = path_.size() - 1 - pos_;
+    if (on_path && left < best_left_) {
+      best_left_ = left;
+      since_progress_ = 0;
+    } else {
+      ++since_progress_;
+    }
     if (reached(occ, me, cur, goal_) || since_progress_ >= p_.stuck_steps) {
       has_goal_ = false;
     } else if (!on_path) {  // pushed off the plan (3D drift): replan to the same goal
@@ -160,11 +166,11 @@ int OraclePolicy::act(const PolicyInput& in, Rng& rng) {
         return standoff_.backward;
       return standoff_.noop;
     }
-    // In sight: head straight for it (the cell path zigzags off the bearing).
-    if (rel.in_view) {
-      const Pose t = w.pose(other(in.role));
+    // In sight with nothing in between: head straight for it (the cell path zigzags off
+    // the bearing). Seen past an obstacle's edge, straight would push into the obstacle.
+    const Pose me = w.pose(in.role), t = w.pose(other(in.role));
+    if (rel.in_view && w.occupancy().segment_free(me.x, me.y, t.x, t.y))
       return w.action_toward(in.role, t.x, t.y);
-    }
   }
   const Occupancy& occ = w.occupancy();
   const Pose me = w.pose(in.role);

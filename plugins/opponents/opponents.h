@@ -91,6 +91,9 @@ class NavigatorPolicy : public Policy {
   int free_w_ = -1, free_h_ = -1;
   std::vector<Cell> path_;
   size_t pos_ = 0;  // index of the agent's cell in path_
+  // Fewest cells left to the goal so far (across replans to it): progress means beating it,
+  // so rocking back and forth across a cell boundary is no progress.
+  size_t best_left_ = 0;
   Cell goal_;
   bool has_goal_ = false;
   int since_progress_ = 0, goals_set_ = 0, random_steps_ = 0;
@@ -102,8 +105,9 @@ class NavigatorPolicy : public Policy {
 // or stands in a cell the map calls blocked) it heads straight for the target.
 // With standoff > 0 (3D, where rho* = 2.5 m) the oracle keeps that distance instead of
 // driving onto the target: near it, it turns to face it, backs up when too close and
-// otherwise waits. This needs the world's turn_left, turn_right, backward and no-op actions;
-// without them it only approaches.
+// otherwise waits; farther away it heads straight for a target it sees with no blocked cell
+// in between, and follows A* otherwise. This needs the world's turn_left, turn_right, backward and
+// no-op actions; without them it only approaches.
 struct OracleStandoff {
   double distance = 0, band = 0.5, face_deg = 15;  // half a 30-degree turn: no overshoot
   int turn_left = -1, turn_right = -1, backward = -1, noop = -1;

@@ -17,7 +17,6 @@
 #include "allocation_counter.h"
 #include "opponents/astar.h"
 
-
 namespace advat {
 namespace {
 
@@ -67,7 +66,7 @@ class FakeWorld : public World {
   void reset(Rng&) override { pos_ = start_; }
   void step(const JointAction& a) override {
     for (Role r : kRoles) {
-      if (frozen_[r] || a[r] == spec_.noop_action) continue;
+      if (frozen_[r] || a[r] == spec_.noop_action || a[r] >= 5) continue;  // 5, 6: turns
       static constexpr int kDx[4] = {0, 0, -1, 1}, kDy[4] = {-1, 1, 0, 0};
       ASSERT_TRUE(a[r] >= 0 && a[r] < 4) << "action " << a[r];
       const Cell n{pos_[r].x + kDx[a[r]], pos_[r].y + kDy[a[r]]};
@@ -80,6 +79,15 @@ class FakeWorld : public World {
 
   Cell cell(Role r) const { return pos_[r]; }
   void place(Role r, Cell c) { pos_[r] = c; }
+  // Adds a no-op and turns in place (which change nothing here: the fake has no heading),
+  // the actions the oracle's 3D standoff needs.
+  void add_turn_actions() {
+    spec_.num_actions = {7, 7};
+    spec_.noop_action = 4;
+    const std::vector<std::string> names = {"up",   "down",      "left",      "right",
+                                            "noop", "turn_left", "turn_right"};
+    spec_.action_names = {names, names};
+  }
   void freeze(Role r, bool f = true) { frozen_[r] = f; }
 
  private:
@@ -467,6 +475,24 @@ TEST(NavigatorPolicy, DrawsANewGoalWhenStuck) {
   EXPECT_EQ(nav.goals_set(), 10);
 }
 
+TEST(NavigatorPolicy, RockingAcrossACellBoundaryIsNotProgress) {
+  // In 3D a navigator pressed against an obstacle can rock across one cell boundary for
+  // ever: into the next cells of its path and back. Only a cell further along the path than
+  // it has ever been counts as progress, so it gives up the goal after stuck_steps.
+  FakeWorld w(kRooms);
+  auto p = make("navigator", w.spec(), Role::kTarget, {{"stuck_steps", int64_t{4}}});
+  auto& nav = dynamic_cast<NavigatorPolicy&>(*p);
+  Rng rng(6);
+  Cell back = w.cell(Role::kTarget);
+  for (int t = 0; t < 60; ++t) {
+    if (t % 3 == 0) back = w.cell(Role::kTarget);
+    w.step({0, p->act(input_for(w, Role::kTarget, t), rng)});
+    if (t % 3 == 2) w.place(Role::kTarget, back);  // pushed back two cells
+  }
+  // Each goal: two steps forward, pushed back, then four steps without new ground.
+  EXPECT_GE(nav.goals_set(), 6);
+}
+
 TEST(NavigatorPolicy, DeterministicGivenRngAndResetClearsThePlan) {
   std::vector<int> runs[2];
   for (auto& actions : runs) {
@@ -505,6 +531,22 @@ TEST(OraclePolicy, ReachesAStillTargetAndStaysOnIt) {
       ASSERT_EQ(w.cell(Role::kTracker), w.cell(Role::kTarget)) << "left the target, noop=" << noop;
     }
   }
+}
+
+TEST(OraclePolicy, StandoffChaseGoesAroundAWallBetweenItAndTheTarget) {
+  // The target is in view (within 6 cells) but a wall stands on the straight line: heading
+  // straight for it would push into the wall for ever, so the oracle follows A* around.
+  FakeWorld w({"...#....", ".T.#..G.", "...#....", "........"});
+  w.add_turn_actions();
+  auto p = make("oracle", w.spec(), Role::kTracker, {{"standoff", 1.0}});
+  w.freeze(Role::kTarget);
+  Rng rng(3);
+  int t = 0;
+  for (; t < 40 && w.relation().rho > 1.5; ++t)
+    w.step({p->act(input_for(w, Role::kTracker, t), rng), 4});
+  EXPECT_LE(w.relation().rho, 1.5)
+      << "stuck at x " << w.cell(Role::kTracker).x << " y " << w.cell(Role::kTracker).y;
+  EXPECT_LE(t, 12) << "A* around the wall is 9 moves";
 }
 
 TEST(OraclePolicy, CatchesARamblerAndNeverLetsItGetAway) {

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "advat/csv.h"
@@ -191,6 +192,35 @@ TEST(Cli, TraceWritesOneRowPerStep) {
   EXPECT_EQ(rows[1][0], "0");
   // The last row ends the episode one way or the other.
   EXPECT_TRUE(rows.back()[13] == "1" || rows.back()[14] == "1");
+}
+
+TEST(Cli, TraceReplaysAnEvalEpisode) {
+  // Episode 3 of `eval --seed 5`, found in eval.csv, is what `trace --seed 5 --episode 3`
+  // plays, step for step (same length and return).
+  const fs::path ev = scratch() / "replay_eval", tr = scratch() / "replay_trace";
+  ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml tracker.policy=random --episodes 4 --seed 5 "
+                  "--out " +
+                  ev.string())
+                .code,
+            0);
+  ASSERT_EQ(advat("trace scenarios/grid_block_nav.yaml tracker.policy=random --seed 5 --episode 3 "
+                  "--out " +
+                  tr.string())
+                .code,
+            0);
+  const auto episodes = advat::read_csv((ev / "eval.csv").string());
+  ASSERT_EQ(episodes.size(), 5u);
+  ASSERT_EQ(episodes[0][7], "ar");
+  ASSERT_EQ(episodes[0][8], "el");
+  const auto steps = advat::read_csv((tr / "steps.csv").string());
+  EXPECT_EQ(std::to_string(steps.size() - 1), episodes[4][8]);
+  double ar = 0;
+  for (size_t i = 1; i < steps.size(); ++i) ar += std::stod(steps[i][10]);
+  EXPECT_NEAR(ar, std::stod(episodes[4][7]), 1e-9);
+  // A different episode is a different game (random tracker: lengths differ).
+  std::set<std::string> lengths;
+  for (size_t i = 1; i < episodes.size(); ++i) lengths.insert(episodes[i][8]);
+  EXPECT_GT(lengths.size(), 1u);
 }
 
 TEST(Cli, RenderWritesAPng) {

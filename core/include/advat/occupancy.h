@@ -43,6 +43,19 @@ class Occupancy {
   double center_x(Cell c) const { return origin_x_ + (c.x + 0.5) * cell_size_; }
   double center_y(Cell c) const { return origin_y_ + (c.y + 0.5) * cell_size_; }
 
+  // True when no blocked (or off-grid) cell lies on the straight segment between two world
+  // points: whether heading straight from one to the other is worth trying. Sampled every
+  // quarter cell, so the segment may clip the corner of a blocked cell unseen.
+  bool segment_free(double x0, double y0, double x1, double y1) const {
+    const double len = std::hypot(x1 - x0, y1 - y0);
+    const int n = static_cast<int>(std::ceil(4 * len / cell_size_));
+    for (int i = 0; i <= n; ++i) {
+      const double f = n == 0 ? 0.0 : double(i) / n;
+      if (blocked(cell_of(x0 + f * (x1 - x0), y0 + f * (y1 - y0)))) return false;
+    }
+    return true;
+  }
+
   const std::vector<uint8_t>& data() const { return blocked_; }
 
  private:
