@@ -341,7 +341,9 @@ def plot_learning_curve(run):
     _require_rows(m, os.path.join(run.path, "metrics.csv"))
     x = m["env_steps"]
     has_trp = any(not isnan(v) for v in m["target_trp_loss"])
-    n = 4 if has_trp else 3
+    # Runs from before advat recorded them have no entropy / value-loss columns.
+    has_diag = any(not isnan(v) for v in m.get("tracker_entropy", []))
+    n = 3 + has_trp + has_diag
     fig = _new_figure(10, 2.9 * n + 0.6)
     axes = fig.subplots(n, 1, sharex=True)
 
@@ -404,6 +406,26 @@ def plot_learning_curve(run):
         ax.set_title("Target's tracker-reward predictor (TRP) loss")
         ax.grid(alpha=0.3)
         ax.legend(loc="best", fontsize=8)
+
+    if has_diag:
+        # A policy collapsing early (entropy near 0) and one still near uniform (entropy
+        # near ln(actions)) both show a flat greedy validation; this tells them apart.
+        ax = axes[-1]
+        vax = ax.twinx()
+        for who, color in (("tracker", TRACKER_COLOR), ("target", TARGET_COLOR)):
+            px, py = _finite_xy(x, m.get(f"{who}_entropy", []))
+            if px:
+                ax.plot(px, py, "-o", color=color, markersize=3, label=f"{who} entropy")
+            px, py = _finite_xy(x, m.get(f"{who}_value_loss", []))
+            if px:
+                vax.plot(px, py, "--", color=color, linewidth=1, label=f"{who} value loss")
+        ax.set_ylabel("policy entropy (nats per step)")
+        vax.set_ylabel("value loss per step (dashed)")
+        ax.set_title("Learners: policy entropy and critic loss since the previous row")
+        ax.grid(alpha=0.3)
+        h1, l1 = ax.get_legend_handles_labels()
+        h2, l2 = vax.get_legend_handles_labels()
+        ax.legend(h1 + h2, l1 + l2, loc="best", fontsize=8)
 
     axes[-1].set_xlabel("env steps")
     last = n_rows(m) - 1

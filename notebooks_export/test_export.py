@@ -38,6 +38,14 @@ METRICS_TRP = METRICS_HEADER + """
 200,3300,3.1,-15.9,-1.8,91,-1.5,14.4,28.3,20.5,0,0.47,1
 400,6657,6.7,-16.7,-1.8,60,-2.8,12.9,28.4,20.2,0,0.29,0
 """
+# As advat writes it now: per-learner entropy and value loss; the target is scripted, and
+# the first row came from an older advat (resumed run), so its new columns are nan.
+METRICS_DIAG = (METRICS_HEADER.replace(",best", "") + ",tracker_entropy,tracker_value_loss,"
+                "target_entropy,target_value_loss,best" + """
+200,3300,3.1,-15.9,-1.8,91,-1.5,14.4,28.3,20.5,0,nan,nan,nan,nan,nan,1
+400,6657,6.7,-16.7,-1.8,60,-2.8,12.9,28.4,20.2,0,nan,1.9,0.6,nan,nan,0
+600,9909,9.8,20.5,-20.6,66,12.0,1.8,40.0,3.0,0,nan,1.7,0.4,nan,nan,1
+""")
 SUMMARY = """\
 scenario,world,map_kind,tracker,target,episodes,ar_mean,ar_std,el_mean,el_std,success_rate
 grid_block_nav,gridworld,block,oracle,navigator,2,272.5,67.5,500,0,1
@@ -316,6 +324,17 @@ class PlotTest(TempDirCase):
         fig = ar.plot_learning_curve(run)
         self.assertTrue(any("TRP" in a.get_ylabel() for a in fig.axes))
         self.assert_png(fig, "lc_trp.png")
+
+    def test_learning_curve_with_entropy_columns_has_a_learner_panel(self):
+        run = ar.load_run(make_train(self.sub("t"), METRICS_DIAG, test=False))
+        fig = ar.plot_learning_curve(run)
+        panel = [a for a in fig.axes if "entropy" in a.get_ylabel()]
+        self.assertEqual(len(panel), 1)
+        lines = {l.get_label(): l for l in panel[0].get_lines()}
+        self.assertEqual(list(lines["tracker entropy"].get_ydata()), [1.9, 1.7])
+        self.assertNotIn("target entropy", lines, "a scripted target has no entropy")
+        self.assertEqual(panel[0].get_xlabel(), "env steps")
+        self.assert_png(fig, "lc_diag.png")
 
     def test_summary_bars_per_setting_and_tracker_with_std_error_bars(self):
         run = ar.load_run(make_eval(self.sub("e")))

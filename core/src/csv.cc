@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -37,14 +38,40 @@ CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> header, b
   bool continuing = false;
   if (append && std::filesystem::exists(path) && std::filesystem::file_size(path) > 0) {
     auto rows = read_csv(path);
-    if (!rows.empty() && rows[0] != header_)
-      throw Error(fmt::format("{}: cannot append, its header differs from this run's ({})", path,
-                              fmt::join(header_, ",")));
+    if (!rows.empty() && rows[0] != header_) upgrade_columns(rows);
     continuing = true;
   }
   f_ = std::fopen(path.c_str(), continuing ? "a" : "w");
   if (!f_) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
   if (!continuing) write(header_);
+}
+
+// A file written by an older advat, whose columns are all still in header_: rewrite it with
+// header_, the new columns "nan" in the old rows, so that a resumed run keeps one table.
+// Anything else (a column dropped or renamed) is a different table: refuse.
+void CsvWriter::upgrade_columns(const std::vector<std::vector<std::string>>& rows) const {
+  std::vector<size_t> from(header_.size(), SIZE_MAX);  // new column -> old index
+  for (size_t o = 0; o < rows[0].size(); ++o) {
+    const auto it = std::find(header_.begin(), header_.end(), rows[0][o]);
+    if (it == header_.end() || from[size_t(it - header_.begin())] != SIZE_MAX)
+      throw Error(
+          fmt::format("{}: cannot append, its header ({}) is not a subset of this run's ({})",
+                      path_, fmt::join(rows[0], ","), fmt::join(header_, ",")));
+    from[size_t(it - header_.begin())] = o;
+  }
+  std::string text;
+  auto add_line = [&](const std::vector<std::string>& fields) {
+    for (size_t i = 0; i < fields.size(); ++i) text += (i ? "," : "") + csv_escape(fields[i]);
+    text += "\n";
+  };
+  add_line(header_);
+  for (size_t r = 1; r < rows.size(); ++r) {
+    std::vector<std::string> fields;
+    for (size_t f : from)
+      fields.push_back(f != SIZE_MAX && f < rows[r].size() ? rows[r][f] : "nan");
+    add_line(fields);
+  }
+  write_file_atomic(path_, text);
 }
 
 CsvWriter::~CsvWriter() {

@@ -2,6 +2,7 @@
 // kind of damage), determinism of a 1-worker training, divergence handling, resume.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -195,6 +196,39 @@ TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
   // A different seed gives a different run.
   train_into(cfg, dir / "c", false, {"learner.seed=8"});
   EXPECT_NE(metrics_without_time(dir / "c"), a);
+  fs::remove_all(dir);
+}
+
+// The value of column `name` in every data row of metrics.csv.
+std::vector<double> metrics_column(const fs::path& dir, const std::string& name) {
+  const auto rows = read_csv((dir / "metrics.csv").string());
+  const auto it = std::find(rows[0].begin(), rows[0].end(), name);
+  EXPECT_NE(it, rows[0].end()) << "no column " << name;
+  std::vector<double> v;
+  if (it == rows[0].end()) return v;
+  for (size_t r = 1; r < rows.size(); ++r) v.push_back(std::stod(rows[r][it - rows[0].begin()]));
+  return v;
+}
+
+TEST(A3cTraining, MetricsRecordEachLearnersEntropyAndValueLoss) {
+  auto dir = temp_dir("diagnostics");
+  train_into(write_config(dir, "{policy: a3c}", 40), dir / "advat");
+  train_into(write_config(dir, "{policy: navigator}", 40), dir / "nav");
+  const double max_entropy = std::log(4.0);  // 4 grid actions
+  for (const char* run : {"advat", "nav"})
+    for (double h : metrics_column(dir / run, "tracker_entropy")) {
+      EXPECT_GT(h, 0.5 * max_entropy) << run << ": a fresh policy is nearly uniform";
+      EXPECT_LE(h, max_entropy + 1e-9) << run;
+    }
+  for (double h : metrics_column(dir / "advat", "target_entropy")) {
+    EXPECT_GT(h, 0.5 * max_entropy);
+    EXPECT_LE(h, max_entropy + 1e-9);
+  }
+  for (const char* col : {"tracker_value_loss", "target_value_loss"})
+    for (double l : metrics_column(dir / "advat", col)) EXPECT_GT(l, 0) << col;
+  for (const char* col : {"target_entropy", "target_value_loss"})
+    for (double x : metrics_column(dir / "nav", col))
+      EXPECT_TRUE(std::isnan(x)) << col << " of a scripted target";
   fs::remove_all(dir);
 }
 

@@ -105,9 +105,11 @@ class A3cLearner : public Learner {
   std::mutex fail_mutex_;
   std::string failure_;
 
-  // Training returns since the last metrics row.
+  // Training returns and per-step losses since the last metrics row; entropy and value
+  // loss per learning role (tracker, target), to tell a collapsing policy from a slow one.
   std::mutex stats_mutex_;
   RunningStat train_tracker_return_, train_target_return_, trp_loss_;
+  PerRole<RunningStat> entropy_, value_loss_;
 
   std::mutex validation_mutex_;
   int64_t validations_ = 0;
@@ -246,11 +248,14 @@ void A3cLearner::validate_and_checkpoint(int64_t update) {
   last_val_el_ = val.el.mean();
 
   RunningStat tr, tg, trp;
+  PerRole<RunningStat> entropy, value_loss;
   {
     std::lock_guard<std::mutex> s(stats_mutex_);
     std::swap(tr, train_tracker_return_);
     std::swap(tg, train_target_return_);
     std::swap(trp, trp_loss_);
+    std::swap(entropy, entropy_);
+    std::swap(value_loss, value_loss_);
   }
   auto mean_or_nan = [](const RunningStat& s) { return s.count() ? s.mean() : NAN; };
   metrics_->row() << static_cast<long long>(update) << static_cast<long long>(c.env_steps)
@@ -258,6 +263,8 @@ void A3cLearner::validate_and_checkpoint(int64_t update) {
                   << static_cast<long long>(tr.count()) << val.ar.mean() << val.ar.std()
                   << val.el.mean() << val.el.std() << val.success.mean()
                   << (target_ && target_->setup.spec.trp ? mean_or_nan(trp) : NAN)
+                  << mean_or_nan(entropy.tracker) << mean_or_nan(value_loss.tracker)
+                  << mean_or_nan(entropy.target) << mean_or_nan(value_loss.target)
                   << (best ? 1 : 0);
 }
 
@@ -307,9 +314,11 @@ bool A3cLearner::update_agent(WorkerAgent& wa, bool done, const Match& match, in
         float(cfg_.grad_clip / std::sqrt(norm2));
   }
   wa.agent->shared->adam_update(wa.grads.data(), wa.agent->adam);
-  if (trp) {
+  {
     std::lock_guard<std::mutex> s(stats_mutex_);
-    trp_loss_.add(terms.trp_loss / T);
+    if (trp) trp_loss_.add(terms.trp_loss / T);
+    entropy_[role].add(terms.entropy / T);
+    value_loss_[role].add(terms.value_loss / T);
   }
   return true;
 }
@@ -415,7 +424,8 @@ void A3cLearner::train(const TrainRun& run) {
       std::vector<std::string>{"global_updates", "env_steps", "wall_seconds",
                                "train_tracker_return", "train_target_return", "train_episodes",
                                "val_ar_mean", "val_ar_std", "val_el_mean", "val_el_std",
-                               "val_success_rate", "target_trp_loss", "best"},
+                               "val_success_rate", "target_trp_loss", "tracker_entropy",
+                               "tracker_value_loss", "target_entropy", "target_value_loss", "best"},
       run.resume);
   tty_ = ::isatty(2);
   fmt::print(stderr,

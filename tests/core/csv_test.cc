@@ -59,7 +59,28 @@ TEST(Csv, AppendChecksHeader) {
     w.row() << 3 << 4;
   }
   EXPECT_EQ(read_csv(path).size(), 3u);
-  EXPECT_THROW(CsvWriter(path, {"a", "c"}, true), Error);
+  EXPECT_THROW(CsvWriter(path, {"a", "c"}, true), Error) << "column b would be lost";
+  EXPECT_THROW(CsvWriter(path, {"b"}, true), Error);
+  std::filesystem::remove(path);
+}
+
+TEST(Csv, AppendWithNewColumnsKeepsTheOldRows) {
+  // A run resumed by a newer advat that records more columns: one table, old rows "nan"
+  // in the new columns, whatever the new order.
+  const std::string path = temp_path("advat_csv_upgrade.csv");
+  {
+    CsvWriter w(path, {"a", "b"});
+    w.row() << 1 << "x,y";
+  }
+  {
+    CsvWriter w(path, {"b", "new", "a"}, /*append=*/true);
+    w.row() << "z" << 5 << 2;
+  }
+  const auto rows = read_csv(path);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"b", "new", "a"}));
+  EXPECT_EQ(rows[1], (std::vector<std::string>{"x,y", "nan", "1"}));
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"z", "5", "2"}));
   std::filesystem::remove(path);
 }
 

@@ -11,7 +11,9 @@ namespace advat {
 class CsvWriter {
  public:
   // Creates (or, with append, continues) the file. Throws advat::Error naming the path.
-  // When appending to a non-empty file its header must equal `header`.
+  // When appending to a non-empty file its header must equal `header`, or be a subset of
+  // it (a file from an older advat): then the file is rewritten with `header`, the added
+  // columns "nan" in its rows.
   CsvWriter(const std::string& path, std::vector<std::string> header, bool append = false);
   ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
@@ -41,6 +43,7 @@ class CsvWriter {
   const std::string& path() const { return path_; }
 
  private:
+  void upgrade_columns(const std::vector<std::vector<std::string>>& rows) const;
   std::string path_;
   std::vector<std::string> header_;
   std::FILE* f_ = nullptr;
