@@ -85,32 +85,32 @@ void Conv2d<S>::im2col(const S* x, S* col) const {
 }
 
 template <typename S>
-void Conv2d<S>::col2im(const S* col, S* dx) const {
-  const int c = in_.c, wo = this->out_shape_.w, ho = this->out_shape_.h;
-  const int run = k_ * c;
-  std::fill(dx, dx + in_.size(), S(0));
-  const S* src = col;
-  for (int oy = 0; oy < ho; ++oy) {
-    for (int ox = 0; ox < wo; ++ox) {
-      const int ix0 = ox * stride_ - pad_;
-      const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
-      for (int ky = 0; ky < k_; ++ky, src += run) {
-        const int iy = oy * stride_ - pad_ + ky;
-        if (iy < 0 || iy >= in_.h) continue;
-        if (cols_in) {
-          S* d = dx + (size_t(iy) * in_.w + ix0) * c;
-          for (int i = 0; i < run; ++i) d[i] += src[i];
-          continue;
-        }
-        for (int kx = 0; kx < k_; ++kx) {
-          const int ix = ix0 + kx;
-          if (ix < 0 || ix >= in_.w) continue;
-          S* d = dx + (size_t(iy) * in_.w + ix) * c;
-          for (int ci = 0; ci < c; ++ci) d[ci] += src[kx * c + ci];
-        }
-      }
+void Conv2d<S>::add_patch(const S* patch, int oy, int ox, S* dx) const {
+  const int c = in_.c, run = k_ * c;
+  const int ix0 = ox * stride_ - pad_;
+  const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
+  for (int ky = 0; ky < k_; ++ky, patch += run) {
+    const int iy = oy * stride_ - pad_ + ky;
+    if (iy < 0 || iy >= in_.h) continue;
+    if (cols_in) {
+      S* d = dx + (size_t(iy) * in_.w + ix0) * c;
+      for (int i = 0; i < run; ++i) d[i] += patch[i];
+      continue;
+    }
+    for (int kx = 0; kx < k_; ++kx) {
+      const int ix = ix0 + kx;
+      if (ix < 0 || ix >= in_.w) continue;
+      S* d = dx + (size_t(iy) * in_.w + ix) * c;
+      for (int ci = 0; ci < c; ++ci) d[ci] += patch[kx * c + ci];
     }
   }
+}
+
+template <typename S>
+void Conv2d<S>::col2im(const S* col, S* dx) const {
+  std::fill(dx, dx + in_.size(), S(0));
+  const int wo = this->out_shape_.w;
+  for (int p = 0; p < positions_; ++p) add_patch(col + size_t(p) * patch_, p / wo, p % wo, dx);
 }
 
 template <typename S>
@@ -131,6 +131,10 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
   const size_t cols = size_t(positions_) * n;
   CMatMap<S> d_out(dy, out_ch_, cols);
   CMatMap<S> col(cache, patch_, cols);
+  if (use_sparse_backward(dy, n)) {
+    sparse_backward(params, cache, dy, dx, grads, scratch, n);
+    return;
+  }
   MatMap<S>(grads + w_, out_ch_, patch_).noalias() += d_out * col.transpose();
   VecMap<S>(grads + b_, out_ch_) += d_out.rowwise().sum();
   if (dx == nullptr) return;
@@ -138,6 +142,61 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
   d_col.noalias() = CMatMap<S>(params + w_, out_ch_, patch_).transpose() * d_out;
   const size_t col_size = size_t(patch_) * positions_;
   for (int j = 0; j < n; ++j) col2im(scratch + j * col_size, dx + size_t(j) * in_.size());
+}
+
+// Behind max pooling and a ReLU, at most a quarter (typically an eighth) of the conv
+// outputs get a gradient. Then the two products of backward are cheaper as one pass over the
+// nonzeros: for each nonzero g at (channel c, position p), dW[c] += g * col[p] and the
+// patch gradient of p += g * W[c], both contiguous runs of patch_ scalars; each position's
+// patch gradient goes straight into dx, so no d_col matrix is written or read. Short
+// patches (the first layer's 5x5x1) stay dense: their runs are too short to pay off.
+template <typename S>
+bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
+  const size_t need = 2 * size_t(out_ch_) * patch_ + patch_;
+  if (patch_ < 64 || need > size_t(scratch_size()) * n) return false;
+  const size_t total = size_t(out_ch_) * positions_ * n;
+  size_t nonzero = 0;
+  for (size_t i = 0; i < total; ++i) nonzero += dy[i] != S(0);
+  return 4 * nonzero <= total;
+}
+
+template <typename S>
+void Conv2d<S>::sparse_backward(const S* params, const S* cache, const S* dy, S* dx, S* grads,
+                                S* scratch, int n) const {
+  using RowMat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, and one
+  // patch gradient.
+  S* w_rows = scratch;
+  S* dw_rows = w_rows + size_t(out_ch_) * patch_;
+  S* d_patch = dw_rows + size_t(out_ch_) * patch_;
+  Eigen::Map<RowMat>(w_rows, out_ch_, patch_) = CMatMap<S>(params + w_, out_ch_, patch_);
+  std::fill(dw_rows, dw_rows + size_t(out_ch_) * patch_, S(0));
+  VecMap<S> db(grads + b_, out_ch_);
+  const int wo = this->out_shape_.w;
+  for (int j = 0; j < n; ++j) {
+    S* dxj = dx ? dx + size_t(j) * in_.size() : nullptr;
+    if (dxj) std::fill(dxj, dxj + in_.size(), S(0));
+    for (int p = 0; p < positions_; ++p) {
+      const size_t column = size_t(j) * positions_ + p;
+      const S* g = dy + column * out_ch_;
+      CVecMap<S> patch(cache + column * patch_, patch_);
+      VecMap<S> dp(d_patch, patch_);
+      bool any = false;
+      for (int c = 0; c < out_ch_; ++c) {
+        if (g[c] == S(0)) continue;
+        db[c] += g[c];
+        VecMap<S>(dw_rows + size_t(c) * patch_, patch_) += g[c] * patch;
+        if (!dxj) continue;
+        if (any)
+          dp += g[c] * CVecMap<S>(w_rows + size_t(c) * patch_, patch_);
+        else
+          dp = g[c] * CVecMap<S>(w_rows + size_t(c) * patch_, patch_);
+        any = true;
+      }
+      if (any) add_patch(d_patch, p / wo, p % wo, dxj);
+    }
+  }
+  MatMap<S>(grads + w_, out_ch_, patch_) += Eigen::Map<const RowMat>(dw_rows, out_ch_, patch_);
 }
 
 // ---------------------------------------------------------------------------------------

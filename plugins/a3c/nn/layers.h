@@ -100,7 +100,8 @@ class Layer {
   Shape out_shape_;
 };
 
-// 2-D convolution with square kernel, stride and zero padding, via im2col + GEMM.
+// 2-D convolution with square kernel, stride and zero padding, via im2col + GEMM; backward
+// walks only the nonzero output gradients when they are sparse (behind maxpool + ReLU).
 // Weight: out_ch x (k*k*in_ch) column-major, patch index (ky, kx, ci); bias: out_ch.
 template <typename S>
 class Conv2d : public Layer<S> {
@@ -117,6 +118,11 @@ class Conv2d : public Layer<S> {
  private:
   void im2col(const S* x, S* col) const;
   void col2im(const S* col, S* dx) const;
+  // Adds one output position's patch gradient into dx (one column of col2im).
+  void add_patch(const S* patch, int oy, int ox, S* dx) const;
+  bool use_sparse_backward(const S* dy, int n) const;
+  void sparse_backward(const S* params, const S* cache, const S* dy, S* dx, S* grads, S* scratch,
+                       int n) const;
   Shape in_;
   int out_ch_, k_, stride_, pad_, patch_, positions_;
   size_t w_ = 0, b_ = 0;

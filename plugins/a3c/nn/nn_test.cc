@@ -80,14 +80,17 @@ double numeric5(std::vector<double>& v, size_t i, const std::function<double()>&
   return s / (12 * h);
 }
 
-// L = sum(w .* layer(x)) over n columns; checks dL/dparams and dL/dx.
-void check_layer(Layer<double>& layer, int n, uint64_t seed) {
+// L = sum(w .* layer(x)) over n columns; checks dL/dparams and dL/dx. With zero_fraction
+// that share of w (= dL/dy) is zero, as behind a maxpool and a ReLU.
+void check_layer(Layer<double>& layer, int n, uint64_t seed, double zero_fraction = 0) {
   Rng rng(seed);
   ParamLayout layout;
   layer.declare(layout, "layer");
   std::vector<double> p = random_params(layout, rng);
   std::vector<double> x = uniform(size_t(layer.in_size()) * n, rng);
   std::vector<double> w = uniform(size_t(layer.out_size()) * n, rng);
+  for (double& v : w)
+    if (rng.uniform(0, 1) < zero_fraction) v = 0;
   std::vector<double> y(w.size()), cache(size_t(layer.cache_size()) * n + 1);
   auto loss = [&] {
     layer.forward(p.data(), x.data(), y.data(), cache.data(), n);
@@ -127,6 +130,45 @@ TEST(NnLayers, ConvStridePaddingGradients) {
   Conv2d<double> conv2({2, 6, 6}, 3, 4, 1, 0);
   EXPECT_EQ(conv2.out_shape(), (Shape{3, 3, 3}));
   check_layer(conv2, 3, 2);
+}
+
+TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
+  // Patches of 3x3x8 = 72 scalars and 85% zero output gradients take the sparse backward
+  // (the 3D encoder's case); the dense one must agree with it on the same layer.
+  Conv2d<double> conv({8, 6, 6}, 4, 3, 1, 1);
+  check_layer(conv, 2, 11, 0.85);
+  check_layer(conv, 2, 12, 0.0);
+  Conv2d<double> strided({8, 9, 9}, 5, 4, 2, 1);
+  check_layer(strided, 2, 13, 0.9);
+
+  ParamLayout layout;
+  conv.declare(layout, "c");
+  Rng rng(14);
+  const int n = 2;
+  std::vector<double> p = random_params(layout, rng), x = uniform(size_t(conv.in_size()) * n, rng);
+  std::vector<double> y(size_t(conv.out_size()) * n), cache(size_t(conv.cache_size()) * n);
+  std::vector<double> scratch(size_t(conv.scratch_size()) * n);
+  conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
+  std::vector<double> sparse_dy = uniform(y.size(), rng), dense_dy = sparse_dy;
+  for (size_t i = 0; i < sparse_dy.size(); ++i)
+    if (i % 5 != 0) sparse_dy[i] = 0;  // 80% zeros: sparse path
+  std::vector<double> g_sparse(layout.size(), 0.0), dx_sparse(x.size());
+  conv.backward(p.data(), x.data(), y.data(), cache.data(), sparse_dy.data(), dx_sparse.data(),
+                g_sparse.data(), scratch.data(), n);
+  // The same gradients by the dense path, by linearity: dy plus a small dense part, and the
+  // small part alone, both go dense; their difference is dy's gradient.
+  std::vector<double> tiny(y.size(), 1e-3);
+  for (size_t i = 0; i < y.size(); ++i) dense_dy[i] = sparse_dy[i] + tiny[i];
+  std::vector<double> g_dense(layout.size(), 0.0), dx_dense(x.size());
+  std::vector<double> g_tiny(layout.size(), 0.0), dx_tiny(x.size());
+  conv.backward(p.data(), x.data(), y.data(), cache.data(), dense_dy.data(), dx_dense.data(),
+                g_dense.data(), scratch.data(), n);
+  conv.backward(p.data(), x.data(), y.data(), cache.data(), tiny.data(), dx_tiny.data(),
+                g_tiny.data(), scratch.data(), n);
+  for (size_t i = 0; i < g_sparse.size(); ++i)
+    ASSERT_NEAR(g_sparse[i], g_dense[i] - g_tiny[i], 1e-12) << "param " << i;
+  for (size_t i = 0; i < dx_sparse.size(); ++i)
+    ASSERT_NEAR(dx_sparse[i], dx_dense[i] - dx_tiny[i], 1e-12) << "input " << i;
 }
 
 TEST(NnLayers, ConvMatchesDirectConvolution) {
