@@ -1,7 +1,9 @@
-// Whole-training throughput of the A3C learner on the 2D grid: env steps per second of
-// wall time with 1 and 2 workers, for AD-VAT (both agents learn) and for a tracker that
-// learns against the scripted Nav target. Run from the source root:
-//   ./build/bench/train_bench
+// Whole-training throughput of the A3C learner, 2D grid and 3D DR room: env steps per
+// second of wall time with 1 and 2 workers, for AD-VAT (both agents learn) and for a
+// tracker that learns against the scripted Nav target. Validation runs once, at the end
+// (one episode). Run from the source root:
+//   ./build/bench/train_bench                          # all, about 4 minutes
+//   ./build/bench/train_bench --benchmark_filter=3d    # the 3D ones
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -13,9 +15,9 @@
 namespace {
 namespace fs = std::filesystem;
 
-void BM_Train(benchmark::State& state, const char* config) {
+void BM_Train(benchmark::State& state, const char* config, const char* validation,
+              int64_t updates) {
   const int workers = int(state.range(0));
-  const int64_t updates = 3000;
   int64_t steps = 0;
   for (auto _ : state) {
     const fs::path out = fs::temp_directory_path() / "advat_train_bench";
@@ -25,7 +27,7 @@ void BM_Train(benchmark::State& state, const char* config) {
         config, {"learner.workers=" + std::to_string(workers),
                  "learner.global_updates=" + std::to_string(updates),
                  "learner.progress_seconds=3600", "validation.every=1000000000",
-                 "validation.episodes=1", "validation.scenario=../scenarios/grid_block_ram.yaml"});
+                 "validation.episodes=1", std::string("validation.scenario=") + validation});
     run.out_dir = out.string();
     advat::Registry::global().learners.get(run.learner_name).make(run.learner)->train(run);
     auto rows = advat::read_csv((out / "metrics.csv").string());
@@ -36,19 +38,30 @@ void BM_Train(benchmark::State& state, const char* config) {
       benchmark::Counter(double(steps), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK_CAPTURE(BM_Train, advat_2d, "configs/advat_2d.yaml")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
-BENCHMARK_CAPTURE(BM_Train, tracker_vs_nav_2d, "configs/nav_2d.yaml")
-    ->Arg(1)
-    ->Arg(2)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime()
-    ->Iterations(1);
+struct TrainCase {
+  const char* name;
+  const char* config;
+  const char* validation;  // relative to the config, as the configs name scenarios
+  int64_t updates;
+};
+constexpr TrainCase kCases[] = {
+    {"advat_2d", "configs/advat_2d.yaml", "../scenarios/grid_block_ram.yaml", 3000},
+    {"tracker_vs_nav_2d", "configs/nav_2d.yaml", "../scenarios/grid_block_ram.yaml", 3000},
+    {"advat_3d", "configs/advat_3d.yaml", "../scenarios/ode_dr_room.yaml", 150},
+    {"tracker_vs_nav_3d", "configs/nav_3d.yaml", "../scenarios/ode_dr_room.yaml", 300},
+};
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const TrainCase& c : kCases)
+    benchmark::RegisterBenchmark(c.name, BM_Train, c.config, c.validation, c.updates)
+        ->Arg(1)
+        ->Arg(2)
+        ->Unit(benchmark::kSecond)
+        ->UseRealTime()
+        ->Iterations(1);
+  benchmark::Initialize(&argc, argv);
+  benchmark::RunSpecifiedBenchmarks();
+  return 0;
+}
