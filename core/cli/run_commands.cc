@@ -79,6 +79,30 @@ const Scenario& single(const std::vector<Scenario>& v, const char* cmd) {
   return v[0];
 }
 
+// The episode's map with both trajectories (tracker blue, target red; filled circle: start,
+// dark dot: end). Resets the match with the episode's seed to draw on that episode's map.
+Image draw_episode(Match& match, uint64_t episode_seed, const StepRecorder& rec) {
+  match.reset(episode_seed);
+  TopDown td = match.world().top_down();
+  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
+  const double unit = trajectory_marker_unit(match.world().spec(), td);
+  const int thick = std::max(1, int(std::lround(unit / 3)));
+  auto draw = [&](Role r, Rgb c) {
+    Pose prev = rec.start_[r];
+    for (const auto& tr : rec.steps_) {
+      Pose p = tr.pose[r];
+      td.image.draw_line(td.px(prev.x), td.py(prev.y), td.px(p.x), td.py(p.y), c, thick);
+      prev = p;
+    }
+    const Pose& start = rec.start_[r];
+    td.image.fill_circle(td.px(start.x), td.py(start.y), unit * 0.9, c);
+    td.image.fill_circle(td.px(prev.x), td.py(prev.y), unit * 0.6, {20, 20, 20});
+  };
+  draw(Role::kTarget, target_color);
+  draw(Role::kTracker, tracker_color);
+  return std::move(td.image);
+}
+
 }  // namespace
 
 int run_trace(const TraceOptions& o) {
@@ -99,8 +123,10 @@ int run_trace(const TraceOptions& o) {
               << tr.relation.theta << tr.relation.in_view << tr.reward.tracker << tr.reward.target
               << tr.lost_steps << tr.terminated << tr.truncated << tr.pose.tracker.yaw_deg
               << tr.pose.target.yaw_deg;
-  fmt::print("{} steps, AR {:.1f}, {}; wrote {}\n", e.length, e.tracker_return,
-             e.terminated ? "terminated (target lost)" : "truncated (max length)", csv.path());
+  const std::string map = (fs::path(o.out) / "map.png").string();
+  write_png(map, draw_episode(*match, derive_seed(o.seed, o.episode), rec));
+  fmt::print("{} steps, AR {:.1f}, {}; wrote {} and {}\n", e.length, e.tracker_return,
+             e.terminated ? "terminated (target lost)" : "truncated (max length)", csv.path(), map);
   return 0;
 }
 
@@ -116,28 +142,9 @@ int run_render(const RenderOptions& o, const FrameOptions& frame_options) {
   if (int n = frames.write(match->world()))  // before the reset below: the final state
     fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n", n,
                frame_options.dir);
-  // Draw on the map of this episode (reset again with the same seed: same map and starts).
-  match->reset(derive_seed(o.seed, o.episode));
-  TopDown td = match->world().top_down();
-  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
-  const double unit = trajectory_marker_unit(match->world().spec(), td);
-  const int thick = std::max(1, int(std::lround(unit / 3)));
-  auto draw = [&](Role r, Rgb c) {
-    Pose prev = rec.start_[r];
-    for (const auto& tr : rec.steps_) {
-      Pose p = tr.pose[r];
-      td.image.draw_line(td.px(prev.x), td.py(prev.y), td.px(p.x), td.py(p.y), c, thick);
-      prev = p;
-    }
-    const Pose& start = rec.start_[r];
-    td.image.fill_circle(td.px(start.x), td.py(start.y), unit * 0.9, c);
-    td.image.fill_circle(td.px(prev.x), td.py(prev.y), unit * 0.6, {20, 20, 20});
-  };
-  draw(Role::kTarget, target_color);
-  draw(Role::kTracker, tracker_color);
   const fs::path out(o.out);
   if (out.has_parent_path()) make_dirs(out.parent_path().string());
-  write_png(o.out, td.image);
+  write_png(o.out, draw_episode(*match, derive_seed(o.seed, o.episode), rec));
   fmt::print(
       "{} steps, AR {:.1f}; tracker blue, target red (filled circle: start, dark dot: "
       "end); wrote {}\n",

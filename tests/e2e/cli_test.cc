@@ -192,6 +192,7 @@ TEST(Cli, TraceWritesOneRowPerStep) {
   EXPECT_EQ(rows[1][0], "0");
   // The last row ends the episode one way or the other.
   EXPECT_TRUE(rows.back()[13] == "1" || rows.back()[14] == "1");
+  EXPECT_EQ(slurp(out / "map.png").substr(1, 3), "PNG") << "the episode's picture";
 }
 
 TEST(Cli, TraceReplaysAnEvalEpisode) {
