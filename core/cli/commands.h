@@ -24,22 +24,15 @@ struct EvalOptions {
 };
 int run_eval(const EvalOptions& o);
 
-// trace and render replay episode `episode` of `advat eval --seed seed` exactly.
-struct TraceOptions {
+// One episode for trace and render: episode `episode` of `advat eval --seed seed`, exactly.
+struct EpisodeOptions {
   Inputs inputs;
   uint64_t seed = 1;
   uint64_t episode = 0;
-  std::string out = "runs/trace";
+  std::string out;  // trace: a directory; render: a PNG file
 };
-int run_trace(const TraceOptions& o);
-
-struct RenderOptions {
-  Inputs inputs;
-  uint64_t seed = 1;
-  uint64_t episode = 0;
-  std::string out = "runs/render.png";
-};
-int run_render(const RenderOptions& o);
+int run_trace(const EpisodeOptions& o);
+int run_render(const EpisodeOptions& o);
 
 struct TrainOptions {
   Inputs inputs;  // one training config, then overrides

@@ -35,19 +35,19 @@ int main(int argc, char** argv) {
   ev->add_option("--seed", eval.seed, "base seed; episode i uses a seed derived from (seed, i)");
   ev->add_option("--out,-o", eval.out, "output directory");
 
-  TraceOptions trace;
-  auto* tr = app.add_subcommand("trace", "play one episode and write steps.csv");
-  add_inputs(tr, trace_words);
-  tr->add_option("--seed", trace.seed, "base seed, as in eval");
-  tr->add_option("--episode", trace.episode, "which episode of `eval --seed` to replay");
-  tr->add_option("--out,-o", trace.out, "output directory");
-
-  RenderOptions render;
+  auto add_episode = [&](CLI::App* sub, std::vector<std::string>& words, EpisodeOptions& o,
+                         const char* out_help) {
+    add_inputs(sub, words);
+    sub->add_option("--seed", o.seed, "base seed, as in eval");
+    sub->add_option("--episode", o.episode, "which episode of `eval --seed` to replay");
+    sub->add_option("--out,-o", o.out, out_help);
+  };
+  EpisodeOptions trace{.out = "runs/trace"};
+  auto* tr = app.add_subcommand("trace", "play one episode and write steps.csv and map.png");
+  add_episode(tr, trace_words, trace, "output directory");
+  EpisodeOptions render{.out = "runs/render.png"};
   auto* rd = app.add_subcommand("render", "draw one episode's map and trajectories as PNG");
-  add_inputs(rd, render_words);
-  rd->add_option("--seed", render.seed, "base seed, as in eval");
-  rd->add_option("--episode", render.episode, "which episode of `eval --seed` to replay");
-  rd->add_option("--out,-o", render.out, "output PNG file");
+  add_episode(rd, render_words, render, "output PNG file");
   FrameOptions frames;
   rd->add_option("--frames", frames.dir,
                  "also write both agents' first-person views, the final top-down view and a "

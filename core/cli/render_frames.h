@@ -21,7 +21,7 @@ struct FrameOptions {
 };
 
 // `advat render` with frames; run_render(o) is run_render(o, {}).
-int run_render(const RenderOptions& o, const FrameOptions& frames);
+int run_render(const EpisodeOptions& o, const FrameOptions& frames);
 
 // Whether observation_image() can draw a tensor of this shape: 1 (grey) or 3 (RGB planes)
 // channels and at least 8 x 8 pixels.

@@ -105,7 +105,7 @@ Image draw_episode(Match& match, uint64_t episode_seed, const StepRecorder& rec)
 
 }  // namespace
 
-int run_trace(const TraceOptions& o) {
+int run_trace(const EpisodeOptions& o) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "trace");
   make_dirs(o.out);
@@ -130,9 +130,9 @@ int run_trace(const TraceOptions& o) {
   return 0;
 }
 
-int run_render(const RenderOptions& o) { return run_render(o, FrameOptions{}); }
+int run_render(const EpisodeOptions& o) { return run_render(o, FrameOptions{}); }
 
-int run_render(const RenderOptions& o, const FrameOptions& frame_options) {
+int run_render(const EpisodeOptions& o, const FrameOptions& frame_options) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "render");
   auto match = make_match(s);
