@@ -1,4 +1,8 @@
 // advat: command-line front end. Every user error ends as one line on stderr and exit code 2.
+// A training stopped early and cleanly (resumable) exits 130 after Ctrl-C / SIGTERM and 4
+// after --time-limit.
+#include <signal.h>
+#include <unistd.h>
 #include <yaml-cpp/exceptions.h>
 
 #include <CLI/CLI.hpp>
@@ -6,9 +10,33 @@
 #include <exception>
 
 #include "advat/error.h"
+#include "advat/learner.h"
 #include "advat/plugin.h"
 #include "commands.h"
 #include "render_frames.h"
+
+namespace {
+
+constexpr int kExitInterrupted = 130, kExitTimeLimit = 4;
+
+extern "C" void on_stop_signal(int) {
+  advat::request_training_stop();
+  static const char msg[] =
+      "\nadvat: stopping after the current updates; the run stays resumable (again to kill)\n";
+  [[maybe_unused]] ssize_t n = ::write(2, msg, sizeof msg - 1);
+}
+
+// First Ctrl-C or SIGTERM: a clean stop (checkpoint, then exit); the second: the default.
+void stop_training_on_signals() {
+  struct sigaction sa = {};
+  sa.sa_handler = on_stop_signal;
+  sa.sa_flags = SA_RESETHAND;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace advat::cli;
@@ -69,6 +97,12 @@ int main(int argc, char** argv) {
   tn->add_option("--budget", train.budget,
                  "global updates (overrides learner.global_updates), for a short run")
       ->check(CLI::PositiveNumber);
+  double time_limit_minutes = 0;
+  const char* time_limit_help =
+      "stop cleanly after this many minutes (checkpoint kept, resumable; exit code 4)";
+  tn->add_option("--time-limit", time_limit_minutes, time_limit_help)
+      ->check(CLI::PositiveNumber)
+      ->type_name("MIN");
 
   ExperimentOptions exp;
   std::vector<std::string> exp_words;
@@ -81,6 +115,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   ex->add_option("--budget", exp.budget, "global updates of every run (short version)")
       ->check(CLI::PositiveNumber);
+  ex->add_option("--time-limit", time_limit_minutes, time_limit_help)
+      ->check(CLI::PositiveNumber)
+      ->type_name("MIN");
 
   try {
     app.parse(argc, argv);
@@ -88,6 +125,10 @@ int main(int argc, char** argv) {
     return app.exit(e);
   }
 
+  if (tn->parsed() || ex->parsed()) {
+    stop_training_on_signals();
+    advat::set_training_time_limit(60 * time_limit_minutes);
+  }
   try {
     for (const auto& p : plugins) advat::load_plugin(p);
     if (list->parsed()) return run_list(markdown);
@@ -122,6 +163,9 @@ int main(int argc, char** argv) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);
     }
+  } catch (const advat::TrainingStopped& e) {
+    std::fprintf(stderr, "advat: %s\n", e.what());
+    return advat::training_stopped_by_time_limit() ? kExitTimeLimit : kExitInterrupted;
   } catch (const advat::Error& e) {
     std::fprintf(stderr, "advat: error: %s\n", e.what());
     return 2;

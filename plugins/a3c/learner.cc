@@ -113,6 +113,7 @@ class A3cLearner : public Learner {
 
   std::mutex validation_mutex_;
   int64_t validations_ = 0;
+  int64_t last_validated_ = -1;  // global update of metrics.csv's last row
   double best_ar_ = -1e300;
   std::unique_ptr<CsvWriter> metrics_;
   std::atomic<double> last_val_ar_{NAN}, last_val_el_{NAN};
@@ -238,6 +239,7 @@ void A3cLearner::validate_and_checkpoint(int64_t update) {
       val.add(m.play_episode(derive_seed(cfg_.seed, kValidationStream, uint64_t(i))));
   }
   ++validations_;
+  last_validated_ = update;
   c.validations = validations_;
   const bool best = val.ar.mean() > best_ar_;
   if (best) best_ar_ = val.ar.mean();
@@ -427,6 +429,10 @@ void A3cLearner::train(const TrainRun& run) {
                                "val_success_rate", "target_trp_loss", "tracker_entropy",
                                "tracker_value_loss", "target_entropy", "target_value_loss", "best"},
       run.resume);
+  if (run.resume) {
+    const auto rows = read_csv((fs::path(run.out_dir) / "metrics.csv").string());
+    if (rows.size() > 1) last_validated_ = std::stoll(rows.back()[0]);
+  }
   tty_ = ::isatty(2);
   fmt::print(stderr,
              "training {} with {} worker(s), {} global updates; tracker: {} ({} weights){}\n",
@@ -441,12 +447,14 @@ void A3cLearner::train(const TrainRun& run) {
     std::vector<std::thread> threads;
     for (int w = 0; w < cfg_.workers; ++w) threads.emplace_back([this, w] { worker_loop(w); });
     auto next = Clock::now();
-    while (true) {
-      bool finished = updates_.load() >= cfg_.global_updates || stop_;
-      if (finished) break;
+    auto running = [&] {
+      if (training_stop_requested()) stop_ = true;  // workers end after their rollout
+      return updates_.load() < cfg_.global_updates && !stop_;
+    };
+    while (running()) {
       next += std::chrono::duration_cast<Clock::duration>(
           std::chrono::duration<double>(cfg_.progress_seconds));
-      while (Clock::now() < next && updates_.load() < cfg_.global_updates && !stop_)
+      while (Clock::now() < next && running())
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
       progress_line(false);
     }
@@ -454,6 +462,25 @@ void A3cLearner::train(const TrainRun& run) {
   }
   progress_line(true);
   if (!failure_.empty()) throw Error(failure_);
+  // Workers may count past the budget before they see it; a run resumed past its budget
+  // (stopped early, continued with a smaller one) did no update here at all.
+  const int64_t done = std::max(start_updates_, std::min(updates_.load(), cfg_.global_updates));
+  if (done >= cfg_.global_updates && last_validated_ < done) {
+    // No worker reached the final validation: do it, so best.ckpt and metrics.csv end here.
+    validate_and_checkpoint(done);
+    return;
+  }
+  if (done < cfg_.global_updates && training_stop_requested()) {
+    const fs::path last = fs::path(run.out_dir) / "last.ckpt";
+    save_checkpoint(last.string(), snapshot(done));
+    throw TrainingStopped(
+        fmt::format("training stopped ({}) at global update {} of {}; {} holds its weights and "
+                    "every finished row of metrics.csv is kept; continue with: advat train "
+                    "--resume {}",
+                    training_stopped_by_time_limit() ? "time limit" : "interrupted", done,
+                    cfg_.global_updates, last.string(), run.out_dir),
+        done);
+  }
 }
 
 LearnerEntry a3c_learner_entry() {

@@ -39,8 +39,9 @@ std::string slurp(const fs::path& p) {
 // Runs advat with the given arguments (a shell fragment) from the source root.
 Result advat(const std::string& args) {
   const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
+  // A group, so that a shell fragment's background job is captured too.
   const std::string cmd =
-      std::string(ADVAT_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+      "{ " + std::string(ADVAT_BIN) + " " + args + "; } >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -260,6 +261,48 @@ TEST(Cli, Short3dAdvatTrainingRunsEndToEnd) {
       "tracker.checkpoint=" +
       (out / "best.ckpt").string() + " --out " + (scratch() / "eval3d").string());
   EXPECT_EQ(e.code, 0) << e.err;
+}
+
+// A training stopped early keeps a resumable run: last.ckpt at the stop, and --resume
+// finishes the budget. (The stop comes from a deadline or a signal, not from timing: the
+// budget is far beyond what the limit allows.)
+void expect_clean_stop(const Result& r, int code, const std::string& reason, const fs::path& run) {
+  EXPECT_EQ(r.code, code) << r.err;
+  EXPECT_NE(r.err.find("training stopped (" + reason + ") at global update"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("advat train --resume " + run.string()), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(run / "last.ckpt"));
+  EXPECT_FALSE(fs::exists(run / "test")) << "a stopped run is not tested";
+  const std::string at = "at global update ";
+  const size_t p = r.err.find(at);
+  ASSERT_NE(p, std::string::npos) << r.err;
+  const long long stopped = std::stoll(r.err.substr(p + at.size()));
+  // Continue for 30 more updates; then a run stopped past a smaller budget, which still
+  // ends with a validation and best.ckpt.
+  for (long long budget : {stopped + 30, stopped}) {
+    Result resumed = advat("train --resume " + run.string() + " learner.global_updates=" +
+                           std::to_string(budget) + " test.episodes=1");
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_TRUE(fs::exists(run / "best.ckpt"));
+    const auto metrics = advat::read_csv((run / "metrics.csv").string());
+    ASSERT_GE(metrics.size(), 2u);
+    EXPECT_EQ(metrics.back()[0], std::to_string(std::max(budget, stopped + 30)));
+  }
+}
+
+TEST(Cli, TimeLimitStopsTrainingCleanly) {
+  const fs::path run = scratch() / "time_limit";
+  expect_clean_stop(advat("train configs/quick_2d.yaml learner.global_updates=100000000 "
+                          "--time-limit 0.02 --out " +
+                          run.string()),
+                    4, "time limit", run);
+}
+
+TEST(Cli, InterruptStopsTrainingCleanly) {
+  const fs::path run = scratch() / "interrupted";
+  expect_clean_stop(advat("train configs/quick_2d.yaml learner.global_updates=100000000 --out " +
+                          run.string() + " & pid=$!; sleep 2; kill -INT $pid; wait $pid"),
+                    130, "interrupted", run);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "advat/config.h"
+#include "advat/error.h"
 #include "advat/params.h"
 
 namespace advat {
@@ -34,8 +35,28 @@ class Learner {
  public:
   virtual ~Learner() = default;
   // Trains until the budget is spent. Throws advat::Error on bad input and on divergence
-  // (NaN/inf), after keeping every finished result and the last good checkpoint.
+  // (NaN/inf), after keeping every finished result and the last good checkpoint. When
+  // training_stop_requested() turns true it stops at the next update boundary, saves its
+  // last checkpoint and throws TrainingStopped.
   virtual void train(const TrainRun& run) = 0;
+};
+
+// Stopping a training early but cleanly (Ctrl-C, SIGTERM, `--time-limit`): every finished
+// result stays, the run's last checkpoint holds the weights of the stop, and `advat train
+// --resume` continues from there.
+void request_training_stop() noexcept;  // async-signal-safe
+// A stop at this many seconds from now (<= 0: none).
+void set_training_time_limit(double seconds);
+bool training_stop_requested() noexcept;
+bool training_stopped_by_time_limit() noexcept;  // the reason, once requested
+void clear_training_stop() noexcept;
+
+// What a learner throws after a requested stop, once its checkpoint is saved.
+class TrainingStopped : public Error {
+ public:
+  TrainingStopped(const std::string& message, int64_t global_updates)
+      : Error(message), global_updates(global_updates) {}
+  int64_t global_updates;  // done when it stopped
 };
 
 // Loads a training config (YAML): top-level keys `scenario` (a path, relative to the
