@@ -31,5 +31,3 @@ advat_plugin(advat_a3c
 
 advat_test(a3c_test SOURCES a3c_test.cc LIBS advat_a3c advat_gridworld advat_rewards advat_opponents)
 
-advat_bench(train_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/train_bench.cc
-            LIBS advat_a3c advat_gridworld advat_rewards advat_opponents)
