@@ -42,7 +42,7 @@ include(cmake/advat.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
-add_subdirectory(core/cli)
+add_subdirectory(cli)
 
 if(ADVAT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -8,7 +8,7 @@
 
 #include "gridworld/gridworld.h"
 
-namespace advat {
+namespace advat::gridworld {
 namespace {
 
 constexpr int kResetEvery = 500;
@@ -72,6 +72,6 @@ void BM_GridReset(benchmark::State& state) {
 BENCHMARK(BM_GridReset)->ArgNames({"maze", "onehot"})->Args({0, 0})->Args({1, 0});
 
 }  // namespace
-}  // namespace advat
+}  // namespace advat::gridworld
 
 BENCHMARK_MAIN();

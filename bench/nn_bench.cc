@@ -10,7 +10,7 @@
 #include "a3c/nn/a3c_loss.h"
 #include "a3c/nn/network.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 namespace {
 
 constexpr int kRollout = 20;
@@ -103,6 +103,6 @@ BENCHMARK(BM_Act)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Learn)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn
 
 BENCHMARK_MAIN();

@@ -9,7 +9,7 @@
 #include "advat/error.h"
 #include "advat/registry.h"
 
-namespace advat {
+namespace advat::gridworld {
 namespace {
 
 // Move deltas in action-index order (up, down, left, right, stay); y grows downwards.
@@ -304,4 +304,4 @@ ADVAT_REGISTER_WORLD(WorldEntry{
       return std::make_unique<GridWorld>(GridWorldConfig::from(p));
     }});
 
-}  // namespace advat
+}  // namespace advat::gridworld

@@ -15,7 +15,7 @@
 #include "advat/world.h"
 #include "gridworld/maps.h"
 
-namespace advat {
+namespace advat::gridworld {
 
 // Cell codes of the paper; the raw observation shows their sum, so an agent sharing a cell
 // with the other one shows 6.
@@ -99,4 +99,4 @@ class GridWorld final : public World {
   std::vector<int> scratch_;  // generator and start-cell scratch, reused across resets
 };
 
-}  // namespace advat
+}  // namespace advat::gridworld

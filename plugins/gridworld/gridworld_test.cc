@@ -17,7 +17,7 @@
 #include "world_conformance.h"
 
 
-namespace advat {
+namespace advat::gridworld {
 namespace {
 
 using MapKind = GridWorldConfig::MapKind;
@@ -672,4 +672,4 @@ TEST(GridCost, StepObserveAndWarmResetDoNotAllocate) {
 }
 
 }  // namespace
-}  // namespace advat
+}  // namespace advat::gridworld

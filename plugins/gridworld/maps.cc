@@ -5,7 +5,7 @@
 
 #include "advat/error.h"
 
-namespace advat {
+namespace advat::gridworld {
 
 void GridMap::assign(int w, int h, bool obstacle) {
   width = w;
@@ -112,4 +112,4 @@ int count_free_components(const GridMap& map) {
   return components;
 }
 
-}  // namespace advat
+}  // namespace advat::gridworld

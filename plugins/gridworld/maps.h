@@ -8,7 +8,7 @@
 
 #include "advat/rng.h"
 
-namespace advat {
+namespace advat::gridworld {
 
 // A free/obstacle matrix, border included. Cells outside it count as obstacles.
 struct GridMap {
@@ -47,4 +47,4 @@ void generate_maze_map(int size, double ratio, Rng& rng, GridMap& out);
 // Number of 4-connected components of free cells (0 when nothing is free).
 int count_free_components(const GridMap& map);
 
-}  // namespace advat
+}  // namespace advat::gridworld

@@ -44,7 +44,7 @@ struct OdeWorldConfig {
   double fov_deg = 90, view_distance = 10;
   double step_seconds = 0.1;                // simulated time per env step (forward: 10 cm per step)
   int substeps = 4;                         // dWorldStep calls per env step
-  double reset_distance = 2.5;              // tracker-target distance at reset (REFERENCE.md)
+  double reset_distance = 2.5;              // tracker-target distance at reset (reference code)
   double cell_size = 0.25;                  // occupancy grid
   int obs_size = 80;                        // observation is obs_size x obs_size
   bool color = false;                       // 3 channels RGB instead of grey

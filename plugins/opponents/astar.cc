@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-namespace advat {
+namespace advat::opponents {
 namespace {
 
 // A strict total order, so the node popped next is the same whatever the heap
@@ -84,4 +84,4 @@ const std::vector<Cell>& AStar::find_path(const Occupancy& occ, Cell start, Cell
   return path_;
 }
 
-}  // namespace advat
+}  // namespace advat::opponents

@@ -8,7 +8,7 @@
 
 #include "advat/occupancy.h"
 
-namespace advat {
+namespace advat::opponents {
 
 class AStar {
  public:
@@ -41,4 +41,4 @@ class AStar {
   int expanded_ = 0;
 };
 
-}  // namespace advat
+}  // namespace advat::opponents

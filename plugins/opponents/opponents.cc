@@ -7,7 +7,7 @@
 #include "advat/error.h"
 #include "advat/registry.h"
 
-namespace advat {
+namespace advat::opponents {
 namespace {
 
 constexpr int kDx[4] = {0, 0, -1, 1};
@@ -323,4 +323,4 @@ ADVAT_REGISTER_POLICY(rambler_entry());
 ADVAT_REGISTER_POLICY(navigator_entry());
 ADVAT_REGISTER_POLICY(oracle_entry());
 
-}  // namespace advat
+}  // namespace advat::opponents

@@ -10,7 +10,7 @@
 #include "advat/policy.h"
 #include "opponents/astar.h"
 
-namespace advat {
+namespace advat::opponents {
 
 // A uniformly random action every step.
 class RandomPolicy : public Policy {
@@ -127,4 +127,4 @@ class OraclePolicy : public Policy {
   AStar astar_;
 };
 
-}  // namespace advat
+}  // namespace advat::opponents

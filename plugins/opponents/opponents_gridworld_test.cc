@@ -9,7 +9,7 @@
 #include "advat/metrics.h"
 #include "advat/registry.h"
 
-namespace advat {
+namespace advat::opponents {
 namespace {
 
 template <typename Entry>
@@ -78,4 +78,4 @@ TEST(OpponentsOnGridworld, SameSeedSameEpisode) {
 }
 
 }  // namespace
-}  // namespace advat
+}  // namespace advat::opponents

@@ -17,7 +17,7 @@
 #include "allocation_counter.h"
 #include "opponents/astar.h"
 
-namespace advat {
+namespace advat::opponents {
 namespace {
 
 // ------------------------------------------------------------------ a tiny hand-built world
@@ -601,4 +601,4 @@ TEST(OraclePolicy, TrackerOnly) {
 }
 
 }  // namespace
-}  // namespace advat
+}  // namespace advat::opponents

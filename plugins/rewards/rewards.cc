@@ -8,7 +8,7 @@
 #include "advat/error.h"
 #include "advat/registry.h"
 
-namespace advat {
+namespace advat::rewards {
 namespace {
 
 // |a - b| for angles in degrees, as the shorter way round: a tracker facing 170 deg off its
@@ -138,4 +138,4 @@ ADVAT_REGISTER_REWARD(reward_entry(
 ADVAT_REGISTER_REWARD(reward_entry("zero_sum", "r1 of paper eq. 5 for the tracker, r2 = -r1",
                                    true));
 
-}  // namespace advat
+}  // namespace advat::rewards

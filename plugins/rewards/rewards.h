@@ -6,7 +6,7 @@
 #include "advat/reward.h"
 #include "advat/world.h"
 
-namespace advat {
+namespace advat::rewards {
 
 struct PzrParams {
   // How the target's out-of-range penalties of eq. 6 are scaled.
@@ -43,4 +43,4 @@ class PzrReward : public RewardShape {
 // only the tracker's terms (no mu, nu, target_penalty).
 ParamSpecs reward_specs(WorldFamily family, bool zero_sum);
 
-}  // namespace advat
+}  // namespace advat::rewards

@@ -8,7 +8,7 @@
 #include "advat/error.h"
 #include "advat/registry.h"
 
-namespace advat {
+namespace advat::rewards {
 namespace {
 
 // Builds a registered reward with the defaults of `family` plus overrides.
@@ -205,4 +205,4 @@ TEST(Pzr, ExactlyZeroSumInsideObservableZoneAndNotBeyond) {
 }
 
 }  // namespace
-}  // namespace advat
+}  // namespace advat::rewards

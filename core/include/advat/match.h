@@ -1,4 +1,4 @@
-// The game loop of one two-agent episode (DESIGN.md "The game"): observe both; the tracker
+// The game loop of one two-agent episode: observe both; the tracker
 // acts; the target acts, seeing the tracker's action if it wants to; the world steps; the
 // reward shape scores the new relation; termination is checked; observers see the step.
 #pragma once

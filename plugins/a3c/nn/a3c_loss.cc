@@ -5,7 +5,7 @@
 
 #include "a3c/nn/layers.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 template <typename S>
 A3cLossTerms a3c_loss(const A3cLossConfig& cfg, int T, int num_actions, const S* logits,
@@ -56,4 +56,4 @@ template A3cLossTerms a3c_loss<double>(const A3cLossConfig&, int, int, const dou
                                        const double*, const double*, double, const double*,
                                        const double*, double*, double*, double*);
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -4,7 +4,7 @@
 // Network::backward.
 #pragma once
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 struct A3cLossConfig {
   double gamma = 0.9;
@@ -32,4 +32,4 @@ A3cLossTerms a3c_loss(const A3cLossConfig& cfg, int T, int num_actions, const S*
                       const int* actions, const S* values, const S* rewards, S bootstrap,
                       const S* trp, const S* trp_target, S* d_logits, S* d_values, S* d_trp);
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstring>
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 // ---------------------------------------------------------------------------------------
 // ParamLayout
@@ -467,4 +467,4 @@ ADVAT_NN_INSTANTIATE(float)
 ADVAT_NN_INSTANTIATE(double)
 #undef ADVAT_NN_INSTANTIATE
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -18,7 +18,7 @@
 #include "advat/rng.h"
 #include "advat/types.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 // Buffers that feed Eigen kernels are aligned to Eigen's vector width: with unaligned
 // buffers Eigen peels a different number of leading elements, which changes the summation
@@ -209,4 +209,4 @@ int sample_action(const S* logits, int n, Rng& rng);
 template <typename S>
 int argmax_action(const S* logits, int n);
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -8,7 +8,7 @@
 
 #include "advat/error.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 namespace {
 
@@ -358,4 +358,4 @@ void Network<S>::backward(const S* params, Rollout<S>& ro, const S* d_logits, co
 template class Network<float>;
 template class Network<double>;
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -14,7 +14,7 @@
 #include "a3c/nn/spec.h"
 #include "advat/types.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 // What the world decides: the observation shape (C x H x W, row-major CHW as worlds write
 // it) and the action counts. tracker_num_actions is needed only for a tracker-aware net.
@@ -140,4 +140,4 @@ class Network {
   std::unique_ptr<Linear<S>> policy_, value_, trp_;
 };
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -14,7 +14,7 @@
 #include "a3c/nn/spec.h"
 #include "advat/error.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 namespace {
 
 constexpr double kEps = 1e-6;
@@ -724,4 +724,4 @@ TEST(NnSpec, MaxpoolDefaultsAndOptions) {
 }
 
 }  // namespace
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -6,7 +6,7 @@
 
 #include "advat/error.h"
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 namespace {
 
@@ -225,4 +225,4 @@ NetSpec NetSpec::load_file(const std::string& path) {
   return from_yaml(root, path);
 }
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace advat::nn {
+namespace advat::a3c::nn {
 
 struct LayerSpec {
   enum class Kind { kConv, kMaxPool, kRelu, kFc };
@@ -37,4 +37,4 @@ struct NetSpec {
   static NetSpec load_file(const std::string& path);
 };
 
-}  // namespace advat::nn
+}  // namespace advat::a3c::nn
