@@ -28,13 +28,6 @@ struct SettingSpec {
   std::vector<std::string> overrides;
 };
 
-std::string relative_to(const std::string& base_file, const std::string& p) {
-  fs::path path(p);
-  return path.is_absolute()
-             ? p
-             : (fs::path(base_file).parent_path() / path).lexically_normal().string();
-}
-
 std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& n,
                                      const std::string& path) {
   std::vector<std::string> out;
@@ -42,18 +35,6 @@ std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& n,
   if (!n.IsSequence()) throw Error(doc.where(n, path) + path + " must be a list of key=value");
   for (const auto& x : n) out.push_back(x.Scalar());
   return out;
-}
-
-void check_keys(const ConfigDoc& doc, const YAML::Node& n, const std::string& path,
-                const std::vector<std::string>& known) {
-  if (!n.IsMap()) throw Error(doc.where(n, path) + "'" + path + "' must be a map");
-  for (const auto& kv : n) {
-    const std::string k = kv.first.Scalar();
-    if (std::find(known.begin(), known.end(), k) == known.end())
-      throw Error(fmt::format("{}unknown key '{}' in {}{}; known keys: {}",
-                              doc.where(kv.first, path + "." + k), k, path, did_you_mean(k, known),
-                              fmt::join(known, ", ")));
-  }
 }
 
 std::string required(const ConfigDoc& doc, const YAML::Node& n, const std::string& key,
@@ -69,7 +50,7 @@ int run_experiment(const ExperimentOptions& o) {
   ConfigDoc doc = ConfigDoc::load_file(o.config);
   doc.apply_overrides(o.overrides);
   const YAML::Node& root = doc.root();
-  check_keys(doc, root, "experiment", {"description", "runs", "evaluate"});
+  check_keys(doc, root, "", "an experiment config", {"description", "runs", "evaluate"});
 
   std::vector<RunSpec> runs;
   const YAML::Node rn = root["runs"];
@@ -81,17 +62,17 @@ int run_experiment(const ExperimentOptions& o) {
     r.name = kv.first.Scalar();
     const std::string path = "runs." + r.name;
     if (kv.second.IsScalar()) {
-      r.config = relative_to(o.config, kv.second.Scalar());
+      r.config = resolve_relative(o.config, kv.second.Scalar());
     } else {
-      check_keys(doc, kv.second, path, {"config", "overrides"});
-      r.config = relative_to(o.config, required(doc, kv.second, "config", path));
+      check_keys(doc, kv.second, path, path, {"config", "overrides"});
+      r.config = resolve_relative(o.config, required(doc, kv.second, "config", path));
       r.overrides = string_list(doc, kv.second["overrides"], path + ".overrides");
     }
     runs.push_back(r);
   }
 
   const YAML::Node ev = root["evaluate"];
-  check_keys(doc, ev, "evaluate", {"episodes", "seed", "settings"});
+  check_keys(doc, ev, "evaluate", "evaluate", {"episodes", "seed", "settings"});
   const Params ep = resolve_params(
       doc, ev, "evaluate",
       {ParamSpec::Int("episodes", 100, 1, 1000000, "episodes per tracker and setting"),
@@ -106,11 +87,11 @@ int run_experiment(const ExperimentOptions& o) {
                 "evaluate.settings must be a list of {map, target, scenario}");
   for (size_t i = 0; i < sn.size(); ++i) {
     const std::string path = fmt::format("evaluate.settings[{}]", i);
-    check_keys(doc, sn[i], path, {"map", "target", "scenario", "target_from", "overrides"});
+    check_keys(doc, sn[i], path, path, {"map", "target", "scenario", "target_from", "overrides"});
     SettingSpec s;
     s.map = required(doc, sn[i], "map", path);
     s.target = required(doc, sn[i], "target", path);
-    s.scenario = relative_to(o.config, required(doc, sn[i], "scenario", path));
+    s.scenario = resolve_relative(o.config, required(doc, sn[i], "scenario", path));
     if (sn[i]["target_from"].IsDefined()) {
       s.target_from = sn[i]["target_from"].Scalar();
       bool found = false;
@@ -150,13 +131,15 @@ int run_experiment(const ExperimentOptions& o) {
     for (size_t ri = 0; ri < runs.size(); ++ri) {
       std::vector<std::string> ov = st.overrides;
       const std::string ckpt = (fs::path(o.out) / runs[ri].name / "best.ckpt").string();
-      ov.insert(ov.end(), {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
-                           "tracker.label=" + runs[ri].name});
-      if (!st.target_from.empty())
-        ov.insert(ov.end(),
-                  {"target.policy=a3c",
-                   "target.checkpoint=" + (fs::path(o.out) / st.target_from / "best.ckpt").string(),
-                   "target.label=" + st.target});
+      // Each checkpoint is played by the policy that reads it, whatever learner wrote it.
+      ov.insert(ov.end(), {"tracker.policy=" + checkpoint_policy(ckpt),
+                           "tracker.checkpoint=" + ckpt, "tracker.label=" + runs[ri].name});
+      if (!st.target_from.empty()) {
+        const std::string target_ckpt =
+            (fs::path(o.out) / st.target_from / "best.ckpt").string();
+        ov.insert(ov.end(), {"target.policy=" + checkpoint_policy(target_ckpt),
+                             "target.checkpoint=" + target_ckpt, "target.label=" + st.target});
+      }
       Scenario s = load_scenario(st.scenario, ov);
       s.source = fmt::format("{}_{}_{}", st.map, st.target, runs[ri].name);
       scenarios.push_back(std::move(s));

@@ -21,14 +21,7 @@ Inputs Inputs::split(const std::vector<std::string>& words) {
   for (const auto& w : words)
     (w.find('=') != std::string::npos ? in.overrides : in.files).push_back(w);
   if (in.files.empty()) throw Error("no scenario file given (overrides look like key.path=value)");
-  // `tracker.checkpoint=RUN/best.ckpt` alone means: play that learned a3c agent.
-  for (const char* role : {"tracker", "target"}) {
-    const std::string ck = std::string(role) + ".checkpoint=", pol = std::string(role) + ".policy=";
-    bool has_ck = false, has_pol = false;
-    for (const auto& o : in.overrides)
-      has_ck |= o.rfind(ck, 0) == 0, has_pol |= o.rfind(pol, 0) == 0;
-    if (has_ck && !has_pol) in.overrides.insert(in.overrides.begin(), pol + "a3c");
-  }
+  in.overrides = with_checkpoint_policies(std::move(in.overrides));
   return in;
 }
 

@@ -84,9 +84,12 @@ int run_train(TrainOptions o) {
   const std::string best = (fs::path(run.out_dir) / "best.ckpt").string();
   const std::string out = run.out_dir;
   if (!run.test.empty()) {
-    const auto& a3c = Registry::global().policies.get("a3c");
+    // The best tracker replaces each test scenario's tracker, played by the policy that
+    // reads the learner's checkpoints.
+    const std::string policy = checkpoint_policy(best);
+    const PolicyEntry& entry = Registry::global().policies.get(policy);
     for (auto& s : run.test) {
-      Component t{"a3c", Params::defaults(a3c.params, "tracker policy 'a3c'")};
+      Component t{policy, Params::defaults(entry.params, "tracker policy '" + policy + "'")};
       t.params.set("checkpoint", best);
       t.params.set("label", fs::path(out).filename().string());
       s.agent.tracker = t;

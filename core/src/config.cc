@@ -335,6 +335,28 @@ std::string ConfigDoc::where(const YAML::Node& node, const std::string& path) co
 // ---------------------------------------------------------------------------------------------
 // Validation
 
+Error unknown_key(const ConfigDoc& doc, const YAML::Node& key_node, const std::string& key_path,
+                  const std::string& owner, const std::vector<std::string>& known) {
+  const std::string key = key_node.Scalar();
+  return Error(fmt::format("{}unknown key '{}' in {}{}; known keys: {}",
+                           doc.where(key_node, key_path), key, owner, did_you_mean(key, known),
+                           known.empty() ? "(none)" : join(known)));
+}
+
+void check_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
+                const std::string& owner, const std::vector<std::string>& known) {
+  if (!map.IsMap()) throw Error(doc.where(map, path) + "'" + path + "' must be a map");
+  for (const auto& kv : map)
+    if (std::find(known.begin(), known.end(), kv.first.Scalar()) == known.end())
+      throw unknown_key(doc, kv.first, child_path(path, kv.first.Scalar()), owner, known);
+}
+
+std::string resolve_relative(const std::string& base_file, const std::string& path) {
+  const fs::path p(path);
+  if (p.is_absolute()) return path;
+  return (fs::path(base_file).parent_path() / p).lexically_normal().string();
+}
+
 Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
                       const ParamSpecs& specs, const std::string& owner,
                       const std::vector<std::string>& reserved) {
@@ -356,10 +378,7 @@ Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::
     if (std::find(reserved.begin(), reserved.end(), key) != reserved.end()) continue;
     auto spec =
         std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });
-    if (spec == specs.end())
-      throw Error(fmt::format("{}unknown key '{}' in {}{}; known keys: {}",
-                              doc.where(key_node, key_path), key, owner, did_you_mean(key, known),
-                              known.empty() ? "(none)" : join(known)));
+    if (spec == specs.end()) throw unknown_key(doc, key_node, key_path, owner, known);
     ParamValue v;
     const std::string complaint = convert(*spec, it->second, v);
     if (!complaint.empty())
@@ -511,7 +530,7 @@ std::unique_ptr<Policy> make_policy(const Scenario& s, Role role) {
   return build_policy(s, role, &s.world_spec);
 }
 
-std::unique_ptr<Match> make_match(const Scenario& s) {
+std::unique_ptr<Match> make_match(const Scenario& s, PerRole<std::unique_ptr<Policy>> replace) {
   Registry& reg = Registry::global();
   std::unique_ptr<World> world = reg.worlds.get(s.world.name).make(s.world.params);
   if (!world) throw Error("world '" + s.world.name + "': its factory returned nothing");
@@ -520,10 +539,45 @@ std::unique_ptr<Match> make_match(const Scenario& s) {
   // Policies may keep the WorldSpec pointer, so it must live as long as the match: the
   // world's own spec does.
   const WorldSpec* spec = &world->spec();
-  auto tracker = build_policy(s, Role::kTracker, spec);
-  auto target = build_policy(s, Role::kTarget, spec);
-  return std::make_unique<Match>(std::move(world), std::move(reward), std::move(tracker),
-                                 std::move(target), EpisodeRules::from(s.episode.params));
+  for (Role r : kRoles)
+    if (!replace[r]) replace[r] = build_policy(s, r, spec);
+  return std::make_unique<Match>(std::move(world), std::move(reward), std::move(replace.tracker),
+                                 std::move(replace.target), EpisodeRules::from(s.episode.params));
+}
+
+std::string checkpoint_policy(const std::string& checkpoint_path) {
+  if (!fs::exists(checkpoint_path)) throw Error(checkpoint_path + ": no such checkpoint");
+  const auto& policies = Registry::global().policies;
+  std::vector<std::string> readers;
+  for (const auto& name : policies.names()) {
+    const PolicyEntry& e = policies.get(name);
+    if (!e.reads_checkpoint) continue;
+    if (e.reads_checkpoint(checkpoint_path)) return name;
+    readers.push_back(name);
+  }
+  throw Error(fmt::format("{}: no registered policy reads this file (policies that play "
+                          "checkpoints: {}); load the plugin that wrote it with --plugin",
+                          checkpoint_path, readers.empty() ? "none" : join(readers)));
+}
+
+std::vector<std::string> with_checkpoint_policies(std::vector<std::string> overrides) {
+  for (Role r : kRoles) {
+    const std::string ck = std::string(role_name(r)) + ".checkpoint=";
+    const std::string pol = std::string(role_name(r)) + ".policy=";
+    std::string assignment;
+    bool has_policy = false;
+    for (const auto& o : overrides) {
+      if (o.rfind(ck, 0) == 0) assignment = o;
+      has_policy |= o.rfind(pol, 0) == 0;
+    }
+    if (assignment.size() <= ck.size() || has_policy) continue;
+    try {
+      overrides.insert(overrides.begin(), pol + checkpoint_policy(assignment.substr(ck.size())));
+    } catch (const Error& e) {
+      throw Error(fmt::format("command line '{}': {}", assignment, e.what()));
+    }
+  }
+  return overrides;
 }
 
 }  // namespace advat

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 
 #include "advat/error.h"
 #include "advat/learner.h"
@@ -21,13 +22,6 @@ bool goes_to_config(const std::string& assignment) {
   return false;
 }
 
-// A scenario path in a config is relative to the config file.
-std::string relative_to(const std::string& config_path, const std::string& p) {
-  fs::path path(p);
-  if (path.is_absolute()) return p;
-  return (fs::path(config_path).parent_path() / path).lexically_normal().string();
-}
-
 std::string scalar_string(const ConfigDoc& doc, const YAML::Node& n, const std::string& path,
                           const std::string& what) {
   if (!n.IsDefined() || !n.IsScalar())
@@ -37,8 +31,22 @@ std::string scalar_string(const ConfigDoc& doc, const YAML::Node& n, const std::
 
 }  // namespace
 
+ParamSpecs learner_common_params() {
+  return {
+      ParamSpec::Int("workers", 16, 1, 1024, "worker threads (paper 2D: 16)"),
+      ParamSpec::Int("global_updates", 150000, 1, int64_t(1) << 50,
+                     "training budget in global updates (paper: 150K)"),
+      ParamSpec::Int("seed", 1, 0, int64_t(1) << 62, "seed of init, episodes and actions"),
+      ParamSpec::Double("progress_seconds", 2, 0.05, 3600, "seconds between progress lines"),
+  };
+}
+
 TrainRun load_train_config(const std::string& path, const std::vector<std::string>& overrides) {
   ConfigDoc doc = ConfigDoc::load_file(path);
+  std::map<std::string, bool> file_had;
+  for (const char* block : {"validation", "test"})
+    file_had[block] = doc.root().IsMap() && doc.root()[block].IsDefined() &&
+                      !doc.root()[block].IsNull();
   std::vector<std::string> scenario_overrides;
   for (const auto& o : overrides)
     if (goes_to_config(o))
@@ -47,31 +55,42 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
       scenario_overrides.push_back(o);
   const YAML::Node& root = doc.root();
   if (!root.IsMap()) throw Error(doc.where(root, "") + "a training config must be a map");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.Scalar();
-    if (std::find(kTopKeys.begin(), kTopKeys.end(), key) == kTopKeys.end())
-      throw Error(fmt::format("{}unknown key '{}' in a training config{}; known keys: {}",
-                              doc.where(kv.first, key), key, did_you_mean(key, kTopKeys),
-                              fmt::join(kTopKeys, ", ")));
-  }
+  check_keys(doc, root, "", "a training config", kTopKeys);
+  // An override can only change a block the config has (else it names a typo or a
+  // config without that block, e.g. test.episodes=1 on a config with no test phase).
+  for (const char* block : {"validation", "test"})
+    if (!file_had[block])
+      for (const auto& o : overrides)
+        if (o.rfind(std::string(block) + ".", 0) == 0)
+          throw Error(fmt::format("command line '{}': {} has no '{}' block to override; add "
+                                  "one to the config first",
+                                  o, path, block));
   TrainRun run;
   run.config_path = path;
   run.train = load_scenario(
-      relative_to(path, scalar_string(doc, root["scenario"], "scenario", "a scenario file path")),
+      resolve_relative(path, scalar_string(doc, root["scenario"], "scenario", "a scenario file path")),
       scenario_overrides);
 
   const YAML::Node learner = root["learner"];
-  run.learner_name = learner.IsMap() && learner["name"].IsDefined()
-                         ? scalar_string(doc, learner["name"], "learner.name", "a learner name")
-                         : std::string("a3c");
   const auto& learners = Registry::global().learners;
+  if (!learner.IsMap() || !learner["name"].IsDefined())
+    throw Error(fmt::format("{}learner.name is required (registered learners: {})",
+                            doc.where(learner.IsDefined() ? learner : root, "learner"),
+                            fmt::join(learners.names(), ", ")));
+  run.learner_name = scalar_string(doc, learner["name"], "learner.name", "a learner name");
   if (!learners.has(run.learner_name))
     throw Error(doc.where(learner["name"], "learner.name") +
                 fmt::format("unknown learner '{}'{}; known: {}", run.learner_name,
                             did_you_mean(run.learner_name, learners.names()),
                             fmt::join(learners.names(), ", ")));
-  run.learner = resolve_params(doc, learner, "learner", learners.get(run.learner_name).params,
+  ParamSpecs learner_specs = learner_common_params();
+  for (const auto& spec : learners.get(run.learner_name).params) learner_specs.push_back(spec);
+  run.learner = resolve_params(doc, learner, "learner", learner_specs,
                                "learner '" + run.learner_name + "'", {"name"});
+  run.workers = int(run.learner.get_int("workers"));
+  run.global_updates = run.learner.get_int("global_updates");
+  run.seed = uint64_t(run.learner.get_int("seed"));
+  run.progress_seconds = run.learner.get_double("progress_seconds");
 
   const ParamSpecs validation_specs = {
       ParamSpec::String("scenario", "", "validation scenario (paper: block maps, Nav target)"),
@@ -83,26 +102,19 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   if (v.get_string("scenario").empty())
     throw Error(doc.where(root["validation"], "validation") +
                 "validation.scenario is required (paper: block maps against the Nav target)");
-  run.validation = load_scenario(relative_to(path, v.get_string("scenario")));
+  run.validation = load_scenario(resolve_relative(path, v.get_string("scenario")));
   run.validation_episodes = int(v.get_int("episodes"));
   run.validation_every = v.get_int("every");
 
   const YAML::Node test = root["test"];
   if (test.IsDefined() && !test.IsNull()) {
-    if (!test.IsMap()) throw Error(doc.where(test, "test") + "'test' must be a map");
-    for (const auto& kv : test) {
-      const std::string key = kv.first.Scalar();
-      if (key != "scenarios" && key != "episodes")
-        throw Error(fmt::format("{}unknown key '{}' in test{}; known keys: scenarios, episodes",
-                                doc.where(kv.first, "test." + key), key,
-                                did_you_mean(key, {"scenarios", "episodes"})));
-    }
+    check_keys(doc, test, "test", "test", {"scenarios", "episodes"});
     const YAML::Node list = test["scenarios"];
     if (!list.IsDefined() || !list.IsSequence())
       throw Error(doc.where(test, "test.scenarios") +
                   "test.scenarios must be a list of scenario files");
     for (size_t i = 0; i < list.size(); ++i)
-      run.test.push_back(load_scenario(relative_to(
+      run.test.push_back(load_scenario(resolve_relative(
           path, scalar_string(doc, list[i], "test.scenarios", "a scenario file path"))));
     if (test["episodes"].IsDefined()) {
       try {

@@ -213,6 +213,7 @@ PolicyEntry a3c_entry() {
     set_default(specs, "entropy", w.family == WorldFamily::kPhysics3d ? 0.05 : 0.2);
   };
   e.make = make_checkpoint_policy;
+  e.reads_checkpoint = is_checkpoint_file;
   return e;
 }
 

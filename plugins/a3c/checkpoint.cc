@@ -72,6 +72,12 @@ const AgentCheckpoint* Checkpoint::find(const std::string& role) const {
   return nullptr;
 }
 
+bool is_checkpoint_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[sizeof(kMagic)] = {};
+  return in.read(head, sizeof head) && std::memcmp(head, kMagic, sizeof kMagic) == 0;
+}
+
 void save_checkpoint(const std::string& path, const Checkpoint& c) {
   YAML::Emitter header;
   header << YAML::BeginMap;

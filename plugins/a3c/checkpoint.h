@@ -42,6 +42,8 @@ struct Checkpoint {
 };
 
 void save_checkpoint(const std::string& path, const Checkpoint& c);
+// True if the file starts with this format's magic bytes (whatever its version).
+bool is_checkpoint_file(const std::string& path);
 // Throws advat::Error: "PATH: no such checkpoint", "PATH: not an advat checkpoint",
 // "PATH: checkpoint format vN, this advat reads vM", "PATH: truncated checkpoint",
 // "PATH: corrupt checkpoint (checksum mismatch)".

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "advat/error.h"
 #include "advat/match.h"
 #include "advat/params.h"
 #include "advat/types.h"
@@ -75,8 +76,28 @@ std::string to_yaml_string(const Scenario& s);
 // Writes to_yaml(s) to path atomically.
 void write_resolved(const Scenario& s, const std::string& path);
 
-// Builds the world, reward, policies and rules of a scenario.
-std::unique_ptr<Match> make_match(const Scenario& s);
+// The error for an unknown key of a map: "FILE:L:C: unknown key 'x' in OWNER (did you mean
+// 'y'?); known keys: a, b".
+Error unknown_key(const ConfigDoc& doc, const YAML::Node& key_node, const std::string& key_path,
+                  const std::string& owner, const std::vector<std::string>& known);
+// Throws unknown_key for the first key of `map` (at dotted `path`) not in `known`, and an
+// error if `map` is not a map.
+void check_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
+                const std::string& owner, const std::vector<std::string>& known);
+// A path written in a config file is relative to that file (absolute paths stay).
+std::string resolve_relative(const std::string& base_file, const std::string& path);
+
+// Builds the world, reward, policies and rules of a scenario. A role whose entry in
+// `replace` is set plays that policy instead of its scenario policy (a learner's own
+// learning or frozen agents), with every other check of the scenario kept.
+std::unique_ptr<Match> make_match(const Scenario& s, PerRole<std::unique_ptr<Policy>> replace = {});
 std::unique_ptr<Policy> make_policy(const Scenario& s, Role role);
+
+// The registered policy that plays the checkpoint file at `path` (PolicyEntry::
+// reads_checkpoint). Throws advat::Error if the file is missing or no policy reads it.
+std::string checkpoint_policy(const std::string& path);
+// `role.checkpoint=PATH` without `role.policy=` means: play PATH with the policy that reads
+// it. Returns the overrides with that policy override added in front.
+std::vector<std::string> with_checkpoint_policies(std::vector<std::string> overrides);
 
 }  // namespace advat

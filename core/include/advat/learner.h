@@ -1,7 +1,9 @@
 // Learners train the learning agents of a scenario (`advat train`). A training config names
-// the training scenario (whose agents with a learnable policy, e.g. `policy: a3c`, learn;
-// the others play their scripted policy), the learner and its hyper-parameters, and the
-// validation scenario. The learner writes its results into the run directory.
+// the training scenario (the learner decides which of its agents learn, e.g. those whose
+// policy is its own and has no checkpoint; the others play their scripted policy), the
+// learner and its hyper-parameters, and the validation scenario. The learner writes its
+// results into the run directory; TrainingSession (training_session.h) does the
+// bookkeeping every learner shares.
 #pragma once
 
 #include <string>
@@ -18,8 +20,13 @@ struct TrainRun {
   Scenario validation;      // where the tracker is validated (greedy), e.g. vs Nav on blocks
   int validation_episodes = 100;
   int64_t validation_every = 0;  // global updates between validations
-  Params learner;                // the learner's resolved parameters
+  Params learner;                // the learner's resolved parameters (common ones included)
   std::string learner_name;
+  // The parameters every learner has (learner_common_params()), read from `learner`.
+  int workers = 1;
+  int64_t global_updates = 0;  // the budget
+  uint64_t seed = 1;
+  double progress_seconds = 2;
   std::string out_dir;
   bool resume = false;  // continue from out_dir's last checkpoint
   // After training: the best tracker is evaluated in these scenarios (their trackers are
@@ -30,6 +37,11 @@ struct TrainRun {
   // resolved.yaml and every checkpoint as a record; rerun a run from its command.yaml.
   YAML::Node resolved;
 };
+
+// The `learner:` parameters every learner has, declared by the core so that `--workers`,
+// `--budget` and the seeds of sweeps mean the same for every learner: workers,
+// global_updates, seed, progress_seconds. A learner entry declares only its own.
+ParamSpecs learner_common_params();
 
 class Learner {
  public:
@@ -60,10 +72,10 @@ class TrainingStopped : public Error {
 };
 
 // Loads a training config (YAML): top-level keys `scenario` (a path, relative to the
-// config file), `learner` (name: + params), `validation`
-// (scenario, episodes, every) and `test` (scenarios, episodes). Overrides `learner.x=..`,
-// `validation.x=..`, `test.x=..` go to the config, all others (world., reward., tracker., target.,
-// episode.) to the training scenario.
+// config file), `learner` (name: + params), `validation` (scenario, episodes, every) and
+// `test` (scenarios, episodes). Overrides `learner.x=..`, `validation.x=..`, `test.x=..` go
+// to the config, all others (world., reward., tracker., target., episode.) to the training
+// scenario.
 TrainRun load_train_config(const std::string& path, const std::vector<std::string>& overrides);
 
 }  // namespace advat

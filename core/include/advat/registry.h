@@ -41,6 +41,12 @@ struct PolicyEntry {
   // applied after adapt_defaults.
   std::function<void(Role, const WorldSpec&, ParamSpecs&)> adapt_role_defaults;
   std::function<std::unique_ptr<Policy>(const Params&, const PolicyContext&)> make;
+  // Optional, for policies that play trained checkpoints: true if the file at `path` is one
+  // of theirs (e.g. its magic bytes). Such a policy declares a `checkpoint` parameter (the
+  // path) and a `label` parameter (its name in result tables); `advat eval
+  // tracker.checkpoint=PATH`, the test phase of `advat train` and `advat experiment` find
+  // the policy for a checkpoint this way, so they work for every learner.
+  std::function<bool(const std::string& path)> reads_checkpoint;
 };
 
 struct LearnerEntry {
