@@ -12,9 +12,14 @@ add_library(advat_core SHARED
   src/train_config.cc
   src/training_stop.cc
 )
-target_include_directories(advat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(advat_core PUBLIC yaml-cpp fmt::fmt Eigen3::Eigen Threads::Threads
-                      PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The public headers include yaml-cpp (config.h) and nothing else outside the standard
+# library, so that is all an installed advat asks of a plugin's build (cmake/install.cmake).
+# fmt and Eigen are handed on to in-tree code only, for convenience.
+target_link_libraries(advat_core PUBLIC yaml-cpp Threads::Threads
+                                        $<BUILD_INTERFACE:fmt::fmt> $<BUILD_INTERFACE:Eigen3::Eigen>
+                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 # A shared library, so that a plugin loaded with dlopen finds every core symbol (and the one
 # registry) whatever the executable itself happens to use.
 set_target_properties(advat_core PROPERTIES OUTPUT_NAME advat)

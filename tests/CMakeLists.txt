@@ -1,7 +1,12 @@
-# Shared test support: the world conformance harness every world must pass.
+# Shared test support: the world conformance harness every world must pass and the
+# allocation counter. Installed as advat::conformance (cmake/install.cmake), so an
+# out-of-tree world is checked by the same code as the built-in ones.
 add_library(advat_testing STATIC world_conformance.cc allocation_counter.cc)
 target_link_libraries(advat_testing PUBLIC advat_core GTest::gtest)
-target_include_directories(advat_testing PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(advat_testing PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/advat/testing>)
+set_target_properties(advat_testing PROPERTIES EXPORT_NAME conformance)
+add_library(advat::conformance ALIAS advat_testing)
 
 # Each subfolder (core, config, e2e, ...) declares its own tests.
 file(GLOB advat_test_dirs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

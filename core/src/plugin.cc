@@ -46,6 +46,7 @@ std::string size_mismatch(const PluginInfo& info) {
       {"WorldEntry", info.world_entry_size, uint32_t(sizeof(WorldEntry))},
       {"PolicyEntry", info.policy_entry_size, uint32_t(sizeof(PolicyEntry))},
       {"RewardEntry", info.reward_entry_size, uint32_t(sizeof(RewardEntry))},
+      {"LearnerEntry", info.learner_entry_size, uint32_t(sizeof(LearnerEntry))},
       {"Params", info.params_size, uint32_t(sizeof(Params))},
   };
   for (const Check& c : checks)

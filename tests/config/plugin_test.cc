@@ -115,12 +115,22 @@ TEST(Plugin, WrongApiVersion) {
   EXPECT_EQ(Registry::global().rewards.names().size(), rewards);
 }
 
+// The message for a plugin whose PluginInfo reports sizeof(type) 8 bytes larger than ours.
+std::string size_error(const std::string& path, const std::string& type, size_t ours) {
+  return "plugin '" + path + "': built against different advat headers (sizeof(" + type + ") " +
+         std::to_string(ours + 8) + " != " + std::to_string(ours) + "); rebuild it";
+}
+
 TEST(Plugin, WrongHeaderSizes) {
-  const size_t ours = sizeof(WorldEntry);
   EXPECT_EQ(load_error(WRONG_SIZE_PLUGIN),
-            std::string("plugin '") + WRONG_SIZE_PLUGIN +
-                "': built against different advat headers (sizeof(WorldEntry) " +
-                std::to_string(ours + 8) + " != " + std::to_string(ours) + "); rebuild it");
+            size_error(WRONG_SIZE_PLUGIN, "WorldEntry", sizeof(WorldEntry)));
+}
+
+TEST(Plugin, WrongLearnerEntrySize) {
+  const size_t policies = Registry::global().policies.names().size();
+  EXPECT_EQ(load_error(WRONG_LEARNER_SIZE_PLUGIN),
+            size_error(WRONG_LEARNER_SIZE_PLUGIN, "LearnerEntry", sizeof(LearnerEntry)));
+  EXPECT_EQ(Registry::global().policies.names().size(), policies);  // not registered
 }
 
 TEST(Plugin, RegistrationErrorNamesThePlugin) {

@@ -1,6 +1,6 @@
 // A shared-library plugin as a user would write one: a scripted target policy and a constant
-// reward shape, registered through ADVAT_PLUGIN. Compiled again with ADVAT_TEST_* defined it
-// becomes the broken plugins the loader must reject.
+// reward shape, registered through ADVAT_PLUGIN. Compiled again with ADVAT_TEST_* or
+// ADVAT_PLUGIN_API_VERSION defined it becomes the broken plugins the loader must reject.
 #include <memory>
 #include <string>
 
@@ -57,15 +57,13 @@ void register_all(advat::Registry& r) {
 
 }  // namespace
 
-#if defined(ADVAT_TEST_WRONG_API) || defined(ADVAT_TEST_WRONG_SIZE)
+#ifdef ADVAT_TEST_WRONG_SIZE
+// ADVAT_TEST_WRONG_SIZE names the PluginInfo size field to misreport, as if the plugin had
+// been compiled against headers where that type is 8 bytes larger.
 extern "C" __attribute__((visibility("default"))) const advat::PluginInfo* advat_plugin_entry() {
   static advat::PluginInfo info{advat::kPluginApiVersion, ADVAT_PLUGIN_INFO_SIZES, "broken",
                                 register_all};
-#ifdef ADVAT_TEST_WRONG_API
-  info.api_version = advat::kPluginApiVersion + 1;
-#else
-  info.world_entry_size += 8;
-#endif
+  info.ADVAT_TEST_WRONG_SIZE += 8;
   return &info;
 }
 #else

@@ -15,27 +15,37 @@
 namespace advat {
 
 // Bump whenever a public header changes in a way that breaks binary compatibility.
-inline constexpr uint32_t kPluginApiVersion = 1;
+// v2: PluginInfo carries learner_entry_size.
+inline constexpr uint32_t kPluginApiVersion = 2;
 
 struct PluginInfo {
   uint32_t api_version;
   uint32_t info_size;  // sizeof(PluginInfo)
-  uint32_t registry_size, world_entry_size, policy_entry_size, reward_entry_size, params_size;
+  uint32_t registry_size, world_entry_size, policy_entry_size, reward_entry_size,
+      learner_entry_size, params_size;
   const char* name;
   void (*register_fn)(Registry&);
 };
 
-#define ADVAT_PLUGIN_INFO_SIZES                                                      \
-  uint32_t(sizeof(::advat::PluginInfo)), uint32_t(sizeof(::advat::Registry)),        \
-      uint32_t(sizeof(::advat::WorldEntry)), uint32_t(sizeof(::advat::PolicyEntry)), \
-      uint32_t(sizeof(::advat::RewardEntry)), uint32_t(sizeof(::advat::Params))
+#define ADVAT_PLUGIN_INFO_SIZES                                                        \
+  uint32_t(sizeof(::advat::PluginInfo)), uint32_t(sizeof(::advat::Registry)),          \
+      uint32_t(sizeof(::advat::WorldEntry)), uint32_t(sizeof(::advat::PolicyEntry)),   \
+      uint32_t(sizeof(::advat::RewardEntry)), uint32_t(sizeof(::advat::LearnerEntry)), \
+      uint32_t(sizeof(::advat::Params))
 
-#define ADVAT_PLUGIN(plugin_name, register_function)                                           \
-  extern "C" __attribute__((visibility("default"))) const ::advat::PluginInfo*                 \
-  advat_plugin_entry() {                                                                       \
-    static const ::advat::PluginInfo info{::advat::kPluginApiVersion, ADVAT_PLUGIN_INFO_SIZES, \
-                                          plugin_name, register_function};                     \
-    return &info;                                                                              \
+// The API version ADVAT_PLUGIN reports. Always kPluginApiVersion in a real plugin; tests
+// define it to another value to build a plugin the loader must refuse.
+#ifndef ADVAT_PLUGIN_API_VERSION
+#define ADVAT_PLUGIN_API_VERSION ::advat::kPluginApiVersion
+#endif
+
+#define ADVAT_PLUGIN(plugin_name, register_function)                                   \
+  extern "C" __attribute__((visibility("default"))) const ::advat::PluginInfo*         \
+  advat_plugin_entry() {                                                               \
+    static const ::advat::PluginInfo info{uint32_t(ADVAT_PLUGIN_API_VERSION),          \
+                                          ADVAT_PLUGIN_INFO_SIZES, plugin_name,        \
+                                          register_function};                          \
+    return &info;                                                                      \
   }
 
 inline constexpr const char* kPluginEntrySymbol = "advat_plugin_entry";
