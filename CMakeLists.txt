@@ -38,6 +38,7 @@ if(ADVAT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/advat.cmake)
 
 add_subdirectory(core)
@@ -53,3 +54,4 @@ endif()
 if(ADVAT_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+include(cmake/sdk.cmake)  # install rules and the CMake package (after every target exists)

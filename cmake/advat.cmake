@@ -18,7 +18,7 @@ function(advat_test name)
   endif()
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} advat_core advat_testing GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} advat_core advat::conformance GTest::gtest_main)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "ADVAT_BUILD_DIR=${PROJECT_BINARY_DIR}")
 endfunction()

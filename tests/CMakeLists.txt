@@ -5,7 +5,7 @@ add_library(advat_testing STATIC world_conformance.cc allocation_counter.cc)
 target_link_libraries(advat_testing PUBLIC advat_core GTest::gtest)
 target_include_directories(advat_testing PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/advat/testing>)
-set_target_properties(advat_testing PROPERTIES EXPORT_NAME conformance)
+set_target_properties(advat_testing PROPERTIES EXPORT_NAME conformance OUTPUT_NAME advat_conformance)
 add_library(advat::conformance ALIAS advat_testing)
 
 # Each subfolder (core, config, e2e, ...) declares its own tests.

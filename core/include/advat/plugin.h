@@ -39,13 +39,13 @@ struct PluginInfo {
 #define ADVAT_PLUGIN_API_VERSION ::advat::kPluginApiVersion
 #endif
 
-#define ADVAT_PLUGIN(plugin_name, register_function)                                   \
-  extern "C" __attribute__((visibility("default"))) const ::advat::PluginInfo*         \
-  advat_plugin_entry() {                                                               \
-    static const ::advat::PluginInfo info{uint32_t(ADVAT_PLUGIN_API_VERSION),          \
-                                          ADVAT_PLUGIN_INFO_SIZES, plugin_name,        \
-                                          register_function};                          \
-    return &info;                                                                      \
+#define ADVAT_PLUGIN(plugin_name, register_function)                            \
+  extern "C" __attribute__((visibility("default"))) const ::advat::PluginInfo*  \
+  advat_plugin_entry() {                                                        \
+    static const ::advat::PluginInfo info{uint32_t(ADVAT_PLUGIN_API_VERSION),   \
+                                          ADVAT_PLUGIN_INFO_SIZES, plugin_name, \
+                                          register_function};                   \
+    return &info;                                                               \
   }
 
 inline constexpr const char* kPluginEntrySymbol = "advat_plugin_entry";

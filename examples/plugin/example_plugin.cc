@@ -6,13 +6,12 @@
 //   zigzag      policy  (target only) alternates two named actions, `leg` steps each
 //   chaser      policy  (tracker only) privileged: steps toward the target's true position
 //
-// Build from the repository root (one command, wrapped here; see docs/plugins.md):
-//   g++ -std=c++20 -O2 -shared -fPIC -Icore/include $(pkg-config --cflags yaml-cpp)
-//       docs/example_plugin/example_plugin.cc -o /tmp/example_plugin.so
+// Built out of tree against an installed advat (CMakeLists.txt here, docs/plugins.md):
+//   cmake -S examples/plugin -B build-example -DCMAKE_PREFIX_PATH=<advat prefix>
+//   cmake --build build-example
 // Use:
-//   advat --plugin /tmp/example_plugin.so list
-//   advat --plugin /tmp/example_plugin.so eval scenarios/grid_block_nav.yaml
-//       target.policy=zigzag --episodes 5 --out /tmp/ex
+//   advat --plugin build-example/example_plugin.so list
+//   advat eval build-example/open_field.yaml --episodes 5 --out /tmp/ex
 #include <cmath>
 #include <memory>
 #include <numbers>

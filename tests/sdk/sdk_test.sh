@@ -1,0 +1,88 @@
+#!/usr/bin/env bash
+# Driver of the sdk ctest (tests/sdk/CMakeLists.txt). Arguments:
+#   SOURCE_DIR BUILD_DIR WORK_DIR CMAKE CTEST CXX_COMPILER [COMPILER_LAUNCHER]
+# Every step says what it checks; the first failure ends the test with its reason.
+set -euo pipefail
+src=$1 build=$2 work=$3 cmake=$4 ctest=$5 cxx=$6 launcher=${7:-}
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+step() { echo "== $*"; }
+
+rm -rf "$work"
+mkdir -p "$work"
+prefix=$work/prefix advat=$work/prefix/bin/advat
+
+step "install this build into $prefix"
+"$cmake" --install "$build" --prefix "$prefix" >"$work/install.log" || fail "cmake --install (log: $work/install.log)"
+for f in bin/advat lib/libadvat.so lib/libadvat_conformance.a include/advat/plugin.h \
+         include/advat/testing/world_conformance.h lib/cmake/advat/advatConfig.cmake \
+         lib/cmake/advat/advatConfigVersion.cmake; do
+  [[ -e $prefix/$f ]] || fail "not installed: $f"
+done
+api=$(sed -n 's/.*kPluginApiVersion = \([0-9]*\);.*/\1/p' "$prefix/include/advat/plugin.h")
+[[ -n $api ]] || fail "no kPluginApiVersion in the installed plugin.h"
+
+# configure_example DIR [cmake args...]: examples/plugin against the installed prefix only.
+configure_example() {
+  local dir=$1
+  shift
+  "$cmake" -S "$src/examples/plugin" -B "$dir" -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
+    ${launcher:+-DCMAKE_CXX_COMPILER_LAUNCHER=$launcher} "$@" >"$dir.configure.log" 2>&1 ||
+    fail "configuring the example in $dir (log: $dir.configure.log)"
+  "$cmake" --build "$dir" -j2 >"$dir.build.log" 2>&1 || fail "building the example in $dir (log: $dir.build.log)"
+}
+
+step "build examples/plugin with find_package(advat) from the prefix"
+ex=$work/example
+configure_example "$ex"
+grep -q "advat_DIR:PATH=$prefix/" "$ex/CMakeCache.txt" || fail "find_package(advat) did not use $prefix"
+plugin=$ex/example_plugin.so
+[[ -f $plugin && -f $ex/open_field.yaml ]] || fail "no example_plugin.so / open_field.yaml in $ex"
+
+step "the example's tests: installed conformance harness on open_field, one eval"
+"$ctest" --test-dir "$ex" --output-on-failure >"$work/example_ctest.log" 2>&1 ||
+  { cat "$work/example_ctest.log"; fail "the example's tests"; }
+grep -q "OpenField.ConformanceDefaultSize .*Passed" "$work/example_ctest.log" || fail "the conformance test did not run"
+
+# check_eval DIR EPISODES: summary.csv has its header and one row for the open_field world,
+# eval.csv one row per episode.
+check_eval() {
+  local out=$1 episodes=$2
+  [[ -f $out/summary.csv ]] || fail "no $out/summary.csv"
+  [[ $(wc -l <"$out/summary.csv") -eq 2 ]] || fail "$out/summary.csv: expected a header and 1 row"
+  [[ $(sed -n 2p "$out/summary.csv" | cut -d, -f2) == open_field ]] || fail "$out/summary.csv: world is not open_field"
+  [[ $(wc -l <"$out/eval.csv") -eq $((episodes + 1)) ]] || fail "$out/eval.csv: expected $episodes rows"
+}
+
+step "installed advat: --plugin, list and eval"
+"$advat" --plugin "$plugin" list >"$work/list.txt" || fail "advat --plugin ... list"
+for name in open_field gaussian zigzag chaser; do
+  grep -q "^ *$name\b" "$work/list.txt" || fail "advat list does not show $name"
+done
+"$advat" --plugin "$plugin" eval "$src/scenarios/grid_block_nav.yaml" 'world={name: open_field, size: 30}' \
+  tracker.policy=chaser target.policy=zigzag reward.name=gaussian --episodes 3 --out "$work/eval_flag" \
+  >/dev/null || fail "advat --plugin ... eval"
+check_eval "$work/eval_flag" 3
+
+step "installed advat: the scenario's plugins: list"
+"$advat" eval "$ex/open_field.yaml" --episodes 3 --out "$work/eval_scenario" >/dev/null ||
+  fail "advat eval open_field.yaml"
+check_eval "$work/eval_scenario" 3
+
+step "a plugin reporting API v$((api + 1)) is refused, both ways"
+bad=$work/example_bad_api
+configure_example "$bad" -DADVAT_EXAMPLE_API_VERSION_OFFSET=1
+want="advat: error: plugin '$bad/example_plugin.so': built against advat plugin API v$((api + 1)), this advat has v$api; rebuild it"
+# expect_refused WANT ARGS...: exit 2 and exactly the one line WANT on stderr.
+expect_refused() {
+  local want=$1 rc=0
+  shift
+  "$advat" "$@" >/dev/null 2>"$work/refused.err" || rc=$?
+  [[ $rc -eq 2 ]] || fail "advat $*: exit $rc, expected 2"
+  [[ $(cat "$work/refused.err") == "$want" ]] ||
+    fail "advat $*: stderr was '$(cat "$work/refused.err")', expected '$want'"
+}
+expect_refused "$want" --plugin "$bad/example_plugin.so" list
+expect_refused "advat: error: $bad/open_field.yaml:4:11: ${want#advat: error: }" eval "$bad/open_field.yaml" --episodes 1 --out "$work/eval_bad"
+echo "sdk test passed"
