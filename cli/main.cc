@@ -5,7 +5,12 @@
 #include <unistd.h>
 #include <yaml-cpp/exceptions.h>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <charconv>
 #include <cstdio>
 #include <exception>
 
@@ -36,12 +41,44 @@ void stop_training_on_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// Range checks that speak plain numbers, so that an error reads "--episodes: must be at
+// least 1, got 0" (CLI11's own ranges print their type's limits, up to 1.8e308).
+CLI::Validator integer_at_least(long long lo) {
+  return CLI::Validator(
+      [lo](std::string& text) -> std::string {
+        long long x = 0;
+        const char* end = text.data() + text.size();
+        auto [p, ec] = std::from_chars(text.data(), end, x);
+        if (ec != std::errc() || p != end)
+          return fmt::format("must be an integer of at least {}, got '{}'", lo, text);
+        if (x < lo) return fmt::format("must be at least {}, got {}", lo, text);
+        return "";
+      },
+      fmt::format("INT>={}", lo));
+}
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0;
+        const char* end = text.data() + text.size();
+        auto [p, ec] = std::from_chars(text.data(), end, x);
+        if (ec != std::errc() || p != end || !(x > 0))
+          return fmt::format("must be a number greater than 0, got '{}'", text);
+        return "";
+      },
+      "NUMBER>0");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace advat::cli;
   CLI::App app{"advat: partially observable tracker/target games (AD-VAT, ICLR 2019)"};
   app.require_subcommand(1);
+  // Options the subcommands do not know fall through to here, so that --plugin may stand
+  // before or after the subcommand.
+  app.fallthrough();
   std::vector<std::string> plugins;
   app.add_option("--plugin", plugins, "load a plugin shared library (repeatable)")
       ->type_name("PATH");
@@ -59,15 +96,17 @@ int main(int argc, char** argv) {
   auto* ev = app.add_subcommand("eval", "play episodes and write eval.csv and summary.csv");
   add_inputs(ev, eval_words);
   ev->add_option("--episodes,-n", eval.episodes, "episodes per scenario")
-      ->check(CLI::PositiveNumber);
-  ev->add_option("--seed", eval.seed, "base seed; episode i uses a seed derived from (seed, i)");
+      ->check(integer_at_least(1));
+  ev->add_option("--seed", eval.seed, "base seed; episode i uses a seed derived from (seed, i)")
+      ->check(integer_at_least(0));
   ev->add_option("--out,-o", eval.out, "output directory");
 
   auto add_episode = [&](CLI::App* sub, std::vector<std::string>& words, EpisodeOptions& o,
                          const char* out_help) {
     add_inputs(sub, words);
-    sub->add_option("--seed", o.seed, "base seed, as in eval");
-    sub->add_option("--episode", o.episode, "which episode of `eval --seed` to replay");
+    sub->add_option("--seed", o.seed, "base seed, as in eval")->check(integer_at_least(0));
+    sub->add_option("--episode", o.episode, "which episode of `eval --seed` to replay")
+        ->check(integer_at_least(0));
     sub->add_option("--out,-o", o.out, out_help);
   };
   EpisodeOptions trace{.out = "runs/trace"};
@@ -82,7 +121,7 @@ int main(int argc, char** argv) {
                  "contact sheet as PNGs into this directory")
       ->type_name("DIR");
   rd->add_option("--every", frames.every, "with --frames: the views of every N-th step")
-      ->check(CLI::Range(1, 1000000));
+      ->check(integer_at_least(1));
 
   TrainOptions train;
   std::vector<std::string> train_words;
@@ -93,15 +132,15 @@ int main(int argc, char** argv) {
   tn->add_flag("--overwrite", train.overwrite,
                "start afresh even if --out already holds a run (its files are replaced)");
   tn->add_option("--workers", train.workers, "worker threads (overrides learner.workers)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   tn->add_option("--budget", train.budget,
                  "global updates (overrides learner.global_updates), for a short run")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   double time_limit_minutes = 0;
   const char* time_limit_help =
       "stop cleanly after this many minutes (checkpoint kept, resumable; exit code 4)";
   tn->add_option("--time-limit", time_limit_minutes, time_limit_help)
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->type_name("MIN");
 
   ExperimentOptions exp;
@@ -112,17 +151,37 @@ int main(int argc, char** argv) {
       ->required();
   ex->add_option("--out,-o", exp.out, "experiment directory (one subdirectory per run)");
   ex->add_option("--workers", exp.workers, "worker threads of every run")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   ex->add_option("--budget", exp.budget, "global updates of every run (short version)")
-      ->check(CLI::PositiveNumber);
+      ->check(integer_at_least(1));
   ex->add_option("--time-limit", time_limit_minutes, time_limit_help)
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->type_name("MIN");
 
   try {
+    // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
+    for (int i = 1; i < argc; ++i) {
+      const std::string word = argv[i];
+      if (word == "--plugin") {
+        ++i;
+        continue;
+      }
+      if (word.empty() || word[0] == '-') continue;
+      std::vector<std::string> names;
+      for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
+      if (std::find(names.begin(), names.end(), word) == names.end()) {
+        std::fprintf(stderr, "advat: error: unknown subcommand '%s'%s; known: %s\n", word.c_str(),
+                     advat::did_you_mean(word, names).c_str(),
+                     fmt::format("{}", fmt::join(names, ", ")).c_str());
+        return 2;
+      }
+      break;
+    }
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::fprintf(stderr, "advat: error: %s (see advat --help)\n", e.what());
+    return 2;
   }
 
   if (tn->parsed() || ex->parsed()) {

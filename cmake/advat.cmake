@@ -40,3 +40,16 @@ function(advat_bench name)
   target_link_libraries(${name} PRIVATE ${B_LIBS} advat_core benchmark::benchmark)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endfunction()
+
+# Test plugins: shared libraries that link nothing of advat; they resolve core symbols from
+# the test executable (advat_core exports them with -rdynamic).
+function(advat_test_plugin name)
+  cmake_parse_arguments(P "" "" "SOURCES;DEFINES" ${ARGN})
+  add_library(${name} SHARED ${P_SOURCES})
+  target_include_directories(${name} PRIVATE
+                             $<TARGET_PROPERTY:advat_core,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_compile_definitions(${name} PRIVATE ${P_DEFINES})
+  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+                                           ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+  target_compile_features(${name} PRIVATE cxx_std_20)
+endfunction()

@@ -447,5 +447,45 @@ class NotebookTest(TempDirCase):
         self.assertIn("recomputed from `eval.csv`", nb.cells[0].source)
 
 
+
+def documented_columns(file_name):
+    """The column names docs/csv.md lists under '## <file_name>' (the first table there)."""
+    import re
+    with open(os.path.join(HERE, "..", "docs", "csv.md")) as f:
+        lines = f.read().split("\n")
+    columns, in_section, in_table = [], False, False
+    for i, line in enumerate(lines):
+        if line.startswith("## "):
+            if in_section:
+                break
+            in_section = line.startswith("## " + file_name)
+            continue
+        if not in_section:
+            continue
+        if not line.startswith("|"):
+            if in_table:
+                break
+            continue
+        if not in_table:
+            in_table = True
+            continue
+        first = line.split("|")[1]
+        if set(first.strip()) <= set("-"):
+            continue
+        columns += re.findall(r"`([^`]+)`", first)
+    return columns
+
+
+class SchemaMatchesDocs(unittest.TestCase):
+    """The exporter reads columns by name; every name it requires is one docs/csv.md
+    documents, so the exporter and the writers cannot drift apart unnoticed."""
+
+    def test_required_columns_are_documented(self):
+        for file_name, (required, _) in ar.SCHEMAS.items():
+            documented = documented_columns(file_name)
+            self.assertTrue(documented, f"docs/csv.md documents no columns of {file_name}")
+            for column in required:
+                self.assertIn(column, documented, f"{file_name}: '{column}'")
+
 if __name__ == "__main__":
     unittest.main()

@@ -1,17 +1,6 @@
 # Scenario config (strict YAML, overrides, resolved form) and shared-library plugin loading.
 advat_test(config_test SOURCES config_test.cc fakes.cc)
 
-# Test plugins: shared libraries that link nothing of advat; they resolve core symbols from
-# the test executable (advat_core exports them with -rdynamic).
-function(advat_test_plugin name)
-  cmake_parse_arguments(P "" "" "SOURCES;DEFINES" ${ARGN})
-  add_library(${name} SHARED ${P_SOURCES})
-  target_include_directories(${name} PRIVATE
-                             $<TARGET_PROPERTY:advat_core,INTERFACE_INCLUDE_DIRECTORIES>)
-  target_compile_definitions(${name} PRIVATE ${P_DEFINES})
-  set_target_properties(${name} PROPERTIES LIBRARY_OUTPUT_DIRECTORY
-                                           ${CMAKE_CURRENT_BINARY_DIR}/plugins)
-endfunction()
 advat_test_plugin(advat_sample_plugin SOURCES sample_plugin.cc)
 advat_test_plugin(advat_wrong_api_plugin SOURCES sample_plugin.cc
                   DEFINES "ADVAT_PLUGIN_API_VERSION=(::advat::kPluginApiVersion+1)")

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "advat/csv.h"
+#include "csv_docs.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -137,11 +138,10 @@ TEST(Cli, EvalWritesCsvResolvedConfigAndTable) {
   EXPECT_NE(r.out.find("AR"), std::string::npos);
   auto eval = advat::read_csv((out / "eval.csv").string());
   ASSERT_EQ(eval.size(), 6u);
-  EXPECT_EQ(eval[0], (std::vector<std::string>{"scenario", "world", "map_kind", "tracker", "target",
-                                               "seed", "episode", "ar", "el", "terminated",
-                                               "truncated", "success"}));
+  advat::testing::expect_documented_header("eval.csv", eval[0]);
   auto summary = advat::read_csv((out / "summary.csv").string());
   ASSERT_EQ(summary.size(), 2u);
+  advat::testing::expect_documented_header("summary.csv", summary[0]);
   EXPECT_EQ(summary[1][5], "5");
   // The resolved scenario reproduces the run: same seed, same eval.csv.
   const fs::path again = scratch() / "eval_again";
@@ -187,9 +187,7 @@ TEST(Cli, TraceWritesOneRowPerStep) {
   ASSERT_EQ(r.code, 0) << r.err;
   auto rows = advat::read_csv((out / "steps.csv").string());
   ASSERT_GE(rows.size(), 2u);
-  EXPECT_EQ(rows[0][0], "t");
-  EXPECT_EQ(rows[0].size(), 17u);
-  EXPECT_EQ(rows[0][16], "target_yaw");
+  advat::testing::expect_documented_header("steps.csv", rows[0]);
   EXPECT_EQ(rows[1][0], "0");
   // The last row ends the episode one way or the other.
   EXPECT_TRUE(rows.back()[13] == "1" || rows.back()[14] == "1");
@@ -253,6 +251,7 @@ TEST(Cli, Short3dAdvatTrainingRunsEndToEnd) {
   ASSERT_EQ(r.code, 0) << r.err;
   auto metrics = advat::read_csv((out / "metrics.csv").string());
   ASSERT_EQ(metrics.size(), 3u);  // validations at updates 2 and 4
+  advat::testing::expect_documented_header("metrics.csv", metrics[0]);
   EXPECT_EQ(metrics[2][0], "4");
   EXPECT_TRUE(fs::exists(out / "best.ckpt"));
   // The trained 3D tracker plays from its checkpoint.
@@ -303,6 +302,83 @@ TEST(Cli, InterruptStopsTrainingCleanly) {
   expect_clean_stop(advat("train configs/quick_2d.yaml learner.global_updates=100000000 --out " +
                           run.string() + " & pid=$!; sleep 2; kill -INT $pid; wait $pid"),
                     130, "interrupted", run);
+}
+
+
+// A learner registered from a shared library (tests/e2e/bandit_learner.cc), not compiled into
+// advat, goes through everything the built-in one does: train with a test phase, eval of
+// its checkpoint with only tracker.checkpoint=, and an experiment.
+TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
+  const fs::path dir = scratch() / "bandit";
+  fs::create_directories(dir);
+  const std::string block_nav = fs::absolute("scenarios/grid_block_nav.yaml").string();
+  const std::string maze_ram = fs::absolute("scenarios/grid_maze_ram.yaml").string();
+  write(dir / "train.yaml",
+        "scenario: " + block_nav +
+            "\nlearner: {name: bandit, workers: 1, global_updates: 30, explore: 0.5}\n"
+            "validation: {scenario: " +
+            block_nav + ", episodes: 2, every: 10}\ntest: {scenarios: [" + block_nav + ", " +
+            maze_ram + "], episodes: 2}\n");
+  const std::string plugin = std::string(" --plugin ") + BANDIT_PLUGIN;
+  const fs::path run = dir / "run";
+  Result t = advat("train " + (dir / "train.yaml").string() + " tracker.policy=bandit --out " +
+                   run.string() + plugin);  // --plugin after the subcommand
+  ASSERT_EQ(t.code, 0) << t.err;
+  const auto metrics = advat::read_csv((run / "metrics.csv").string());
+  ASSERT_EQ(metrics.size(), 4u);  // validations at 10, 20, 30
+  advat::testing::expect_documented_header("metrics.csv", metrics[0]);
+  EXPECT_EQ(metrics[3][0], "30");
+  const auto test = advat::read_csv((run / "test" / "summary.csv").string());
+  ASSERT_EQ(test.size(), 3u) << "one row per test scenario";
+  EXPECT_EQ(test[1][3], "run") << "the trained tracker is labelled with the run's name";
+
+  const std::string ckpt = (run / "best.ckpt").string();
+  Result e = advat("--plugin " + std::string(BANDIT_PLUGIN) + " eval " + block_nav +
+                   " tracker.checkpoint=" + ckpt + " --episodes 2 --out " +
+                   (dir / "eval").string());
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(advat::read_csv((dir / "eval" / "eval.csv").string())[1][3], "bandit");
+  expect_user_error(advat("eval " + block_nav + " tracker.checkpoint=" + ckpt + " --out " +
+                          (dir / "eval2").string()),
+                    {"tracker.checkpoint=", "no registered policy reads this file", "--plugin"});
+
+  write(dir / "experiment.yaml",
+        "runs:\n  Bandit: {config: train.yaml, overrides: [tracker.policy=bandit]}\n"
+        "evaluate:\n  episodes: 2\n  settings:\n    - {map: Block, target: Nav, scenario: " +
+            block_nav + "}\n");
+  Result x = advat("experiment " + (dir / "experiment.yaml").string() + " --out " +
+                   (dir / "exp").string() + plugin);
+  ASSERT_EQ(x.code, 0) << x.err;
+  const auto table = advat::read_csv((dir / "exp" / "table.csv").string());
+  ASSERT_EQ(table.size(), 2u);
+  advat::testing::expect_documented_header("table.csv", table[0]);
+  EXPECT_EQ(table[0][2], "ar_mean_Bandit");
+}
+
+// The command line's own errors follow the project's rule: one line, exit 2, the option and
+// its accepted range in plain numbers.
+TEST(Cli, CommandLineErrorsAreOneLineAndExitTwo) {
+  const std::string s = "scenarios/grid_block_nav.yaml";
+  expect_user_error(advat("eval " + s + " --episodes 0"), {"--episodes", "at least 1", "0"});
+  expect_user_error(advat("eval " + s + " --episodes x"), {"--episodes", "x"});
+  expect_user_error(advat("eval " + s + " --seed -1"), {"--seed", "-1", "0"});
+  expect_user_error(advat("eval " + s + " --bogus"), {"--bogus"});
+  expect_user_error(advat("frobnicate"), {"frobnicate"});
+  expect_user_error(advat(""), {"subcommand"});
+  expect_user_error(advat("train configs/quick_2d.yaml --workers 0"), {"--workers", "at least 1"});
+  expect_user_error(advat("train configs/quick_2d.yaml --time-limit -3"),
+                    {"--time-limit", "-3"});
+  EXPECT_EQ(advat("eval --help").code, 0);
+}
+
+TEST(Cli, OverrideOfABlockTheConfigLacksSaysSo) {
+  const fs::path cfg = scratch() / "no_test.yaml";
+  write(cfg, "scenario: " + fs::absolute("scenarios/grid_block_advat.yaml").string() +
+                 "\nlearner: {name: a3c}\nvalidation: {scenario: " +
+                 fs::absolute("scenarios/grid_block_nav.yaml").string() + "}\n");
+  expect_user_error(advat("train " + cfg.string() + " test.episodes=1 --out " +
+                          (scratch() / "no_test_run").string()),
+                    {"test.episodes=1", "no 'test' block"});
 }
 
 }  // namespace
