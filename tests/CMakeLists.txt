@@ -14,3 +14,7 @@ foreach(f IN LISTS advat_test_dirs)
   get_filename_component(d ${f} DIRECTORY)
   add_subdirectory(${d})
 endforeach()
+
+# core/ includes nothing from plugins/ or cli/, and neither names a plugin.
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

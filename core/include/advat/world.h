@@ -19,7 +19,7 @@ enum class WorldFamily { kGrid2d, kPhysics3d };
 const char* family_name(WorldFamily f);
 
 struct WorldSpec {
-  std::string name;  // registry name, e.g. "gridworld"
+  std::string name;  // registry name, e.g. gridworld
   WorldFamily family = WorldFamily::kGrid2d;
   PerRole<Shape> observation;  // per-role observation tensor shape
   PerRole<int> num_actions;    // discrete actions per role
