@@ -9,14 +9,12 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# The instruction set is fixed (x86-64-v3: AVX2 + FMA, on every machine this project runs
-# on), not -march=native, so that a given build gives the same numbers on any machine.
-option(ADVAT_PORTABLE "Build for baseline x86-64 (SSE2) instead of x86-64-v3" OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-math-errno)
-if(NOT ADVAT_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  add_compile_options(-march=x86-64-v3)
-endif()
+# The instruction-set level (cmake/isa.cmake): the best one the compiler and this machine's
+# CPU share (x86-64-v4 with AVX-512, else x86-64-v3 with AVX2 + FMA), or the one pinned with
+# -DADVAT_ISA=x86-64-v3. Results are bit-identical for the same build, level and seed.
+include(cmake/isa.cmake)
 
 option(ADVAT_BUILD_TESTS "Build the tests" ON)
 option(ADVAT_BUILD_BENCH "Build the benchmarks" ON)

@@ -2,3 +2,4 @@ add_executable(advat main.cc run_commands.cc render_frames.cc list_command.cc tr
 target_link_libraries(advat PRIVATE advat_core CLI11::CLI11)
 advat_link_all_plugins(advat)
 set_target_properties(advat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_compile_definitions(advat PRIVATE ADVAT_VERSION="${PROJECT_VERSION}")

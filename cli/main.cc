@@ -75,6 +75,7 @@ CLI::Validator positive_number() {
 int main(int argc, char** argv) {
   using namespace advat::cli;
   CLI::App app{"advat: partially observable tracker/target games (AD-VAT, ICLR 2019)"};
+  app.set_version_flag("--version", fmt::format("advat {} ({})", ADVAT_VERSION, ADVAT_ISA_LEVEL));
   app.require_subcommand(1);
   // Options the subcommands do not know fall through to here, so that --plugin may stand
   // before or after the subcommand.

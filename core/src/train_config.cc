@@ -141,6 +141,9 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   r["validation"]["every"] = run.validation_every;
   for (const auto& t : run.test) r["test"]["scenarios"].push_back(t.source);
   r["test"]["episodes"] = run.test_episodes;
+  // What the numbers also depend on: one-worker training is bit-reproducible only for the
+  // same instruction-set level.
+  r["build"]["isa"] = ADVAT_ISA_LEVEL;
   run.resolved = r;
   return run;
 }
