@@ -61,25 +61,31 @@ void Match::reset(uint64_t episode_seed) {
   for (Role r : kRoles) world_->observe(r, obs_[r].data());
 }
 
-const Transition& Match::step() {
+int Match::act(Role r, int tracker_action) {
   assert(!done());
-  const WorldSpec& spec = world_->spec();
   PolicyInput in;
   in.t = t_;
   in.world = world_.get();
-
-  in.role = Role::kTracker;
-  in.observation = obs_.tracker.data();
-  JointAction a;
-  a.tracker = tracker_->act(in, rng_.tracker);
-
+  in.role = r;
+  in.observation = obs_[r].data();
   // The target acts second and may see the tracker's observation and action (paper eq. 7).
-  in.role = Role::kTarget;
-  in.observation = obs_.target.data();
-  in.tracker_observation = obs_.tracker.data();
-  in.tracker_action = a.tracker;
-  a.target = target_->act(in, rng_.target);
+  if (r == Role::kTarget) {
+    in.tracker_observation = obs_.tracker.data();
+    in.tracker_action = tracker_action;
+  }
+  return policy(r).act(in, rng_[r]);
+}
 
+const Transition& Match::step() {
+  JointAction a;
+  a.tracker = act(Role::kTracker);
+  a.target = act(Role::kTarget, a.tracker);
+  return step(a);
+}
+
+const Transition& Match::step(const JointAction& a) {
+  assert(!done());
+  const WorldSpec& spec = world_->spec();
   for (Role r : kRoles)
     if (a[r] < 0 || a[r] >= spec.num_actions[r])
       throw Error("the " + std::string(role_name(r)) + " policy chose action " +

@@ -176,6 +176,58 @@ TEST(Match, OutOfRangeActionIsAClearError) {
   }
 }
 
+TEST(Match, ExternalActionsReplayThePoliciesEpisode) {
+  // step(a) with the actions step() chose, and act() asking the policies one role at a time,
+  // give the same episode: the Python env and the CLI share one path.
+  auto match = [] {
+    return Match(std::make_unique<LineWorld>(), std::make_unique<DistanceReward>(),
+                 std::make_unique<RandomPolicy>(), std::make_unique<RandomPolicy>(),
+                 rules(60, 1000, 1e9));
+  };
+  Match a = match(), b = match();
+  a.reset(23);
+  b.reset(23);
+  while (!a.done()) {
+    const Transition& ta = a.step();
+    JointAction ext;
+    ext.tracker = b.act(Role::kTracker);
+    ext.target = b.act(Role::kTarget, ext.tracker);
+    const Transition& tb = b.step(ext);
+    EXPECT_EQ(tb.action.tracker, ta.action.tracker);
+    EXPECT_EQ(tb.action.target, ta.action.target);
+    EXPECT_EQ(tb.pose.tracker.x, ta.pose.tracker.x);
+    EXPECT_EQ(tb.pose.target.x, ta.pose.target.x);
+    EXPECT_EQ(tb.reward.tracker, ta.reward.tracker);
+    EXPECT_EQ(*b.observation(Role::kTarget), *a.observation(Role::kTarget));
+  }
+  EXPECT_TRUE(b.done());
+  EXPECT_EQ(b.stats().length, 60);
+  EXPECT_DOUBLE_EQ(b.stats().tracker_return, a.stats().tracker_return);
+}
+
+TEST(Match, ActShowsTheTargetTheGivenTrackerAction) {
+  auto target = std::make_unique<ScriptedPolicy>(0);
+  ScriptedPolicy* tp = target.get();
+  Match m(std::make_unique<LineWorld>(), std::make_unique<DistanceReward>(),
+          std::make_unique<ScriptedPolicy>(1), std::move(target), rules(5, 10, 100));
+  m.reset(1);
+  EXPECT_EQ(m.act(Role::kTarget, 2), 0);
+  EXPECT_EQ(tp->seen_tracker_action, 2);
+  m.step(JointAction{2, 1});
+  EXPECT_EQ(m.last().action.tracker, 2);
+  EXPECT_EQ(m.act(Role::kTarget, 1), 0);
+  EXPECT_EQ(tp->seen_t, 1);
+}
+
+TEST(Match, OutOfRangeExternalActionIsAClearError) {
+  Match m(std::make_unique<LineWorld>(), std::make_unique<DistanceReward>(),
+          std::make_unique<ScriptedPolicy>(0), std::make_unique<ScriptedPolicy>(0), rules(5, 5, 5));
+  m.reset(1);
+  EXPECT_THROW(m.step(JointAction{0, 3}), Error);
+  EXPECT_THROW(m.step(JointAction{-1, 0}), Error);
+  EXPECT_EQ(m.step(JointAction{0, 0}).t, 0);  // a rejected action does not advance the episode
+}
+
 TEST(EpisodeRules, FamilyDefaultsFollowThePaper) {
   EpisodeRules grid =
       EpisodeRules::from(Params::defaults(EpisodeRules::specs(WorldFamily::kGrid2d), "episode"));

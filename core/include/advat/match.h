@@ -62,8 +62,15 @@ class Match {
   // Starts an episode. The world, tracker and target draw from separate streams derived from
   // episode_seed, so one agent's randomness never shifts another's.
   void reset(uint64_t episode_seed);
-  // Plays one step; call only while !done().
+  // Plays one step with the scenario's policies choosing; call only while !done().
   const Transition& step();
+  // Plays one step with actions chosen elsewhere (a Python learner, a batched env); step()
+  // is act() for both roles and then this, so both paths share the rules. Throws
+  // advat::Error for an action out of range.
+  const Transition& step(const JointAction& a);
+  // The action the scenario's policy for `r` picks now, seeing what step() would show it;
+  // for the target, tracker_action is the tracker's action of this step.
+  int act(Role r, int tracker_action = -1);
   bool done() const { return last_.done(); }
 
   // reset + step until done; observers (may be null) see every step.
