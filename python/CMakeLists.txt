@@ -1,0 +1,38 @@
+# The Python package `advat` (docs/python.md): the pybind11 extension _advat, linked with the
+# core and every in-tree plugin, next to the pure-Python half, in ${PROJECT_BINARY_DIR}/python
+# so that PYTHONPATH=build/python imports it; `cmake --install` puts both into site-packages.
+pybind11_add_module(_advat src/module.cc src/vector_env.cc)
+target_link_libraries(_advat PRIVATE advat_core)
+advat_link_all_plugins(_advat)
+target_include_directories(_advat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+
+set(ADVAT_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/advat)
+set_target_properties(_advat PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ADVAT_PYTHON_PACKAGE_DIR})
+# Installed, the extension finds libadvat.so beside itself; in the build tree CMake's build
+# RPATH points at core/.
+set_target_properties(_advat PROPERTIES INSTALL_RPATH "$ORIGIN")
+
+set(python_sources advat/__init__.py advat/spaces.py advat/envs.py)
+foreach(f ${python_sources})
+  configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
+endforeach()
+
+set(ADVAT_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
+    "where `cmake --install` puts the advat Python package (default: the Python's site-packages)")
+install(TARGETS _advat LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python)
+install(TARGETS advat_core LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python)
+foreach(f ${python_sources})
+  install(FILES ${f} DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python)
+endforeach()
+
+if(ADVAT_BUILD_TESTS)
+  # Run from the source root (tests read scenarios/ by relative path); ADVAT_BIN is the CLI
+  # the trace-equivalence test compares against.
+  add_test(NAME python_tests
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_tests PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADVAT_BIN=$<TARGET_FILE:advat>;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 600)
+endif()

@@ -1,0 +1,227 @@
+// The compiled half of the Python package `advat` (_advat): scenarios loaded as the CLI
+// loads them, one match stepped with actions from Python, the batched VectorEnv, pictures.
+// The Python half (advat/__init__.py) builds the PettingZoo/Gymnasium-style classes on it.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "advat/config.h"
+#include "advat/error.h"
+#include "advat/match.h"
+#include "advat/plugin.h"
+#include "advat/rng.h"
+#include "odeworld/odeworld.h"
+#include "vector_env.h"
+
+namespace py = pybind11;
+
+namespace advat::python {
+namespace {
+
+Role parse_role(const std::string& name) {
+  if (name == "tracker") return Role::kTracker;
+  if (name == "target") return Role::kTarget;
+  throw py::value_error("unknown agent '" + name + "'; agents are 'tracker' and 'target'");
+}
+
+py::array_t<uint8_t> to_array(const Image& image) {
+  py::array_t<uint8_t> out({image.height, image.width, 3});
+  std::memcpy(out.mutable_data(), image.pixels.data(), image.pixels.size());
+  return out;
+}
+
+py::array_t<float> observation_array(const float* data, const Shape& s) {
+  py::array_t<float> out({s.c, s.h, s.w});
+  std::memcpy(out.mutable_data(), data, sizeof(float) * size_t(s.size()));
+  return out;
+}
+
+py::dict spec_dict(const WorldSpec& spec) {
+  py::dict d;
+  d["world"] = spec.name;
+  d["family"] = spec.family == WorldFamily::kGrid2d ? "grid2d" : "physics3d";
+  d["distance_unit"] = spec.distance_unit;
+  for (Role r : kRoles) {
+    const Shape& s = spec.observation[r];
+    py::dict role;
+    role["observation_shape"] = py::make_tuple(s.c, s.h, s.w);
+    role["num_actions"] = spec.num_actions[r];
+    role["action_names"] = spec.action_names[r];
+    d[role_name(r)] = role;
+  }
+  return d;
+}
+
+// The top-down map with both agents drawn on it (tracker blue, target red, as the CLI's
+// pictures).
+Image top_down_with_agents(const World& world) {
+  TopDown td = world.top_down();
+  const double radius =
+      std::max(2.0, 0.45 * td.pixels_per_unit * (world.spec().distance_unit == "m" ? 0.5 : 1.0));
+  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
+  for (Role r : {Role::kTarget, Role::kTracker}) {
+    const Pose p = world.pose(r);
+    td.image.fill_circle(td.px(p.x), td.py(p.y), radius,
+                         r == Role::kTracker ? tracker_color : target_color);
+  }
+  return std::move(td.image);
+}
+
+// One scenario's match, played by Python one step at a time.
+struct Env {
+  Scenario scenario;
+  std::unique_ptr<Match> match;
+
+  Env(const std::string& path, const std::vector<std::string>& overrides)
+      : scenario(load_scenario(path, overrides)), match(make_match(scenario)) {}
+
+  void require_running() const {
+    if (match->done()) throw Error("the episode is over (or not started): call reset() first");
+  }
+  py::tuple step(int tracker_action, int target_action) {
+    require_running();
+    const Transition& tr = match->step(JointAction{tracker_action, target_action});
+    return py::make_tuple(tr.t, tr.reward.tracker, tr.reward.target, tr.relation.rho,
+                          tr.relation.theta, tr.relation.in_view, tr.lost_steps, tr.terminated,
+                          tr.truncated);
+  }
+  py::tuple relation() const {
+    const Transition& tr = match->last();
+    return py::make_tuple(tr.relation.rho, tr.relation.theta, tr.relation.in_view, tr.lost_steps);
+  }
+  py::tuple pose(Role r) const {
+    const Pose p = match->world().pose(r);
+    return py::make_tuple(p.x, p.y, p.yaw_deg);
+  }
+  Image view(Role r) const {
+    if (auto* ode = dynamic_cast<const odeworld::OdeWorld*>(&match->world()))
+      return ode->view_image(r);
+    throw Error("world '" + match->world().spec().name +
+                "' has no first-person view; render the top-down map instead");
+  }
+};
+
+// A numpy view of a VectorEnv buffer, kept alive by the Python VectorEnv object.
+template <typename T>
+py::array buffer_view(py::object owner, std::vector<T>& v, std::vector<py::ssize_t> shape) {
+  return py::array(py::dtype::of<T>(), shape, {}, v.data(), owner);
+}
+
+py::array bool_view(py::object owner, std::vector<uint8_t>& v) {
+  return py::array(py::dtype("bool"), {py::ssize_t(v.size())}, {}, v.data(), owner);
+}
+
+std::optional<Role> parse_learner(const std::string& name) {
+  if (name == "both") return std::nullopt;
+  return parse_role(name);
+}
+
+void bind_env(py::module_& m) {
+  py::class_<Env>(m, "_Env")
+      .def(py::init<const std::string&, const std::vector<std::string>&>(), py::arg("scenario"),
+           py::arg("overrides") = std::vector<std::string>{})
+      .def_property_readonly("spec",
+                             [](const Env& e) { return spec_dict(e.match->world().spec()); })
+      .def_property_readonly("resolved_yaml",
+                             [](const Env& e) { return to_yaml_string(e.scenario); })
+      .def_property_readonly("max_steps", [](const Env& e) { return e.match->rules().max_steps; })
+      .def_property_readonly("done", [](const Env& e) { return e.match->done(); })
+      .def_property_readonly("has_view",
+                             [](const Env& e) {
+                               return dynamic_cast<const odeworld::OdeWorld*>(&e.match->world()) !=
+                                      nullptr;
+                             })
+      .def("reset", [](Env& e, uint64_t episode_seed) { e.match->reset(episode_seed); })
+      .def("observation",
+           [](const Env& e, const std::string& role) {
+             const Role r = parse_role(role);
+             return observation_array(e.match->observation(r),
+                                      e.match->world().spec().observation[r]);
+           })
+      .def(
+          "act",
+          [](Env& e, const std::string& role, int tracker_action) {
+            e.require_running();
+            return e.match->act(parse_role(role), tracker_action);
+          },
+          py::arg("role"), py::arg("tracker_action") = -1)
+      .def("step", &Env::step, py::arg("tracker_action"), py::arg("target_action"))
+      .def("relation", &Env::relation)
+      .def("pose", [](const Env& e, const std::string& role) { return e.pose(parse_role(role)); })
+      .def("top_down",
+           [](const Env& e) { return to_array(top_down_with_agents(e.match->world())); })
+      .def("view", [](const Env& e, const std::string& role) {
+        return to_array(e.view(parse_role(role)));
+      });
+}
+
+void bind_vector_env(py::module_& m) {
+  py::class_<VectorEnv>(m, "_VectorEnv")
+      .def(py::init([](const std::string& scenario, int num_envs, int threads,
+                       const std::vector<std::string>& overrides, const std::string& learner) {
+             return std::make_unique<VectorEnv>(scenario, overrides, num_envs, threads,
+                                                parse_learner(learner));
+           }),
+           py::arg("scenario"), py::arg("num_envs"), py::arg("threads"), py::arg("overrides"),
+           py::arg("learner"))
+      .def_property_readonly("num_envs", &VectorEnv::num_envs)
+      .def_property_readonly("threads", &VectorEnv::threads)
+      .def_property_readonly("spec", [](const VectorEnv& v) { return spec_dict(v.spec()); })
+      .def_property_readonly("resolved_yaml",
+                             [](const VectorEnv& v) { return to_yaml_string(v.scenario()); })
+      .def("reset", &VectorEnv::reset, py::call_guard<py::gil_scoped_release>())
+      .def("step",
+           [](VectorEnv& v, py::array_t<int64_t, py::array::c_style | py::array::forcecast> a) {
+             const py::ssize_t want = v.learner() ? v.num_envs() : 2 * py::ssize_t(v.num_envs());
+             if (a.size() != want)
+               throw py::value_error("vector_env.step: expected " + std::to_string(want) +
+                                     " actions (" + (v.learner() ? "num_envs" : "num_envs x 2") +
+                                     "), got " + std::to_string(a.size()));
+             const int64_t* data = a.data();
+             py::gil_scoped_release release;
+             v.step(data);
+           })
+      .def("buffers", [](py::object self) {
+        VectorEnv& v = self.cast<VectorEnv&>();
+        const py::ssize_t n = v.num_envs();
+        py::dict d;
+        for (Role r : kRoles) {
+          const Shape& s = v.spec().observation[r];
+          d[role_name(r)] = buffer_view(self, v.obs[r], {n, s.c, s.h, s.w});
+        }
+        d["reward"] = buffer_view(self, v.reward, {n, 2});
+        d["terminated"] = bool_view(self, v.terminated);
+        d["truncated"] = bool_view(self, v.truncated);
+        d["visible"] = bool_view(self, v.visible);
+        d["distance"] = buffer_view(self, v.distance, {n});
+        d["angle"] = buffer_view(self, v.angle, {n});
+        d["lost_steps"] = buffer_view(self, v.lost_steps, {n});
+        d["t"] = buffer_view(self, v.t, {n});
+        d["episode_return"] = buffer_view(self, v.episode_return, {n});
+        d["episode_length"] = buffer_view(self, v.episode_length, {n});
+        d["tracker_action"] = buffer_view(self, v.tracker_action, {n});
+        return d;
+      });
+}
+
+}  // namespace
+}  // namespace advat::python
+
+PYBIND11_MODULE(_advat, m) {
+  using namespace advat;
+  m.doc() = "advat's compiled core; use the `advat` package, not this module";
+  py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
+  m.def("load_plugin", &load_plugin, py::arg("path"),
+        "Loads a shared-library plugin into the registry (as a scenario's plugins: list does).");
+  m.def(
+      "derive_seed", [](uint64_t seed, uint64_t a) { return derive_seed(seed, a); },
+      "The episode seed of episode `a` of `advat eval --seed seed`.");
+  advat::python::bind_env(m);
+  advat::python::bind_vector_env(m);
+}

@@ -1,0 +1,168 @@
+#include "vector_env.h"
+
+#include <algorithm>
+#include <cstring>
+#include <utility>
+
+#include "advat/error.h"
+#include "advat/rng.h"
+
+namespace advat::python {
+
+VectorEnv::VectorEnv(const std::string& scenario, const std::vector<std::string>& overrides,
+                     int num_envs, int threads, std::optional<Role> learner)
+    : scenario_(load_scenario(scenario, overrides)), learner_(learner) {
+  if (num_envs < 1)
+    throw Error("vector_env: num_envs must be at least 1, got " + std::to_string(num_envs));
+  if (threads < 1)
+    throw Error("vector_env: threads must be at least 1, got " + std::to_string(threads));
+  threads_ = std::min(threads, num_envs);
+  for (int i = 0; i < num_envs; ++i) matches_.push_back(make_match(scenario_));
+  const size_t n = size_t(num_envs);
+  for (Role r : kRoles) obs[r].assign(n * spec().observation[r].size(), 0.0f);
+  reward.assign(2 * n, 0.0f);
+  terminated.assign(n, 0);
+  truncated.assign(n, 0);
+  visible.assign(n, 0);
+  distance.assign(n, 0.0f);
+  angle.assign(n, 0.0f);
+  lost_steps.assign(n, 0);
+  t.assign(n, 0);
+  episode_return.assign(n, 0.0f);
+  episode_length.assign(n, 0);
+  tracker_action.assign(n, -1);
+  episode_.assign(n, 0);
+  errors_.resize(size_t(threads_));
+  for (int k = 1; k < threads_; ++k) workers_.emplace_back(&VectorEnv::worker, this, k);
+}
+
+VectorEnv::~VectorEnv() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  start_.notify_all();
+  for (auto& w : workers_) w.join();
+}
+
+void VectorEnv::reset(uint64_t seed) {
+  seed_ = seed;
+  for (int i = 0; i < num_envs(); ++i) {
+    episode_[i] = uint64_t(i);
+    matches_[i]->reset(derive_seed(seed_, episode_[i]));
+    reward[2 * i] = reward[2 * i + 1] = 0.0f;
+    terminated[i] = truncated[i] = 0;
+    after_reset(i);
+  }
+}
+
+void VectorEnv::after_reset(int i) {
+  Match& m = *matches_[i];
+  const Transition& tr = m.last();
+  distance[i] = float(tr.relation.rho);
+  angle[i] = float(tr.relation.theta);
+  visible[i] = tr.relation.in_view;
+  lost_steps[i] = 0;
+  t[i] = 0;
+  if (learner_ == Role::kTarget) tracker_action[i] = m.act(Role::kTracker);
+  write_obs(i);
+}
+
+void VectorEnv::write_obs(int i) {
+  for (Role r : kRoles) {
+    const size_t size = size_t(spec().observation[r].size());
+    std::memcpy(obs[r].data() + size * i, matches_[i]->observation(r), sizeof(float) * size);
+  }
+}
+
+void VectorEnv::step_env(int i) {
+  Match& m = *matches_[i];
+  JointAction a;
+  if (!learner_) {
+    a.tracker = int(actions_[2 * i]);
+    a.target = int(actions_[2 * i + 1]);
+  } else if (*learner_ == Role::kTracker) {
+    a.tracker = int(actions_[i]);
+    a.target = m.act(Role::kTarget, a.tracker);
+  } else {
+    a.tracker = tracker_action[i];
+    a.target = int(actions_[i]);
+  }
+  const Transition& tr = m.step(a);
+  reward[2 * i] = float(tr.reward.tracker);
+  reward[2 * i + 1] = float(tr.reward.target);
+  terminated[i] = tr.terminated;
+  truncated[i] = tr.truncated;
+  if (!tr.done()) {
+    distance[i] = float(tr.relation.rho);
+    angle[i] = float(tr.relation.theta);
+    visible[i] = tr.relation.in_view;
+    lost_steps[i] = tr.lost_steps;
+    t[i] = tr.t + 1;
+    if (learner_ == Role::kTarget) tracker_action[i] = m.act(Role::kTracker);
+    write_obs(i);
+    return;
+  }
+  episode_return[i] = float(m.stats().tracker_return);
+  episode_length[i] = m.stats().length;
+  episode_[i] += uint64_t(num_envs());
+  m.reset(derive_seed(seed_, episode_[i]));
+  after_reset(i);
+}
+
+void VectorEnv::run_slice(int k) {
+  const int n = num_envs();
+  const int begin = int(int64_t(n) * k / threads_), end = int(int64_t(n) * (k + 1) / threads_);
+  try {
+    for (int i = begin; i < end; ++i) step_env(i);
+  } catch (...) {
+    errors_[k] = std::current_exception();
+  }
+}
+
+void VectorEnv::worker(int k) {
+  uint64_t seen = 0;
+  for (;;) {
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
+      if (stop_) return;
+      seen = generation_;
+    }
+    run_slice(k);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (--pending_ == 0) finished_.notify_one();
+  }
+}
+
+void VectorEnv::step(const int64_t* actions) {
+  // Checked here, not in the workers, so that a bad action leaves every env unstepped.
+  const int per_env = learner_ ? 1 : 2;
+  for (int i = 0; i < num_envs(); ++i) {
+    for (int j = 0; j < per_env; ++j) {
+      const Role r = learner_ ? *learner_ : kRoles[j];
+      const int64_t a = actions[per_env * i + j];
+      if (a < 0 || a >= spec().num_actions[r])
+        throw Error("vector_env: env " + std::to_string(i) + "'s " + role_name(r) + " action " +
+                    std::to_string(a) + " is out of range: the world has " +
+                    std::to_string(spec().num_actions[r]) + " actions");
+    }
+  }
+  actions_ = actions;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pending_ = threads_ - 1;
+    ++generation_;
+  }
+  start_.notify_all();
+  run_slice(0);
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    finished_.wait(lock, [&] { return pending_ == 0; });
+  }
+  actions_ = nullptr;
+  for (auto& e : errors_)
+    if (e) std::rethrow_exception(std::exchange(e, nullptr));
+}
+
+}  // namespace advat::python

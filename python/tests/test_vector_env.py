@@ -1,0 +1,60 @@
+"""VectorEnv: the same episodes as single envs (env i plays episodes i, i + N, ...),
+whatever the number of threads, with auto-reset into preallocated arrays."""
+
+import numpy as np
+import pytest
+
+import advat
+from conftest import GRID, GRID_RAM
+
+OVER = ["episode.max_steps=15"]  # short episodes, so that auto-reset happens
+
+
+def test_matches_single_envs_across_auto_reset():
+    n, seed = 3, 11
+    vec = advat.vector_env(GRID, n, threads=2, overrides=OVER)
+    singles = [advat.parallel_env(GRID, OVER) for _ in range(n)]
+    obs, infos = vec.reset(seed=seed)
+    for i, env in enumerate(singles):
+        o, _ = env.reset(seed=seed, options={"episode": i})
+        assert np.array_equal(obs["tracker"][i], o["tracker"])
+    rng = np.random.default_rng(0)
+    resets = 0
+    for _ in range(40):
+        actions = rng.integers(4, size=(n, 2))
+        obs, rewards, terms, truncs, infos = vec.step(actions)
+        for i, env in enumerate(singles):
+            o, r, t, u, inf = env.step({"tracker": int(actions[i, 0]),
+                                        "target": int(actions[i, 1])})
+            assert rewards["tracker"][i] == np.float32(r["tracker"])
+            assert (terms[i], truncs[i]) == (t["tracker"], u["tracker"])
+            if t["tracker"] or u["tracker"]:
+                resets += 1
+                assert infos["episode_length"][i] <= 15
+                o, _ = env.reset(seed=seed, options={"episode": env.episode + n})
+            assert np.array_equal(obs["target"][i], o["target"])
+    assert resets >= n  # every env went through at least one auto-reset
+
+
+@pytest.mark.parametrize("role", ["tracker", "target"])
+def test_threads_do_not_change_results(role):
+    def run(threads):
+        vec = advat.vector_env(GRID_RAM, 5, threads=threads, overrides=OVER, role=role)
+        obs, _ = vec.reset(seed=2)
+        rng = np.random.default_rng(1)
+        out = [obs.copy()]
+        for _ in range(30):
+            obs, rew, term, trunc, info = vec.step(rng.integers(4, size=5))
+            out += [obs.copy(), rew.copy(), term.copy(), trunc.copy()]
+        return out
+    a, b = run(1), run(3)
+    assert all(np.array_equal(x, y) for x, y in zip(a, b))
+
+
+def test_buffers_are_preallocated_views():
+    vec = advat.vector_env(GRID, 4, threads=2)
+    obs, infos = vec.reset(seed=1)
+    assert obs["tracker"].shape == (4,) + vec.observation_space("tracker").shape
+    assert obs["tracker"].dtype == np.float32 and not obs["tracker"].flags.owndata
+    obs2, *_ = vec.step({"tracker": np.zeros(4, np.int32), "target": np.ones(4, np.int32)})
+    assert obs2["tracker"] is obs["tracker"]
