@@ -17,8 +17,15 @@ foreach(f ${python_sources})
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()
 
-set(ADVAT_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
-    "where `cmake --install` puts the advat Python package (default: the Python's site-packages)")
+# Default: where pip would install for this Python (Debian: /usr/local/lib/python3.X/
+# dist-packages, on sys.path), else its site-packages.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+                OUTPUT_VARIABLE advat_platlib OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR advat_platlib STREQUAL "")
+  set(advat_platlib "${Python3_SITEARCH}")
+endif()
+set(ADVAT_PYTHON_INSTALL_DIR "${advat_platlib}" CACHE PATH
+    "where `cmake --install` puts the advat Python package (directory on the Python's sys.path)")
 install(TARGETS _advat LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python)
 install(TARGETS advat_core LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python)
 foreach(f ${python_sources})
