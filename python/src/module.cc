@@ -99,9 +99,12 @@ struct Env {
     const Pose p = match->world().pose(r);
     return py::make_tuple(p.x, p.y, p.yaw_deg);
   }
+  // The one world with first-person pictures; other worlds may add one later.
+  const odeworld::OdeWorld* ode() const {
+    return dynamic_cast<const odeworld::OdeWorld*>(&match->world());
+  }
   Image view(Role r) const {
-    if (auto* ode = dynamic_cast<const odeworld::OdeWorld*>(&match->world()))
-      return ode->view_image(r);
+    if (const auto* w = ode()) return w->view_image(r);
     throw Error("world '" + match->world().spec().name +
                 "' has no first-person view; render the top-down map instead");
   }
