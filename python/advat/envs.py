@@ -75,6 +75,10 @@ class _MatchEnv:
             return self._env.top_down()
         return self._env.view(view)
 
+    @property
+    def unwrapped(self):
+        return self
+
     def close(self):
         pass
 

@@ -26,6 +26,7 @@ def test_agents_spaces_and_keys():
     assert env.observation_space("tracker") is env.observation_space("tracker")
     assert env.action_space("target") is env.action_space("target")
     assert env.metadata["render_modes"] == ["rgb_array"]
+    assert env.unwrapped is env
     obs, infos = env.reset(seed=3)
     assert env.agents == env.possible_agents and env.num_agents == 2
     assert set(obs) == set(env.agents) == set(infos)

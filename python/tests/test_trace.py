@@ -74,3 +74,25 @@ def test_odeworld_replays_trace(advat_bin, tmp_path):
         same_step(row, infos["tracker"], (r["tracker"], r["target"]), term["tracker"],
                   trunc["tracker"], env)
     assert len(rows) == 12
+
+
+def test_learned_tracker_aware_target_plays_as_in_trace(advat_bin, tmp_path):
+    # A few A3C updates give a checkpoint with a tracker-aware target (AD-VAT's default);
+    # sampled (not greedy) actions, so its random stream must also match the CLI's.
+    run = tmp_path / "run"
+    subprocess.run([advat_bin, "train", "configs/advat_2d.yaml", "--budget", "4", "--workers",
+                    "1", "episode.max_steps=40", "validation.episodes=1", "validation.every=2",
+                    "test.episodes=1", "--out", str(run)], check=True, capture_output=True)
+    over = ["target.policy=a3c", f"target.checkpoint={run / 'best.ckpt'}", "target.greedy=false",
+            "episode.max_steps=120"]
+    rows = trace(advat_bin, tmp_path, GRID, 5, 1, over)
+    env = advat.single_agent_env(GRID, "tracker", over)
+    assert "tracker_aware: true" in env.resolved_yaml
+    env.reset(seed=5, options={"episode": 1})
+    targets = []
+    for row in rows:
+        _, reward, *_, info = env.step(int(row["tracker_action"]))
+        targets.append(info["actions"]["target"])
+        assert reward == float(row["r_tracker"])
+    assert targets == [int(row["target_action"]) for row in rows]
+    assert len(set(targets)) > 1  # sampled: not a constant policy
