@@ -94,7 +94,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--seconds", type=float, default=2.0, help="per measurement")
     p.add_argument("--grid-bench", default=os.path.join(ROOT, "build", "bench", "grid_bench"))
-    p.add_argument("--num-envs", type=int, nargs="+", default=[256])
+    p.add_argument("--num-envs", type=int, nargs="+", default=[32, 256])
     a = p.parse_args()
     print(f"machine: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.2f}")
     print("joint steps/s, grid block map, Ram target, raw encoding:")

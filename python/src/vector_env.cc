@@ -32,7 +32,9 @@ VectorEnv::VectorEnv(const std::string& scenario, const std::vector<std::string>
   episode_length.assign(n, 0);
   tracker_action.assign(n, -1);
   episode_.assign(n, 0);
-  errors_.resize(size_t(threads_));
+  chunk_ = std::max(1, num_envs / (4 * threads_));
+  num_chunks_ = (num_envs + chunk_ - 1) / chunk_;
+  next_chunk_ = num_chunks_;  // nothing to do until the first step
   for (int k = 1; k < threads_; ++k) workers_.emplace_back(&VectorEnv::worker, this, k);
 }
 
@@ -110,17 +112,29 @@ void VectorEnv::step_env(int i) {
   after_reset(i);
 }
 
-void VectorEnv::run_slice(int k) {
-  const int n = num_envs();
-  const int begin = int(int64_t(n) * k / threads_), end = int(int64_t(n) * (k + 1) / threads_);
-  try {
-    for (int i = begin; i < end; ++i) step_env(i);
-  } catch (...) {
-    errors_[k] = std::current_exception();
+void VectorEnv::run_chunks() {
+  for (;;) {
+    // Counted before taking a chunk, so step() cannot return while one is being stepped.
+    in_flight_.fetch_add(1);
+    const int64_t c = next_chunk_.fetch_add(1);
+    if (c < num_chunks_) {
+      const int begin = int(c) * chunk_, end = std::min(num_envs(), begin + chunk_);
+      try {
+        for (int i = begin; i < end; ++i) step_env(i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!error_) error_ = std::current_exception();
+      }
+    }
+    if (in_flight_.fetch_sub(1) == 1) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      finished_.notify_one();
+    }
+    if (c >= num_chunks_) return;
   }
 }
 
-void VectorEnv::worker(int k) {
+void VectorEnv::worker(int /*k*/) {
   uint64_t seen = 0;
   for (;;) {
     {
@@ -129,9 +143,7 @@ void VectorEnv::worker(int k) {
       if (stop_) return;
       seen = generation_;
     }
-    run_slice(k);
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (--pending_ == 0) finished_.notify_one();
+    run_chunks();
   }
 }
 
@@ -149,20 +161,20 @@ void VectorEnv::step(const int64_t* actions) {
     }
   }
   actions_ = actions;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    pending_ = threads_ - 1;
-    ++generation_;
+  next_chunk_.store(0);
+  if (threads_ > 1) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++generation_;
+    }
+    start_.notify_all();
   }
-  start_.notify_all();
-  run_slice(0);
+  run_chunks();
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    finished_.wait(lock, [&] { return pending_ == 0; });
+    finished_.wait(lock, [&] { return in_flight_.load() == 0; });
   }
-  actions_ = nullptr;
-  for (auto& e : errors_)
-    if (e) std::rethrow_exception(std::exchange(e, nullptr));
+  if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
 }  // namespace advat::python

@@ -4,6 +4,7 @@
 // the caller can release the GIL around step().
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <exception>
@@ -54,7 +55,7 @@ class VectorEnv {
   std::vector<int32_t> tracker_action;
 
  private:
-  void run_slice(int k);
+  void run_chunks();
   void step_env(int i);
   void after_reset(int i);
   void write_obs(int i);
@@ -72,9 +73,14 @@ class VectorEnv {
   std::mutex mutex_;
   std::condition_variable start_, finished_;
   uint64_t generation_ = 0;
-  int pending_ = 0;
   bool stop_ = false;
-  std::vector<std::exception_ptr> errors_;  // one per slice
+  // A step is cut into chunks of contiguous envs that every thread, the caller's included,
+  // takes in turn until none is left, so that a worker the OS schedules late (a loaded
+  // machine) delays nothing: the others do its share.
+  int chunk_ = 1, num_chunks_ = 1;
+  std::atomic<int64_t> next_chunk_{0};
+  std::atomic<int> in_flight_{0};
+  std::exception_ptr error_;  // the first one of this step
 };
 
 }  // namespace advat::python
