@@ -2,7 +2,7 @@
 # core and every in-tree plugin, next to the pure-Python half, in ${PROJECT_BINARY_DIR}/python
 # so that PYTHONPATH=build/python imports it; `cmake --install` puts both into site-packages.
 pybind11_add_module(_advat src/module.cc src/vector_env.cc)
-target_link_libraries(_advat PRIVATE advat_core)
+target_link_libraries(_advat PRIVATE advat_core ${CMAKE_DL_LIBS})
 advat_link_all_plugins(_advat)
 target_include_directories(_advat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
@@ -34,12 +34,13 @@ endforeach()
 
 if(ADVAT_BUILD_TESTS)
   # Run from the source root (tests read scenarios/ by relative path); ADVAT_BIN is the CLI
-  # the trace-equivalence test compares against.
+  # the trace-equivalence test compares against, ADVAT_SAMPLE_PLUGIN a test plugin
+  # (tests/config).
   add_test(NAME python_tests
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(python_tests PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADVAT_BIN=$<TARGET_FILE:advat>;PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADVAT_BIN=$<TARGET_FILE:advat>;ADVAT_SAMPLE_PLUGIN=$<TARGET_FILE:advat_sample_plugin>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 600)
 endif()

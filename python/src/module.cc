@@ -1,6 +1,7 @@
 // The compiled half of the Python package `advat` (_advat): scenarios loaded as the CLI
 // loads them, one match stepped with actions from Python, the batched VectorEnv, pictures.
 // The Python half (advat/__init__.py) builds the PettingZoo/Gymnasium-style classes on it.
+#include <dlfcn.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -218,6 +219,12 @@ void bind_vector_env(py::module_& m) {
 
 PYBIND11_MODULE(_advat, m) {
   using namespace advat;
+  // Plugins link nothing of advat and take the core's symbols from the process, as in the
+  // CLI. Python opens extensions RTLD_LOCAL, which would hide libadvat.so from them, so it is
+  // reopened into the global scope.
+  Dl_info core;
+  if (dladdr(reinterpret_cast<void*>(&advat::load_plugin), &core) && core.dli_fname)
+    dlopen(core.dli_fname, RTLD_NOW | RTLD_NOLOAD | RTLD_GLOBAL);
   m.doc() = "advat's compiled core; use the `advat` package, not this module";
   py::register_exception<Error>(m, "Error", PyExc_RuntimeError);
   m.def("load_plugin", &load_plugin, py::arg("path"),

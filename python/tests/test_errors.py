@@ -1,11 +1,13 @@
 """User errors surface as advat.Error with the CLI's one-line message (file:line:col for
 YAML), and wrong calls from Python as ValueError."""
 
+import os
+
 import numpy as np
 import pytest
 
 import advat
-from conftest import GRID
+from conftest import GRID, ROOT
 
 
 def test_error_is_an_exception_class():
@@ -66,3 +68,17 @@ def test_vector_env_bad_arguments():
         v.step(np.array([[0, 0], [0, 4]]))
     with pytest.raises(ValueError, match="expected 4 actions"):
         v.step(np.zeros(3, np.int64))
+
+
+def test_load_plugin_makes_its_names_usable(tmp_path):
+    # tests/config's sample plugin links nothing of advat: it needs the core's symbols from
+    # the process, as in the CLI.
+    plugin = os.environ.get("ADVAT_SAMPLE_PLUGIN") or str(
+        ROOT / "build" / "tests" / "config" / "plugins" / "libadvat_sample_plugin.so")
+    advat.load_plugin(plugin)
+    advat.load_plugin(plugin)  # a second load is a no-op
+    env = advat.single_agent_env(GRID, "tracker", ["reward.name=sample_constant",
+                                                   "reward.value=-0.25"])
+    env.reset(seed=1)
+    _, reward, *_ = env.step(0)
+    assert reward == -0.25
