@@ -34,10 +34,10 @@ class _MatchEnv:
 
     metadata = _METADATA
 
-    def __init__(self, scenario, overrides, render_mode):
+    def __init__(self, scenario, overrides, render_mode, python_roles):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode {render_mode!r}: advat renders 'rgb_array' only")
-        self._env = _advat._Env(str(scenario), [str(o) for o in overrides])
+        self._env = _advat._Env(str(scenario), [str(o) for o in overrides], list(python_roles))
         self.spec_dict = self._env.spec
         self._observation_spaces, self._action_spaces = _spaces(self.spec_dict)
         self.render_mode = render_mode
@@ -91,7 +91,7 @@ class ParallelEnv(_MatchEnv):
     possible_agents = list(AGENTS)
 
     def __init__(self, scenario, overrides=(), render_mode="rgb_array"):
-        super().__init__(scenario, overrides, render_mode)
+        super().__init__(scenario, overrides, render_mode, AGENTS)
         self.agents = []
 
     @property
@@ -147,7 +147,7 @@ class SingleAgentEnv(_MatchEnv):
     def __init__(self, scenario, role="tracker", overrides=(), render_mode="rgb_array"):
         if role not in AGENTS:
             raise ValueError(f"role {role!r}: the roles are 'tracker' and 'target'")
-        super().__init__(scenario, overrides, render_mode)
+        super().__init__(scenario, overrides, render_mode, [role])
         self.role = role
         self.observation_space = self._observation_spaces[role]
         self.action_space = self._action_spaces[role]

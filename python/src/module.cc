@@ -76,11 +76,22 @@ Image top_down_with_agents(const World& world) {
 
 // One scenario's match, played by Python one step at a time.
 struct Env {
-  Scenario scenario;
+  Scenario scenario;  // as loaded, for resolved_yaml
+  std::vector<Role> from_python;
   std::unique_ptr<Match> match;
 
-  Env(const std::string& path, const std::vector<std::string>& overrides)
-      : scenario(load_scenario(path, overrides)), match(make_match(scenario)) {}
+  Env(const std::string& path, const std::vector<std::string>& overrides,
+      const std::vector<std::string>& python_roles)
+      : scenario(load_scenario(path, overrides)) {
+    for (const auto& name : python_roles) from_python.push_back(parse_role(name));
+    match = make_match(with_stand_ins(scenario, from_python));
+  }
+  int act(Role r, int tracker_action) {
+    require_running();
+    if (std::find(from_python.begin(), from_python.end(), r) != from_python.end())
+      throw py::value_error(std::string("the ") + role_name(r) + " is played from Python");
+    return match->act(r, tracker_action);
+  }
 
   void require_running() const {
     if (match->done()) throw Error("the episode is over (or not started): call reset() first");
@@ -128,8 +139,9 @@ std::optional<Role> parse_learner(const std::string& name) {
 
 void bind_env(py::module_& m) {
   py::class_<Env>(m, "_Env")
-      .def(py::init<const std::string&, const std::vector<std::string>&>(), py::arg("scenario"),
-           py::arg("overrides") = std::vector<std::string>{})
+      .def(py::init<const std::string&, const std::vector<std::string>&,
+                    const std::vector<std::string>&>(),
+           py::arg("scenario"), py::arg("overrides"), py::arg("python_roles"))
       .def_property_readonly("spec",
                              [](const Env& e) { return spec_dict(e.match->world().spec()); })
       .def_property_readonly("resolved_yaml",
@@ -151,8 +163,7 @@ void bind_env(py::module_& m) {
       .def(
           "act",
           [](Env& e, const std::string& role, int tracker_action) {
-            e.require_running();
-            return e.match->act(parse_role(role), tracker_action);
+            return e.act(parse_role(role), tracker_action);
           },
           py::arg("role"), py::arg("tracker_action") = -1)
       .def("step", &Env::step, py::arg("tracker_action"), py::arg("target_action"))

@@ -5,9 +5,17 @@
 #include <utility>
 
 #include "advat/error.h"
+#include "advat/registry.h"
 #include "advat/rng.h"
 
 namespace advat::python {
+
+Scenario with_stand_ins(Scenario s, const std::vector<Role>& from_python) {
+  const PolicyEntry& random = Registry::global().policies.get("random");
+  for (Role r : from_python)
+    s.agent[r] = Component{"random", Params::defaults(random.params, role_name(r))};
+  return s;
+}
 
 VectorEnv::VectorEnv(const std::string& scenario, const std::vector<std::string>& overrides,
                      int num_envs, int threads, std::optional<Role> learner)
@@ -17,7 +25,10 @@ VectorEnv::VectorEnv(const std::string& scenario, const std::vector<std::string>
   if (threads < 1)
     throw Error("vector_env: threads must be at least 1, got " + std::to_string(threads));
   threads_ = std::min(threads, num_envs);
-  for (int i = 0; i < num_envs; ++i) matches_.push_back(make_match(scenario_));
+  const Scenario played =
+      with_stand_ins(scenario_, learner ? std::vector<Role>{*learner}
+                                        : std::vector<Role>{kRoles.begin(), kRoles.end()});
+  for (int i = 0; i < num_envs; ++i) matches_.push_back(make_match(played));
   const size_t n = size_t(num_envs);
   for (Role r : kRoles) obs[r].assign(n * spec().observation[r].size(), 0.0f);
   reward.assign(2 * n, 0.0f);

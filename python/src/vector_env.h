@@ -20,6 +20,11 @@
 
 namespace advat::python {
 
+// The scenario with the built-in `random` policy standing in for the roles Python plays:
+// their scenario policy is never asked, and a learner without a checkpoint (a training
+// scenario) could not even be built.
+Scenario with_stand_ins(Scenario s, const std::vector<Role>& from_python);
+
 class VectorEnv {
  public:
   // learner: which roles take actions from the caller; an unset role is played by the

@@ -2,9 +2,10 @@
 opponent."""
 
 import numpy as np
+import pytest
 
 import advat
-from conftest import GRID_RAM
+from conftest import GRID_RAM, ROOT
 
 
 def test_gymnasium_api_tracker():
@@ -46,3 +47,23 @@ def test_same_seed_same_episode():
             done = terminated or truncated
         return out
     assert run() == run()
+
+
+def test_training_scenario_without_checkpoint():
+    # The learner's scenario policy (a3c, no checkpoint yet) is not needed from Python.
+    train = str(ROOT / "scenarios" / "grid_block_train_ram.yaml")
+    env = advat.single_agent_env(train, "tracker")
+    assert "policy: a3c" in env.resolved_yaml
+    env.reset(seed=1)
+    _, _, _, _, info = env.step(0)
+    assert info["actions"]["tracker"] == 0
+    with pytest.raises(ValueError, match="played from Python"):
+        env._env.act("tracker")
+    both = advat.parallel_env(str(ROOT / "scenarios" / "grid_block_advat.yaml"))
+    both.reset(seed=1)
+    both.step({"tracker": 1, "target": 2})
+    vec = advat.vector_env(train, 2, role="tracker")
+    vec.reset(seed=1)
+    vec.step(np.zeros(2, np.int64))
+    with pytest.raises(advat.Error, match="no checkpoint"):
+        advat.single_agent_env(train, "target")  # the a3c tracker would have to play
