@@ -5,7 +5,8 @@ figures measure the env, not a policy). Random trackers lose the target within ~
 a grid reset (new map) costs ~30 us, so the vector env is also measured with
 episode.lost_steps=100000: 500-step episodes, as grid_bench resets every 500 steps.
 
-    PYTHONPATH=build/python /usr/bin/python3 bench/python_env_bench.py [--seconds 2] [--grid-bench build/bench/grid_bench]
+    PYTHONPATH=build/python /usr/bin/python3 bench/python_env_bench.py [--seconds 2]
+        [--grid-bench build/bench/grid_bench] [--num-envs 32 256]
 """
 
 import argparse

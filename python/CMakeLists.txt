@@ -19,7 +19,8 @@ endforeach()
 
 # Default: where pip would install for this Python (Debian: /usr/local/lib/python3.X/
 # dist-packages, on sys.path), else its site-packages.
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                        "import sysconfig; print(sysconfig.get_path('platlib'))"
                 OUTPUT_VARIABLE advat_platlib OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0 OR advat_platlib STREQUAL "")
   set(advat_platlib "${Python3_SITEARCH}")

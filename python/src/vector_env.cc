@@ -46,7 +46,7 @@ VectorEnv::VectorEnv(const std::string& scenario, const std::vector<std::string>
   chunk_ = std::max(1, num_envs / (4 * threads_));
   num_chunks_ = (num_envs + chunk_ - 1) / chunk_;
   next_chunk_ = num_chunks_;  // nothing to do until the first step
-  for (int k = 1; k < threads_; ++k) workers_.emplace_back(&VectorEnv::worker, this, k);
+  for (int k = 1; k < threads_; ++k) workers_.emplace_back(&VectorEnv::worker, this);
 }
 
 VectorEnv::~VectorEnv() {
@@ -145,7 +145,7 @@ void VectorEnv::run_chunks() {
   }
 }
 
-void VectorEnv::worker(int /*k*/) {
+void VectorEnv::worker() {
   uint64_t seen = 0;
   for (;;) {
     {

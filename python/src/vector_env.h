@@ -64,7 +64,7 @@ class VectorEnv {
   void step_env(int i);
   void after_reset(int i);
   void write_obs(int i);
-  void worker(int k);
+  void worker();
 
   Scenario scenario_;
   std::vector<std::unique_ptr<Match>> matches_;
