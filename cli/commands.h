@@ -52,6 +52,11 @@ struct ExperimentOptions {
   std::vector<std::string> overrides;
   int workers = 0;
   int64_t budget = 0;
+  int jobs = 1;                      // trials trained at once
+  std::string shard;                 // "K/N": train only that share of the trials
+  bool merge = false;                // train nothing; evaluate and write the tables
+  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
+  double time_limit_minutes = 0;
 };
 int run_experiment(const ExperimentOptions& o);
 

@@ -7,21 +7,20 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "commands.h"
+#include "mpi_session.h"
+#include "sweep.h"
+#include "sweep_report.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
 namespace {
-
-struct RunSpec {
-  std::string name, config;
-  std::vector<std::string> overrides;
-};
 
 struct SettingSpec {
   std::string map, target, scenario, target_from;
@@ -69,7 +68,8 @@ int run_experiment(const ExperimentOptions& o) {
   ConfigDoc doc = ConfigDoc::load_file(o.config);
   doc.apply_overrides(o.overrides);
   const YAML::Node& root = doc.root();
-  check_keys(doc, root, "experiment", {"description", "runs", "evaluate"});
+  check_keys(doc, root, "experiment",
+             {"description", "runs", "evaluate", "seeds", "grid", "statistics"});
 
   std::vector<RunSpec> runs;
   const YAML::Node rn = root["runs"];
@@ -123,81 +123,100 @@ int run_experiment(const ExperimentOptions& o) {
     settings.push_back(s);
   }
 
+  const std::vector<Trial> trials = expand_trials(runs, parse_sweep(doc, root), o.out);
+  const StatsOptions stats = parse_statistics(doc, root);
+
+  // This process's share: --shard, a Slurm array task, an MPI rank, or everything.
+  std::optional<MpiSession> mpi;
+  Share share = share_from_environment(o.shard);
+  if (share.source.empty() && MpiSession::launched_by_mpirun()) {
+    mpi.emplace();
+    share = {mpi->rank(), mpi->size(), "MPI"};
+  }
   make_dirs(o.out);
-  for (const auto& r : runs) {
-    TrainOptions t;
-    t.inputs.files = {r.config};
-    t.inputs.overrides = r.overrides;
-    t.out = (fs::path(o.out) / r.name).string();
-    t.workers = o.workers;
-    t.budget = o.budget;
-    if (fs::exists(fs::path(t.out) / "best.ckpt") && fs::exists(fs::path(t.out) / "done")) {
-      fmt::print("run '{}': already trained in {}, reusing it\n", r.name, t.out);
-      continue;
-    }
-    if (fs::exists(fs::path(t.out) / "last.ckpt")) t.resume = t.out;  // interrupted: continue
-    fmt::print("\n=== run '{}': {} ===\n", r.name, r.config);
+  PoolResult trained;
+  if (!o.merge) {
+    const auto mine = owned_trials(trials, share);
+    if (!share.source.empty())
+      fmt::print("{}: share {} of {}, {} of {} trials\n", share.source, share.index + 1,
+                 share.count, mine.size(), trials.size());
     std::fflush(stdout);
-    run_train_only(t);
-    write_file_atomic((fs::path(t.out) / "done").string(), "trained\n");
+    trained = run_trials(mine, {.jobs = o.jobs,
+                                .workers = o.workers,
+                                .budget = o.budget,
+                                .plugins = o.plugins,
+                                .time_limit_minutes = o.time_limit_minutes});
+  }
+  if (mpi) mpi->wait_for_all();  // every rank's trials end before rank 0 reads them
+  if (trained.stopped)
+    throw TrainingStopped("sweep stopped; every finished trial is kept, rerun the same command "
+                          "to continue the others",
+                          0);
+  if (!trained.failed.empty())
+    throw Error(fmt::format("{} trial(s) failed: {} (see <trial>/train.log under {})",
+                            trained.failed.size(), fmt::join(trained.failed, ", "), o.out));
+  if (mpi && mpi->rank() != 0) return 0;
+  std::vector<std::string> missing;
+  for (const auto& t : trials)
+    if (!trial_done(t)) missing.push_back(t.name);
+  if (!missing.empty()) {
+    if (share.source == "--shard" || share.source == "Slurm array") {
+      fmt::print("this share is trained; {} trial(s) of other shares are not done yet. When all "
+                 "are, write the tables with: advat experiment {} --out {} --merge\n",
+                 missing.size(), o.config, o.out);
+      return 0;
+    }
+    throw Error(fmt::format("{} trial(s) not trained yet: {}; run without --merge to train them",
+                            missing.size(), fmt::join(missing, ", ")));
+  }
+  if (!share.source.empty() && share.source != "MPI" && !o.merge) {
+    fmt::print("every trial is done; write the tables with: advat experiment {} --out {} "
+               "--merge\n", o.config, o.out);
+    return 0;
   }
 
-  // Every run's best tracker in every setting.
+  // Every trial's best tracker in every setting.
   std::vector<Scenario> scenarios;
-  std::vector<std::pair<size_t, size_t>> which;  // (setting, run)
   for (size_t si = 0; si < settings.size(); ++si) {
     const auto& st = settings[si];
-    for (size_t ri = 0; ri < runs.size(); ++ri) {
+    for (const auto& trial : trials) {
       std::vector<std::string> ov = st.overrides;
-      const std::string ckpt = (fs::path(o.out) / runs[ri].name / "best.ckpt").string();
+      const std::string ckpt = (fs::path(trial.dir) / "best.ckpt").string();
       ov.insert(ov.end(), {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
-                           "tracker.label=" + runs[ri].name});
-      if (!st.target_from.empty())
+                           "tracker.label=" + trial.arm});
+      if (!st.target_from.empty()) {
+        size_t from = 0;
+        while (runs[from].name != st.target_from) ++from;
+        const Trial& target = sibling_trial(trials, trial, from);
         ov.insert(ov.end(),
                   {"target.policy=a3c",
-                   "target.checkpoint=" + (fs::path(o.out) / st.target_from / "best.ckpt").string(),
+                   "target.checkpoint=" + (fs::path(target.dir) / "best.ckpt").string(),
                    "target.label=" + st.target});
+      }
       Scenario s = load_scenario(st.scenario, ov);
-      s.source = fmt::format("{}_{}_{}", st.map, st.target, runs[ri].name);
+      s.source = fmt::format("{}_{}_{}", st.map, st.target, trial.name);
       scenarios.push_back(std::move(s));
-      which.push_back({si, ri});
     }
   }
-  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", runs.size(),
+  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", trials.size(),
              settings.size(), episodes);
   auto results = evaluate(scenarios, episodes, seed, o.out);
   if (results.size() != scenarios.size())
     throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
 
-  // Table 1's shape: one row per (map, target), AR and EL columns per trained tracker.
-  std::vector<std::string> header = {"map", "target"};
-  for (const char* m : {"ar", "el"})
-    for (const auto& r : runs) {
-      header.push_back(fmt::format("{}_mean_{}", m, r.name));
-      header.push_back(fmt::format("{}_std_{}", m, r.name));
-    }
-  CsvWriter table((fs::path(o.out) / "table.csv").string(), header);
-  fmt::print("\n{:<8} {:<8}", "Map", "Target");
-  for (const char* m : {"AR", "EL"})
-    for (const auto& r : runs) fmt::print(" {:>14}", fmt::format("{} {}", m, r.name));
-  fmt::print("\n");
+  std::vector<SettingLabel> labels;
+  std::vector<std::vector<SettingResult>> by_setting(settings.size());
   for (size_t si = 0; si < settings.size(); ++si) {
-    std::vector<std::string> row = {settings[si].map, settings[si].target};
-    std::string line = fmt::format("{:<8} {:<8}", settings[si].map, settings[si].target);
-    for (int metric = 0; metric < 2; ++metric)
-      for (size_t ri = 0; ri < runs.size(); ++ri) {
-        const RunningStat& st = metric == 0 ? results[si * runs.size() + ri].stats.ar
-                                            : results[si * runs.size() + ri].stats.el;
-        row.push_back(format_number(st.mean()));
-        row.push_back(format_number(st.std()));
-        line += fmt::format(" {:>14}", fmt::format("{:.0f}±{:.0f}", st.mean(), st.std()));
-      }
-    table.write(row);
-    fmt::print("{}\n", line);
+    labels.push_back({settings[si].map, settings[si].target});
+    for (size_t t = 0; t < trials.size(); ++t)
+      by_setting[si].push_back(results[si * trials.size() + t]);
   }
+  write_sweep_report(trials, labels, by_setting, stats, o.out);
+  draw_sweep_plots(o.out);
   fmt::print(
-      "\nresults: {0}/table.csv (Table 1 shape), {0}/summary.csv, {0}/eval.csv; "
-      "training curves: {0}/<run>/metrics.csv\n",
+      "\nresults: {0}/table.csv (Table 1 shape), {0}/trials.csv, {0}/arms.csv, {0}/paired.csv, "
+      "{0}/learning_curves.png, {0}/summary.csv, {0}/eval.csv; training curves: "
+      "{0}/<trial>/metrics.csv\n",
       o.out);
   return 0;
 }

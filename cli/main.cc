@@ -118,6 +118,14 @@ int main(int argc, char** argv) {
   ex->add_option("--time-limit", time_limit_minutes, time_limit_help)
       ->check(CLI::PositiveNumber)
       ->type_name("MIN");
+  ex->add_option("--jobs,-j", exp.jobs, "trials trained at once, each with --workers threads")
+      ->check(CLI::PositiveNumber);
+  ex->add_option("--shard", exp.shard,
+                 "train only share K of N of the trials (1 <= K <= N); Slurm job arrays and "
+                 "mpirun pick their share by themselves")
+      ->type_name("K/N");
+  ex->add_flag("--merge", exp.merge,
+               "train nothing: evaluate the finished trials and write the tables (after shards)");
 
   try {
     app.parse(argc, argv);
@@ -157,6 +165,8 @@ int main(int argc, char** argv) {
         else
           throw advat::Error("advat experiment takes one experiment config");
       if (exp.config.empty()) throw advat::Error("advat experiment needs an experiment config");
+      exp.plugins = plugins;
+      exp.time_limit_minutes = time_limit_minutes;
       return run_experiment(exp);
     }
     if (rd->parsed()) {

@@ -11,6 +11,7 @@ add_library(advat_core SHARED
   src/evaluate.cc
   src/train_config.cc
   src/training_stop.cc
+  src/stats.cc
 )
 target_include_directories(advat_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(advat_core PUBLIC yaml-cpp fmt::fmt Eigen3::Eigen Threads::Threads
