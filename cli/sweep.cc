@@ -249,7 +249,7 @@ std::vector<std::string> child_args(const Trial& t, const PoolOptions& o,
   if (fs::exists(fs::path(t.dir) / "last.ckpt")) {
     a.insert(a.end(), {"--resume", t.dir});  // an interrupted trial continues
   } else {
-    a.push_back(t.config);
+    a.push_back(fs::absolute(t.config).lexically_normal().string());
     a.insert(a.end(), t.overrides.begin(), t.overrides.end());
     a.insert(a.end(), {"--out", t.dir});
   }

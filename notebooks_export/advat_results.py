@@ -48,7 +48,8 @@ SCHEMAS = {
 }
 
 # Plot name (png / ipynb file stem) for each kind of directory.
-PLOT_NAMES = {"train": "learning_curve", "eval": "summary", "trace": "trace"}
+PLOT_NAMES = {"train": "learning_curve", "eval": "summary", "trace": "trace",
+              "experiment": "learning_curves"}
 
 
 # ---------------------------------------------------------------------------------------
@@ -184,12 +185,15 @@ def yaml_value(text, dotted):
 
 
 def detect_kind(run_dir):
-    """'train', 'eval' or 'trace' from the files present; ResultsError otherwise."""
+    """'experiment', 'train', 'eval' or 'trace' from the files present; ResultsError
+    otherwise."""
     if not os.path.exists(run_dir):
         raise ResultsError(f"run directory {run_dir} does not exist")
     if not os.path.isdir(run_dir):
         raise ResultsError(f"{run_dir} is not a directory")
     has = lambda name: os.path.isfile(os.path.join(run_dir, name))
+    if has("trials.csv") and has("arms.csv"):
+        return "experiment"
     if has("metrics.csv"):
         return "train"
     if has("steps.csv"):
@@ -210,8 +214,9 @@ class Run:
     'steps' (trace). configs: {file name: text} of command.yaml and resolved*.yaml.
     """
 
-    def __init__(self, path, kind, tables, configs):
+    def __init__(self, path, kind, tables, configs, curves=None):
         self.path, self.kind, self.tables, self.configs = path, kind, tables, configs
+        self.curves = curves or {}  # experiment: {trial: its metrics table}
 
     @property
     def name(self):
@@ -278,8 +283,13 @@ def _load_eval_tables(d, tables, prefix=""):
 def load_run(run_dir):
     """Reads a train, eval or trace directory into a Run."""
     kind = detect_kind(run_dir)
-    tables = {}
-    if kind == "train":
+    tables, curves = {}, {}
+    if kind == "experiment":
+        import sweep_results
+
+        tables, curves = sweep_results.load_tables(run_dir)
+        _load_eval_tables(run_dir, tables)
+    elif kind == "train":
         tables["metrics"] = read_known(os.path.join(run_dir, "metrics.csv"))
         test_dir = os.path.join(run_dir, "test")
         if os.path.isdir(test_dir):
@@ -295,7 +305,7 @@ def load_run(run_dir):
                 configs[fname] = f.read()
     # command.yaml first: it says how the run was started.
     configs = dict(sorted(configs.items(), key=lambda kv: kv[0] != "command.yaml"))
-    return Run(os.path.abspath(run_dir), kind, tables, configs)
+    return Run(os.path.abspath(run_dir), kind, tables, configs, curves)
 
 
 # ---------------------------------------------------------------------------------------
@@ -691,6 +701,10 @@ def trace_info(run):
 
 def plot(run):
     """The main plot of the run's kind."""
+    if run.kind == "experiment":
+        import sweep_results
+
+        return sweep_results.plot_experiment(run)
     return {"train": plot_learning_curve, "eval": plot_summary, "trace": plot_trace}[run.kind](run)
 
 
@@ -746,6 +760,10 @@ def summary_text(run):
                 f"steps, mean rho {i['rho_mean']:.2f} {position_unit(run)}")
     if run.kind == "eval":
         return summary_table_text(run.tables["summary"])
+    if run.kind == "experiment":
+        import sweep_results
+
+        return sweep_results.summary_text(run)
     m = run.tables["metrics"]
     out = []
     best = [i for i, b in enumerate(m["best"]) if b == 1]

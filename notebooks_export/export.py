@@ -27,11 +27,13 @@ def _provenance_markdown(run):
     for name, t in run.tables.items():
         fname = {"metrics": "metrics.csv", "eval": "eval.csv", "summary": "summary.csv",
                  "steps": "steps.csv", "test_eval": "test/eval.csv",
-                 "test_summary": "test/summary.csv"}[name]
+                 "test_summary": "test/summary.csv", "trials": "trials.csv", "arms": "arms.csv",
+                 "paired": "paired.csv"}[name]
         lines.append(f"- `{fname}`: {ar.n_rows(t)} rows")
     if "summary" in run.tables and not os.path.isfile(os.path.join(run.path, "summary.csv")):
         lines.append("- (`summary.csv` is missing: the summary is recomputed from `eval.csv`)")
-    produced_by = {"train": "`advat train`", "eval": "`advat eval`", "trace": "`advat trace`"}
+    produced_by = {"train": "`advat train`", "eval": "`advat eval`", "trace": "`advat trace`",
+                   "experiment": "`advat experiment`"}
     lines += ["", f"Produced by {produced_by[run.kind]}."]
     rerun = ar.rerun_command(run)
     if rerun:
@@ -77,6 +79,14 @@ def build_notebook(run):
                                      "(mean ± std), as in the paper's Table 1."),
                 v4.new_code_cell("fig = ar.plot_summary(run, 'test_summary')\nar.show(fig)"),
             ]
+    elif run.kind == "experiment":
+        cells += [
+            v4.new_markdown_cell("## Learning curves and statistics per arm\nValidation AR vs "
+                                 "env steps with one band per arm across seeds (percentile "
+                                 "bootstrap interval of the mean), the validation-curve "
+                                 "statistics and Table 1 with their intervals (`arms.csv`)."),
+            v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
+        ]
     elif run.kind == "eval":
         cells += [
             v4.new_markdown_cell("## Evaluation summary\nAR and EL per setting (mean ± std), "

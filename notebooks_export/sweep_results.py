@@ -1,0 +1,222 @@
+"""The experiment directory of `advat experiment` with seeds: its tables (trials.csv,
+arms.csv, paired.csv, summary.csv) and every trial's metrics.csv; learning curves with one
+band per arm across seeds, the per-arm statistics and Table 1 with intervals.
+
+Bands use the same percentile bootstrap as arms.csv (B and seed from its columns), drawn
+with numpy's generator, so a band's edges are close to but not the bits of advat's own.
+"""
+
+import os
+import re
+
+import advat_results as ar
+
+TABLES = {"trials": "trials.csv", "arms": "arms.csv", "paired": "paired.csv"}
+SCHEMAS = {
+    "trials.csv": (["trial", "arm", "run", "seed", "validations", "global_updates", "env_steps",
+                    "wall_seconds", "best_val_ar", "best_val_el", "final_val_ar", "final_val_el",
+                    "auc_val_ar"],
+                   ["validations", "global_updates", "env_steps", "wall_seconds", "best_val_ar",
+                    "best_val_el", "final_val_ar", "final_val_el", "auc_val_ar"]),
+    "arms.csv": (["arm", "metric", "n", "mean", "ci_lo", "ci_hi", "level", "bootstrap_samples",
+                  "bootstrap_seed"],
+                 ["n", "mean", "ci_lo", "ci_hi", "level", "bootstrap_samples", "bootstrap_seed"]),
+    "paired.csv": (["arm_a", "arm_b", "metric", "n", "mean_diff", "ci_lo", "ci_hi", "resolved",
+                    "level", "bootstrap_samples", "bootstrap_seed"],
+                   ["n", "mean_diff", "ci_lo", "ci_hi", "resolved", "level", "bootstrap_samples",
+                    "bootstrap_seed"]),
+}
+HEADLINE = ["auc_val_ar", "best_val_ar", "final_val_ar"]
+_SETTING = re.compile(r"^(ar|el)\[(.*)/(.*)\]$")
+
+
+def is_experiment(run_dir):
+    return all(os.path.isfile(os.path.join(run_dir, f)) for f in ("trials.csv", "arms.csv"))
+
+
+def load_tables(run_dir):
+    """{name: table} of the experiment's own CSVs, and {trial: metrics table}."""
+    tables = {}
+    for name, fname in TABLES.items():
+        path = os.path.join(run_dir, fname)
+        if os.path.isfile(path):
+            required, numeric = SCHEMAS[fname]
+            tables[name] = ar.read_csv(path, required, numeric)
+    curves = {}
+    for trial in tables["trials"]["trial"]:
+        path = os.path.join(run_dir, str(trial), "metrics.csv")
+        if not os.path.isfile(path):
+            raise ar.ResultsError(f"{path}: missing (trials.csv lists trial {trial})")
+        curves[str(trial)] = ar.read_known(path)
+    return tables, curves
+
+
+def arms(run):
+    """Arm names in trials.csv order."""
+    out = []
+    for a in run.tables["trials"]["arm"]:
+        if str(a) not in out:
+            out.append(str(a))
+    return out
+
+
+def arm_stat(run, arm, metric):
+    """The arms.csv row of (arm, metric) as a dict, or None."""
+    for r in ar.rows(run.tables["arms"]):
+        if str(r["arm"]) == arm and r["metric"] == metric:
+            return r
+    return None
+
+
+def settings(run):
+    """(map, target) of every Table 1 setting, in trials.csv column order."""
+    out = []
+    for col in run.tables["trials"]:
+        m = _SETTING.match(col)
+        if m and m.group(1) == "ar":
+            out.append((m.group(2), m.group(3)))
+    return out
+
+
+def bootstrap_options(run):
+    a = run.tables["arms"]
+    if not ar.n_rows(a):
+        return 10000, 1, 0.95
+    return int(a["bootstrap_samples"][0]), int(a["bootstrap_seed"][0]), float(a["level"][0])
+
+
+def arm_curve(run, arm):
+    """The arm's validation AR across its trials at the global updates every trial has:
+    (env steps (mean over trials), mean AR, lower, upper, per-trial AR lists). The band is
+    the percentile bootstrap interval of the mean over trials (None when one trial)."""
+    import numpy as np
+
+    trials = [str(t) for t, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
+              if str(a) == arm]
+    per = [run.curves[t] for t in trials]
+    common = set(per[0]["global_updates"])
+    for m in per[1:]:
+        common &= set(m["global_updates"])
+    updates = sorted(u for u in common if not ar.isnan(u))
+    if not updates:
+        return [], [], None, None, []
+    ys, steps = [], []
+    for m in per:
+        at = {u: i for i, u in enumerate(m["global_updates"])}
+        ys.append([m["val_ar_mean"][at[u]] for u in updates])
+        steps.append([m["env_steps"][at[u]] for u in updates])
+    x = list(np.array(steps, dtype=float).mean(axis=0))
+    y = np.array(ys, dtype=float)
+    mean = y.mean(axis=0)
+    if len(per) < 2:
+        return x, list(mean), None, None, ys
+    samples, seed, level = bootstrap_options(run)
+    rng = np.random.default_rng(seed)
+    idx = rng.integers(0, len(per), size=(samples, len(per)))
+    means = y[idx].mean(axis=1)
+    lo, hi = np.quantile(means, [(1 - level) / 2, (1 + level) / 2], axis=0)
+    return x, list(mean), list(lo), list(hi), ys
+
+
+def _errorbar(ax, xs, rows, color, label):
+    pts = [(x, r) for x, r in zip(xs, rows) if r is not None and not ar.isnan(r["mean"])]
+    if not pts:
+        return
+    px = [p[0] for p in pts]
+    my = [p[1]["mean"] for p in pts]
+    lo = [0 if ar.isnan(p[1]["ci_lo"]) else p[1]["mean"] - p[1]["ci_lo"] for p in pts]
+    hi = [0 if ar.isnan(p[1]["ci_hi"]) else p[1]["ci_hi"] - p[1]["mean"] for p in pts]
+    ax.errorbar(px, my, yerr=[lo, hi], fmt="o", color=color, capsize=4, label=label)
+
+
+def plot_experiment(run):
+    """Top: validation AR vs env steps, one line and band per arm across its seeds (thin
+    lines: single trials). Bottom: per-arm AUC / best / final validation AR and Table 1's
+    AR per setting, each a mean with its bootstrap interval over seeds."""
+    from matplotlib import colormaps
+
+    names = arms(run)
+    ar._require_rows(run.tables["trials"], os.path.join(run.path, "trials.csv"))
+    samples, seed, level = bootstrap_options(run)
+    colors = colormaps["tab10"]
+    fig = ar._new_figure(12, 9)
+    grid = fig.add_gridspec(2, 2, height_ratios=[1.3, 1])
+    ax = fig.add_subplot(grid[0, :])
+    for i, arm in enumerate(names):
+        x, mean, lo, hi, ys = arm_curve(run, arm)
+        c = colors(i % 10)
+        for y in ys:
+            ax.plot(x, y, "-", color=c, alpha=0.25, linewidth=0.8)
+        if lo is not None:
+            ax.fill_between(x, lo, hi, color=c, alpha=0.2, linewidth=0)
+        ax.plot(x, mean, "-o", color=c, markersize=3, label=f"{arm} ({len(ys)} seeds)")
+    ax.set_xlabel("env steps")
+    ax.set_ylabel("validation AR (greedy tracker)")
+    ax.set_title(f"Validation AR per arm: mean over seeds, band {100 * level:.0f}% percentile "
+                 f"bootstrap interval (B = {samples}, seed {seed}); thin lines: single trials")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+
+    ax = fig.add_subplot(grid[1, 0])
+    width = 0.8 / max(1, len(names))
+    for i, arm in enumerate(names):
+        xs = [k + (i - (len(names) - 1) / 2) * width for k in range(len(HEADLINE))]
+        _errorbar(ax, xs, [arm_stat(run, arm, m) for m in HEADLINE], colors(i % 10), arm)
+    ax.set_xticks(range(len(HEADLINE)))
+    ax.set_xticklabels(["area under curve\n(mean val. AR)", "best val. AR", "final val. AR"])
+    ax.set_ylabel("AR")
+    ax.set_title("Validation curve statistics per arm")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend(loc="best", fontsize=8)
+
+    ax = fig.add_subplot(grid[1, 1])
+    st = settings(run)
+    for i, arm in enumerate(names):
+        xs = [k + (i - (len(names) - 1) / 2) * width for k in range(len(st))]
+        _errorbar(ax, xs, [arm_stat(run, arm, f"ar[{m}/{t}]") for m, t in st], colors(i % 10),
+                  arm)
+    ax.set_xticks(range(len(st)))
+    ax.set_xticklabels([f"{m}\n{t} target" for m, t in st])
+    ax.set_ylabel("AR")
+    ax.set_title("Table 1: evaluation AR of each arm's best trackers")
+    ax.grid(alpha=0.3, axis="y")
+    fig.suptitle(f"Experiment {run.name}: {ar.n_rows(run.tables['trials'])} trials, "
+                 f"{len(names)} arms", fontsize=13)
+    return fig
+
+
+def _iv(r, digits=1):
+    if r is None or ar.isnan(r["mean"]):
+        return "-"
+    if ar.isnan(r["ci_lo"]):
+        return f"{r['mean']:.{digits}f} (n={r['n']})"
+    return f"{r['mean']:.{digits}f} [{r['ci_lo']:.{digits}f}, {r['ci_hi']:.{digits}f}]"
+
+
+def summary_text(run):
+    """Per-arm statistics, Table 1 with intervals and the paired differences, as text."""
+    samples, seed, level = bootstrap_options(run)
+    names = arms(run)
+    out = [f"mean [{100 * level:.0f}% percentile bootstrap interval over seeds, B = {samples}, "
+           f"seed {seed}]", f"{'arm':<24}" + "".join(f"{m:>24}" for m in HEADLINE)]
+    for arm in names:
+        out.append(f"{arm:<24}" + "".join(f"{_iv(arm_stat(run, arm, m)):>24}" for m in HEADLINE))
+    out.append("")
+    out.append(f"{'Table 1 AR':<24}" + "".join(f"{a:>24}" for a in names))
+    for m, t in settings(run):
+        out.append(f"{m + ' / ' + t:<24}" +
+                   "".join(f"{_iv(arm_stat(run, a, f'ar[{m}/{t}]'), 0):>24}" for a in names))
+    if "paired" in run.tables:
+        headline = HEADLINE + [f"ar[{m}/{t}]" for m, t in settings(run)]
+        res, unres = [], []
+        for r in ar.rows(run.tables["paired"]):
+            if r["metric"] not in headline:
+                continue
+            line = (f"  {r['arm_a']} - {r['arm_b']}  {r['metric']}: {r['mean_diff']:+.1f} "
+                    + ("" if ar.isnan(r["ci_lo"]) else f"[{r['ci_lo']:+.1f}, {r['ci_hi']:+.1f}]")
+                    + f", {r['n']} seeds")
+            (res if r["resolved"] == 1 else unres).append(line)
+        out += ["", "paired differences, resolved (interval excludes 0):"] + (res or ["  none"])
+        out += ["not resolved:"] + (unres or ["  none"])
+    return "\n".join(out)
+
