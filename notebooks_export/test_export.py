@@ -137,6 +137,43 @@ def make_trace(dir_):
     return dir_
 
 
+# An experiment with seeds (`advat experiment`): arms A and B, two seeds each.
+TRIALS = """\
+trial,arm,run,seed,validations,global_updates,env_steps,wall_seconds,best_val_ar,best_val_el,final_val_ar,final_val_el,auc_val_ar,steps_to_250,seconds_to_250,ar[Block/Nav],el[Block/Nav]
+A/seed1,A,A,1,2,400,6600,6.7,40,90,40,90,19.25,nan,nan,30,80
+A/seed2,A,A,2,2,400,6400,6.1,50,95,50,95,24,nan,nan,36,85
+B/seed1,B,B,1,2,400,6500,6.5,10,30,10,30,4.25,nan,nan,-5,20
+B/seed2,B,B,2,2,400,6300,6.2,12,33,12,33,5,nan,nan,-3,22
+"""
+ARMS = "arm,metric,n,mean,ci_lo,ci_hi,level,bootstrap_samples,bootstrap_seed\n" + "".join(
+    f"{a},{m},2,{v},{lo},{hi},0.95,1000,7\n" for a, m, v, lo, hi in [
+        ("A", "auc_val_ar", 21.6, 19.25, 24), ("A", "best_val_ar", 45, 40, 50),
+        ("A", "final_val_ar", 45, 40, 50), ("A", "ar[Block/Nav]", 33, 30, 36),
+        ("B", "auc_val_ar", 4.6, 4.25, 5), ("B", "best_val_ar", 11, 10, 12),
+        ("B", "final_val_ar", 11, 10, 12), ("B", "ar[Block/Nav]", -4, -5, -3)])
+PAIRED = """\
+arm_a,arm_b,metric,n,mean_diff,ci_lo,ci_hi,resolved,level,bootstrap_samples,bootstrap_seed
+A,B,auc_val_ar,2,17,15,19,1,0.95,1000,7
+A,B,best_val_ar,2,34,30,38,1,0.95,1000,7
+A,B,final_val_ar,2,34,-30,38,0,0.95,1000,7
+A,B,ar[Block/Nav],2,37,35,39,1,0.95,1000,7
+"""
+
+
+def make_experiment(dir_):
+    write(dir_, "trials.csv", TRIALS)
+    write(dir_, "arms.csv", ARMS)
+    write(dir_, "paired.csv", PAIRED)
+    write(dir_, "summary.csv", SUMMARY)
+    for i, trial in enumerate(["A/seed1", "A/seed2", "B/seed1", "B/seed2"]):
+        lift = 30 if trial.startswith("A") else 0
+        write(dir_, f"{trial}/metrics.csv", METRICS_HEADER + f"""
+200,{3300 + 10 * i},3.1,-15.9,-1.8,91,{-1.5 + lift / 2 + i},14.4,28.3,20.5,0,,1
+400,{6600 - 100 * i},6.7,-10.2,-2.8,60,{10 + lift + i},12.9,90.5,20.2,0.1,,1
+""")
+    return dir_
+
+
 class TempDirCase(unittest.TestCase):
     def setUp(self):
         self._tmp = tempfile.TemporaryDirectory(prefix="advat_nb_test_")
@@ -377,6 +414,55 @@ class PlotTest(TempDirCase):
         self.assertIn("target in view 80%", text)
 
 
+class ExperimentTest(TempDirCase):
+    def test_experiment_directory_is_detected_and_loads_every_trial_curve(self):
+        d = make_experiment(self.sub("exp"))
+        self.assertEqual(ar.detect_kind(d), "experiment")
+        run = ar.load_run(d)
+        self.assertEqual(sorted(run.curves), ["A/seed1", "A/seed2", "B/seed1", "B/seed2"])
+        self.assertEqual(run.tables["trials"]["auc_val_ar"][1], 24)
+        self.assertTrue(ar.isnan(run.tables["trials"]["steps_to_250"][0]))
+
+    def test_arm_curve_is_the_mean_over_seeds_with_a_band_around_it(self):
+        import sweep_results as sr
+        run = ar.load_run(make_experiment(self.sub("exp")))
+        x, mean, lo, hi, ys = sr.arm_curve(run, "A")
+        self.assertEqual(len(ys), 2)
+        self.assertEqual(x, [3305.0, 6550.0])  # env steps averaged over the seeds
+        self.assertEqual(mean, [14.0, 40.5])
+        for m, a, b in zip(mean, lo, hi):
+            self.assertLessEqual(a, m)
+            self.assertGreaterEqual(b, m)
+        self.assertEqual((lo[1], hi[1]), (40.0, 41.0))  # resampling two seeds: min .. max
+
+    def test_plot_has_one_band_per_arm_and_the_interval_panels(self):
+        run = ar.load_run(make_experiment(self.sub("exp")))
+        fig = ar.plot(run)
+        curves = fig.axes[0]
+        self.assertEqual(len(curves.collections), 2)  # one fill_between band per arm
+        self.assertEqual(PlotTest.legend_texts(self, curves), ["A (2 seeds)", "B (2 seeds)"])
+        self.assertIn("B = 1000, seed 7", curves.get_title())
+        self.assertIn("Table 1", fig.axes[2].get_title())
+        self.assertEqual([t.get_text() for t in fig.axes[2].get_xticklabels()],
+                         ["Block\nNav target"])
+        PlotTest.assert_png(self, fig, "exp.png")
+
+    def test_summary_text_says_which_differences_are_resolved(self):
+        text = ar.summary_text(ar.load_run(make_experiment(self.sub("exp"))))
+        self.assertIn("B = 1000, seed 7", text)
+        self.assertIn("21.6 [19.2, 24.0]", text)
+        resolved, unresolved = text.split("not resolved:")
+        self.assertIn("A - B  auc_val_ar: +17.0 [+15.0, +19.0], 2 seeds", resolved)
+        self.assertIn("A - B  final_val_ar", unresolved)
+        self.assertNotIn("final_val_ar: +34", resolved)
+
+    def test_missing_trial_curve_is_an_error(self):
+        d = make_experiment(self.sub("exp"))
+        os.remove(os.path.join(d, "B/seed2/metrics.csv"))
+        with self.assertRaisesRegex(ar.ResultsError, "B/seed2/metrics.csv: missing"):
+            ar.load_run(d)
+
+
 class NotebookTest(TempDirCase):
     def run_cells(self, nb_path):
         """Runs the code cells in order in one fresh interpreter, as a kernel would, from an
@@ -441,6 +527,11 @@ class NotebookTest(TempDirCase):
         self.assertTrue(os.path.getsize(png) > 1000)
         nbformat.validate(nbformat.read(ipynb, as_version=4))
         self.assertFalse(os.path.exists(os.path.join(d, "trace.png")))
+
+    def test_experiment_notebook(self):
+        d = make_experiment(self.sub("exp"))
+        nb = self.check(d, "learning_curves", ["experiment run", "paired differences, resolved"])
+        self.assertIn("`trials.csv`: 4 rows", nb.cells[0].source)
 
     def test_build_notebook_in_process(self):
         nb = export.build_notebook(ar.load_run(make_eval(self.sub("ev"), summary=False)))

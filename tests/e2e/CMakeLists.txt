@@ -8,3 +8,15 @@ if(TARGET cli_test)
       WRONG_API_PLUGIN="$<TARGET_FILE:advat_wrong_api_plugin>"
       NO_ENTRY_PLUGIN="$<TARGET_FILE:advat_no_entry_plugin>")
 endif()
+
+# Sweeps: --shard / MPI splits give the one-process tables; a killed sweep loses nothing.
+advat_test(sweep_test SOURCES sweep_test.cc)
+if(TARGET sweep_test)
+  add_dependencies(sweep_test advat)
+  target_compile_definitions(sweep_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+  find_package(MPI COMPONENTS C)
+  find_program(ADVAT_MPIRUN mpirun)
+  if(MPI_C_FOUND AND ADVAT_MPIRUN)
+    target_compile_definitions(sweep_test PRIVATE ADVAT_TEST_MPI)
+  endif()
+endif()

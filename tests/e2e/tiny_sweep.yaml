@@ -1,12 +1,12 @@
 # A tiny sweep for the tests: two arms x 2 seeds of a short AD-VAT training, a 5-episode
-# validation every 100 updates; run it with --budget 200 --workers 1.
+# validation every 50 updates; run it with --budget 100 --workers 1.
 description: tiny sweep (tests)
 seeds: 2
 runs:
   zero_sum:
     config: ../../configs/quick_2d.yaml
-    overrides: [reward.name=zero_sum, validation.episodes=5, validation.every=100]
-  PZR: {config: ../../configs/quick_2d.yaml, overrides: [validation.episodes=5, validation.every=100]}
+    overrides: [reward.name=zero_sum, validation.episodes=5, validation.every=50]
+  PZR: {config: ../../configs/quick_2d.yaml, overrides: [validation.episodes=5, validation.every=50]}
 evaluate:
   episodes: 5
   settings:

@@ -1,0 +1,201 @@
+// End-to-end tests of sweeps (`advat experiment` with seeds): a sweep split over MPI ranks or
+// --shard processes writes the same tables as one process, and a sweep killed with SIGKILL
+// keeps every finished trial byte for byte and completes the rest when rerun.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "advat/csv.h"
+
+namespace {
+namespace fs = std::filesystem;
+using Rows = std::vector<std::vector<std::string>>;
+
+const std::string kSweep = "tests/e2e/tiny_sweep.yaml";
+const std::string kArgs = " --budget 100 --workers 1";
+const std::vector<std::string> kTrials = {"zero_sum/seed1", "zero_sum/seed2", "PZR/seed1",
+                                          "PZR/seed2"};
+
+fs::path scratch() {
+  static fs::path d = [] {
+    fs::path p = fs::temp_directory_path() / ("advat_sweep_test_" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+  }();
+  return d;
+}
+
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override { fs::remove_all(scratch()); }
+};
+const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Runs a shell command from the source root; returns its exit code, output in `log`.
+int sh(const std::string& cmd, const fs::path& log) {
+  const int status = std::system(("{ " + cmd + "; } >" + log.string() + " 2>&1").c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string experiment(const fs::path& out, const std::string& extra = "") {
+  return std::string(ADVAT_BIN) + " experiment " + kSweep + kArgs + " --out " + out.string() +
+         extra;
+}
+
+bool wall_time(const std::string& name) {
+  return name == "wall_seconds" || name.rfind("seconds_to_", 0) == 0;
+}
+
+// A result table without what may differ between two runs: wall-time columns (trials.csv,
+// metrics.csv) and wall-time rows (arms.csv, paired.csv, keyed by their metric column).
+Rows deterministic_part(const fs::path& csv) {
+  Rows rows = advat::read_csv(csv.string());
+  if (rows.empty()) return rows;
+  const auto& h = rows[0];
+  const auto metric = std::find(h.begin(), h.end(), "metric");
+  Rows out;
+  for (const auto& r : rows) {
+    if (metric != h.end() && wall_time(r[size_t(metric - h.begin())])) continue;
+    std::vector<std::string> kept;
+    for (size_t c = 0; c < r.size(); ++c)
+      if (!wall_time(h[c])) kept.push_back(r[c]);
+    out.push_back(kept);
+  }
+  return out;
+}
+
+void expect_same_tables(const fs::path& a, const fs::path& b) {
+  for (const char* f : {"table.csv", "trials.csv", "arms.csv", "paired.csv", "summary.csv",
+                        "eval.csv"}) {
+    SCOPED_TRACE(f);
+    const Rows ra = deterministic_part(a / f);
+    ASSERT_GT(ra.size(), 1u);
+    EXPECT_EQ(ra, deterministic_part(b / f));
+  }
+  // Each trial trained alongside another equals the same trial trained alone.
+  for (const auto& t : kTrials) {
+    SCOPED_TRACE(t);
+    EXPECT_EQ(deterministic_part(a / t / "metrics.csv"), deterministic_part(b / t / "metrics.csv"));
+  }
+}
+
+// One process, one trial at a time: the reference every split must reproduce.
+fs::path reference() {
+  const fs::path out = scratch() / "ref";
+  if (!fs::exists(out / "table.csv"))
+    EXPECT_EQ(sh(experiment(out, " --jobs 1"), scratch() / "ref.log"), 0)
+        << slurp(scratch() / "ref.log");
+  return out;
+}
+
+TEST(Sweep, ShardsAndMpiRanksWriteTheTablesOfOneProcess) {
+  const fs::path out = scratch() / "shards", log = scratch() / "shards.log";
+  // Nothing trained yet: a merge says which trials are missing.
+  ASSERT_EQ(sh(experiment(out, " --merge"), log), 2);
+  EXPECT_NE(slurp(log).find("4 trial(s) not trained yet"), std::string::npos) << slurp(log);
+  // Two shard processes at once, each writing only its own trials' directories.
+  ASSERT_EQ(sh(experiment(out, " --shard 1/2") + " & " + experiment(out, " --shard 2/2 --jobs 2") +
+                   "; s2=$?; wait $!; s1=$?; exit $((s1 | s2))",
+               log),
+            0)
+      << slurp(log);
+  EXPECT_NE(slurp(log).find("--merge"), std::string::npos) << slurp(log);
+  EXPECT_FALSE(fs::exists(out / "table.csv"));  // shards never write the tables
+  ASSERT_EQ(sh(experiment(out, " --merge"), log), 0) << slurp(log);
+  EXPECT_NE(slurp(log).find("paired differences"), std::string::npos);
+  expect_same_tables(reference(), out);
+#ifdef ADVAT_TEST_MPI
+  // Under mpirun every rank takes its share by itself; rank 0 waits and writes the tables.
+  const fs::path mpi = scratch() / "mpi";
+  ASSERT_EQ(sh("mpirun -n 2 --allow-run-as-root --oversubscribe " + experiment(mpi), log), 0)
+      << slurp(log);
+  EXPECT_NE(slurp(log).find("MPI: share 2 of 2, 2 of 4 trials"), std::string::npos) << slurp(log);
+  expect_same_tables(reference(), mpi);
+#else
+  GTEST_LOG_(INFO) << "built without MPI: the mpirun half of this test did not run";
+#endif
+}
+
+TEST(Sweep, ShardFlagIsChecked) {
+  const fs::path log = scratch() / "bad_shard.log";
+  EXPECT_EQ(sh(experiment(scratch() / "bad", " --shard 3/2"), log), 2);
+  EXPECT_NE(slurp(log).find("expected K/N with 1 <= K <= N"), std::string::npos) << slurp(log);
+}
+
+
+std::map<fs::path, std::string> files_of(const fs::path& dir) {
+  std::map<fs::path, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[e.path()] = slurp(e.path());
+  return m;
+}
+
+TEST(Sweep, KilledSweepKeepsFinishedTrialsAndCompletesTheRest) {
+  const fs::path out = scratch() / "killed", log = scratch() / "killed.log";
+  // The sweep in a process group of its own, so that SIGKILL reaches it and its trainings.
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    setpgid(0, 0);
+    const std::string cmd = experiment(out, " --jobs 1") + " >" + log.string() + " 2>&1";
+    execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), nullptr);
+    _exit(127);
+  }
+  setpgid(pid, pid);
+  // Wait until the first trial is done and the second has started.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(5);
+  while (!(fs::exists(out / kTrials[0] / "done") && fs::exists(out / kTrials[1] / "train.log")) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));  // mid-training
+  ASSERT_EQ(::kill(-pid, SIGKILL), 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << slurp(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the group's children die
+
+  std::vector<std::string> finished;
+  std::map<std::string, std::map<fs::path, std::string>> before;
+  for (const auto& t : kTrials)
+    if (fs::exists(out / t / "done")) {
+      finished.push_back(t);
+      before[t] = files_of(out / t);
+    }
+  ASSERT_FALSE(finished.empty());
+  ASSERT_LT(finished.size(), kTrials.size()) << "the sweep ended before the kill";
+  EXPECT_FALSE(fs::exists(out / "table.csv"));
+
+  ASSERT_EQ(sh(experiment(out, " --jobs 2"), log), 0) << slurp(log);
+  for (const auto& t : finished) {
+    const auto after = files_of(out / t);
+    EXPECT_EQ(after.size(), before[t].size()) << t;
+    for (const auto& [path, bytes] : after) {
+      ASSERT_TRUE(before[t].count(path)) << path << " is new";
+      EXPECT_TRUE(before[t].at(path) == bytes) << path << " changed";
+    }
+  }
+  for (const auto& t : kTrials) EXPECT_TRUE(fs::exists(out / t / "done")) << t;
+  EXPECT_EQ(advat::read_csv((out / "trials.csv").string()).size(), 5u);
+  // The finished trials were not trained again.
+  const std::string rerun = slurp(log);
+  for (const auto& t : finished)
+    EXPECT_EQ(rerun.find("trial " + t + " done"), std::string::npos) << rerun;
+}
+
+}  // namespace
