@@ -166,8 +166,10 @@ int run_experiment(const ExperimentOptions& o) {
                  missing.size(), o.config, o.out);
       return 0;
     }
+    if (missing.size() > 8) missing.resize(8), missing.push_back("...");
     throw Error(fmt::format("{} trial(s) not trained yet: {}; run without --merge to train them",
-                            missing.size(), fmt::join(missing, ", ")));
+                            trials.size() - std::count_if(trials.begin(), trials.end(), trial_done),
+                            fmt::join(missing, ", ")));
   }
   if (!share.source.empty() && share.source != "MPI" && !o.merge) {
     fmt::print("every trial is done; write the tables with: advat experiment {} --out {} "

@@ -1,8 +1,10 @@
 # Table 1 of the paper (2D): trackers trained against Ram, against Nav, and with AD-VAT,
 # each tested against the Ram, Nav and AD-VAT targets on maze and block maps.
-#   full (paper budget):  advat experiment configs/paper_2d.yaml --workers 16 --out runs/paper_2d
-#   short version:        advat experiment configs/paper_2d.yaml --budget 20000 --workers 2
+# Three seeds per tracker: Table 1 is printed as mean [95% bootstrap interval over seeds].
+#   full (paper budget):  advat experiment configs/paper_2d.yaml --jobs 2 --workers 1 --out runs/paper_2d
+#   short version:        advat experiment configs/paper_2d.yaml --budget 20000 --jobs 2 --workers 1
 description: Table 1, 2D
+seeds: 3
 runs:
   Ram: ram_2d.yaml
   Nav: nav_2d.yaml
