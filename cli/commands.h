@@ -60,6 +60,16 @@ struct ExperimentOptions {
 };
 int run_experiment(const ExperimentOptions& o);
 
+struct TuneCommandOptions {
+  std::string config, out = "runs/tune";
+  std::vector<std::string> overrides;
+  int workers = 0, jobs = 1;
+  int64_t budget = 0;
+  std::vector<std::string> plugins;
+  double time_limit_minutes = 0;
+};
+int run_tune(const TuneCommandOptions& o);
+
 int run_list(bool markdown);
 
 }  // namespace advat::cli

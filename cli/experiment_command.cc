@@ -7,14 +7,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
-#include <optional>
 
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "commands.h"
-#include "mpi_session.h"
 #include "sweep.h"
 #include "sweep_report.h"
 
@@ -60,6 +58,42 @@ std::string required(const ConfigDoc& doc, const YAML::Node& n, const std::strin
   if (!n[key].IsDefined() || !n[key].IsScalar())
     throw Error(doc.where(n, path) + path + "." + key + " is required");
   return n[key].Scalar();
+}
+
+// Every trial's best tracker in every setting; results in setting-major order.
+std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
+                                           const std::vector<RunSpec>& runs,
+                                           const std::vector<SettingSpec>& settings, int episodes,
+                                           uint64_t seed, const std::string& out) {
+  std::vector<Scenario> scenarios;
+  for (size_t si = 0; si < settings.size(); ++si) {
+    const auto& st = settings[si];
+    for (const auto& trial : trials) {
+      std::vector<std::string> ov = st.overrides;
+      const std::string ckpt = (fs::path(trial.dir) / "best.ckpt").string();
+      ov.insert(ov.end(), {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
+                           "tracker.label=" + trial.arm});
+      if (!st.target_from.empty()) {
+        size_t from = 0;
+        while (runs[from].name != st.target_from) ++from;
+        const Trial& target = sibling_trial(trials, trial, from);
+        ov.insert(ov.end(),
+                  {"target.policy=a3c",
+                   "target.checkpoint=" + (fs::path(target.dir) / "best.ckpt").string(),
+                   "target.label=" + st.target});
+      }
+      Scenario s = load_scenario(st.scenario, ov);
+      s.source = fmt::format("{}_{}_{}", st.map, st.target, trial.name);
+      scenarios.push_back(std::move(s));
+    }
+  }
+  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", trials.size(),
+             settings.size(), episodes);
+  auto results = evaluate(scenarios, episodes, seed, out);
+  if (results.size() != scenarios.size())
+    throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
+
+  return results;
 }
 
 }  // namespace
@@ -126,86 +160,20 @@ int run_experiment(const ExperimentOptions& o) {
   const std::vector<Trial> trials = expand_trials(runs, parse_sweep(doc, root), o.out);
   const StatsOptions stats = parse_statistics(doc, root);
 
-  // This process's share: --shard, a Slurm array task, an MPI rank, or everything.
-  std::optional<MpiSession> mpi;
-  Share share = share_from_environment(o.shard);
-  if (share.source.empty() && MpiSession::launched_by_mpirun()) {
-    mpi.emplace();
-    share = {mpi->rank(), mpi->size(), "MPI"};
-  }
+  check_trials(trials);
   make_dirs(o.out);
-  PoolResult trained;
-  if (!o.merge) {
-    const auto mine = owned_trials(trials, share);
-    if (!share.source.empty())
-      fmt::print("{}: share {} of {}, {} of {} trials\n", share.source, share.index + 1,
-                 share.count, mine.size(), trials.size());
-    std::fflush(stdout);
-    trained = run_trials(mine, {.jobs = o.jobs,
-                                .workers = o.workers,
-                                .budget = o.budget,
-                                .plugins = o.plugins,
-                                .time_limit_minutes = o.time_limit_minutes});
-  }
-  if (mpi) mpi->wait_for_all();  // every rank's trials end before rank 0 reads them
-  if (trained.stopped)
-    throw TrainingStopped("sweep stopped; every finished trial is kept, rerun the same command "
-                          "to continue the others",
-                          0);
-  if (!trained.failed.empty())
-    throw Error(fmt::format("{} trial(s) failed: {} (see <trial>/train.log under {})",
-                            trained.failed.size(), fmt::join(trained.failed, ", "), o.out));
-  if (mpi && mpi->rank() != 0) return 0;
-  std::vector<std::string> missing;
-  for (const auto& t : trials)
-    if (!trial_done(t)) missing.push_back(t.name);
-  if (!missing.empty()) {
-    if (share.source == "--shard" || share.source == "Slurm array") {
-      fmt::print("this share is trained; {} trial(s) of other shares are not done yet. When all "
-                 "are, write the tables with: advat experiment {} --out {} --merge\n",
-                 missing.size(), o.config, o.out);
-      return 0;
-    }
-    if (missing.size() > 8) missing.resize(8), missing.push_back("...");
-    throw Error(fmt::format("{} trial(s) not trained yet: {}; run without --merge to train them",
-                            trials.size() - std::count_if(trials.begin(), trials.end(), trial_done),
-                            fmt::join(missing, ", ")));
-  }
-  if (!share.source.empty() && share.source != "MPI" && !o.merge) {
-    fmt::print("every trial is done; write the tables with: advat experiment {} --out {} "
-               "--merge\n", o.config, o.out);
-    return 0;
-  }
+  const bool write_tables = train_share(
+      trials,
+      {.jobs = o.jobs,
+       .workers = o.workers,
+       .budget = o.budget,
+       .plugins = o.plugins,
+       .time_limit_minutes = o.time_limit_minutes},
+      {.shard = o.shard, .merge = o.merge, .command = fmt::format("advat experiment {} --out {}",
+                                                                   o.config, o.out)});
+  if (!write_tables) return 0;
 
-  // Every trial's best tracker in every setting.
-  std::vector<Scenario> scenarios;
-  for (size_t si = 0; si < settings.size(); ++si) {
-    const auto& st = settings[si];
-    for (const auto& trial : trials) {
-      std::vector<std::string> ov = st.overrides;
-      const std::string ckpt = (fs::path(trial.dir) / "best.ckpt").string();
-      ov.insert(ov.end(), {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
-                           "tracker.label=" + trial.arm});
-      if (!st.target_from.empty()) {
-        size_t from = 0;
-        while (runs[from].name != st.target_from) ++from;
-        const Trial& target = sibling_trial(trials, trial, from);
-        ov.insert(ov.end(),
-                  {"target.policy=a3c",
-                   "target.checkpoint=" + (fs::path(target.dir) / "best.ckpt").string(),
-                   "target.label=" + st.target});
-      }
-      Scenario s = load_scenario(st.scenario, ov);
-      s.source = fmt::format("{}_{}_{}", st.map, st.target, trial.name);
-      scenarios.push_back(std::move(s));
-    }
-  }
-  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", trials.size(),
-             settings.size(), episodes);
-  auto results = evaluate(scenarios, episodes, seed, o.out);
-  if (results.size() != scenarios.size())
-    throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
-
+  const auto results = evaluate_trials(trials, runs, settings, episodes, seed, o.out);
   std::vector<SettingLabel> labels;
   std::vector<std::vector<SettingResult>> by_setting(settings.size());
   for (size_t si = 0; si < settings.size(); ++si) {

@@ -127,13 +127,29 @@ int main(int argc, char** argv) {
   ex->add_flag("--merge", exp.merge,
                "train nothing: evaluate the finished trials and write the tables (after shards)");
 
+  TuneCommandOptions tune;
+  std::vector<std::string> tune_words;
+  auto* tu = app.add_subcommand(
+      "tune", "search training-config fields with NLopt; each point trains a few seeds");
+  tu->add_option("inputs", tune_words, "tune config, then key.path=value overrides")->required();
+  tu->add_option("--out,-o", tune.out, "tune directory (trials.csv, points/)");
+  tu->add_option("--workers", tune.workers, "worker threads of every trial")
+      ->check(CLI::PositiveNumber);
+  tu->add_option("--jobs,-j", tune.jobs, "trials of a point trained at once")
+      ->check(CLI::PositiveNumber);
+  tu->add_option("--budget", tune.budget, "global updates of every trial (short version)")
+      ->check(CLI::PositiveNumber);
+  tu->add_option("--time-limit", time_limit_minutes, time_limit_help)
+      ->check(CLI::PositiveNumber)
+      ->type_name("MIN");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
 
-  if (tn->parsed() || ex->parsed()) {
+  if (tn->parsed() || ex->parsed() || tu->parsed()) {
     stop_training_on_signals();
     advat::set_training_time_limit(60 * time_limit_minutes);
   }
@@ -168,6 +184,18 @@ int main(int argc, char** argv) {
       exp.plugins = plugins;
       exp.time_limit_minutes = time_limit_minutes;
       return run_experiment(exp);
+    }
+    if (tu->parsed()) {
+      for (const auto& w : tune_words)
+        if (w.find('=') != std::string::npos)
+          tune.overrides.push_back(w);
+        else if (tune.config.empty())
+          tune.config = w;
+        else
+          throw advat::Error("advat tune takes one tune config");
+      tune.plugins = plugins;
+      tune.time_limit_minutes = time_limit_minutes;
+      return run_tune(tune);
     }
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);

@@ -19,6 +19,7 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/learner.h"
+#include "mpi_session.h"
 
 extern char** environ;
 
@@ -158,6 +159,16 @@ const Trial& sibling_trial(const std::vector<Trial>& trials, const Trial& t, siz
     if (o.run_index == run_index && op == point && o.seed == t.seed) return o;
   }
   throw Error(fmt::format("no trial of run #{} matches trial {}", run_index, t.name));
+}
+
+void check_trials(const std::vector<Trial>& trials) {
+  for (const auto& t : trials) {
+    try {
+      load_train_config(t.config, t.overrides);
+    } catch (const Error& e) {
+      throw Error(fmt::format("trial {}: {}", t.name, e.what()));
+    }
+  }
 }
 
 bool trial_done(const Trial& t) {
@@ -419,6 +430,50 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
   progress.end();
   if (training_stop_requested()) result.stopped = true;
   return result;
+}
+
+bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool,
+                 const ShareOptions& o) {
+  std::optional<MpiSession> mpi;
+  Share share = share_from_environment(o.shard);
+  if (share.source.empty() && MpiSession::launched_by_mpirun()) {
+    mpi.emplace();
+    share = {mpi->rank(), mpi->size(), "MPI"};
+  }
+  PoolResult trained;
+  if (!o.merge) {
+    const auto mine = owned_trials(trials, share);
+    if (!share.source.empty())
+      fmt::print("{}: share {} of {}, {} of {} trials\n", share.source, share.index + 1,
+                 share.count, mine.size(), trials.size());
+    std::fflush(stdout);
+    trained = run_trials(mine, pool);
+  }
+  if (mpi) mpi->wait_for_all();  // every rank's trials end before rank 0 reads them
+  if (trained.stopped)
+    throw TrainingStopped(
+        "sweep stopped; every finished trial is kept, rerun the same command to continue", 0);
+  if (!trained.failed.empty())
+    throw Error(fmt::format("{} trial(s) failed: {} (see their train.log)", trained.failed.size(),
+                            fmt::join(trained.failed, ", ")));
+  if (mpi && mpi->rank() != 0) return false;
+  const bool sharded = share.source == "--shard" || share.source == "Slurm array";
+  std::vector<std::string> missing;
+  for (const auto& t : trials)
+    if (!trial_done(t)) missing.push_back(t.name);
+  if (sharded && !o.merge) {
+    fmt::print("this share is trained; {} trial(s) of the sweep are not done yet. When all are, "
+               "write the tables with: {} --merge\n",
+               missing.size(), o.command);
+    return false;
+  }
+  if (!missing.empty()) {
+    const size_t n = missing.size();
+    if (n > 8) missing.resize(8), missing.push_back("...");
+    throw Error(fmt::format("{} trial(s) not trained yet: {}; run without --merge to train them",
+                            n, fmt::join(missing, ", ")));
+  }
+  return true;
 }
 
 }  // namespace advat::cli

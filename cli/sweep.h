@@ -51,6 +51,10 @@ std::vector<std::string> arm_names(const std::vector<Trial>& trials);
 // The trial of `run_index` at the same grid point and seed as `t` (for target_from).
 const Trial& sibling_trial(const std::vector<Trial>& trials, const Trial& t, size_t run_index);
 
+// Loads every trial's training config with its overrides, so that a bad config or grid value
+// fails at once, naming it, instead of in every child process. Throws advat::Error.
+void check_trials(const std::vector<Trial>& trials);
+
 // A finished trial has a `done` marker, written by its owner after a successful training.
 bool trial_done(const Trial& t);
 
@@ -81,5 +85,18 @@ struct PoolResult {
 // process of this executable (output in DIR/train.log; DIR/last.ckpt -> --resume), and marks
 // it done when it exits 0. Shows trials done / running / left and an ETA on stdout.
 PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions& o);
+
+struct ShareOptions {
+  std::string shard;    // --shard K/N, or "" (then a Slurm array task, an MPI rank, or all)
+  bool merge = false;   // train nothing
+  std::string command;  // "advat experiment CONFIG --out DIR", for the messages
+};
+// Trains this process's share of the trials (under MPI: waits for every rank) and returns
+// whether this process now writes the tables: every trial is done and it is the unsharded
+// process, MPI rank 0 or --merge. A shard returns false and says how to merge. Throws
+// TrainingStopped after a clean stop, advat::Error after failed trials or when --merge
+// finds unfinished ones.
+bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool,
+                 const ShareOptions& o);
 
 }  // namespace advat::cli

@@ -199,3 +199,40 @@ TEST(Sweep, KilledSweepKeepsFinishedTrialsAndCompletesTheRest) {
 }
 
 }  // namespace
+
+namespace {
+
+// `advat tune` on a tiny config: a row per point, integer values, and a rerun that reads every
+// finished point back instead of training it again.
+TEST(Tune, TinyTuneWritesARowPerPointAndRerunsFromItsPoints) {
+  const fs::path out = scratch() / "tune", log = scratch() / "tune.log";
+  const std::string cmd = std::string(ADVAT_BIN) +
+                          " tune tests/e2e/tiny_tune.yaml --budget 60 --workers 1 --out " +
+                          out.string();
+  ASSERT_EQ(sh(cmd, log), 0) << slurp(log);
+  EXPECT_NE(slurp(log).find("NLopt ended: max_points"), std::string::npos) << slurp(log);
+  const Rows rows = advat::read_csv((out / "trials.csv").string());
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"point", "learner.rollout_steps", "objective",
+                                               "ci_lo", "ci_hi", "n", "seconds", "best"}));
+  for (size_t r = 1; r < rows.size(); ++r) {
+    EXPECT_EQ(rows[r][0], "p000" + std::to_string(r - 1));
+    const int steps = std::stoi(rows[r][1]);
+    EXPECT_EQ(rows[r][1], std::to_string(steps));  // rounded
+    EXPECT_GE(steps, 5);
+    EXPECT_LE(steps, 40);
+    EXPECT_TRUE(fs::exists(out / "points" / rows[r][0] / "seed1" / "done"));
+    const std::string resolved = slurp(out / "points" / rows[r][0] / "seed1" / "resolved.yaml");
+    EXPECT_NE(resolved.find("rollout_steps: " + rows[r][1]), std::string::npos);
+  }
+  EXPECT_EQ(rows[1][7], "1");  // the first point is the best so far
+  ASSERT_EQ(sh(cmd, log), 0) << slurp(log);
+  EXPECT_EQ(slurp(log).find("done in"), std::string::npos) << slurp(log);  // nothing retrained
+  const Rows again = advat::read_csv((out / "trials.csv").string());
+  ASSERT_EQ(again.size(), rows.size());
+  for (size_t r = 0; r < rows.size(); ++r)
+    for (size_t c = 0; c < rows[r].size(); ++c)
+      if (rows[0][c] != "seconds") EXPECT_EQ(again[r][c], rows[r][c]);
+}
+
+}  // namespace
