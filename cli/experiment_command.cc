@@ -71,16 +71,15 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
     for (const auto& trial : trials) {
       std::vector<std::string> ov = st.overrides;
       const std::string ckpt = (fs::path(trial.dir) / "best.ckpt").string();
-      ov.insert(ov.end(), {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
-                           "tracker.label=" + trial.arm});
+      ov.insert(ov.end(),
+                {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt, "tracker.label=" + trial.arm});
       if (!st.target_from.empty()) {
         size_t from = 0;
         while (runs[from].name != st.target_from) ++from;
         const Trial& target = sibling_trial(trials, trial, from);
-        ov.insert(ov.end(),
-                  {"target.policy=a3c",
-                   "target.checkpoint=" + (fs::path(target.dir) / "best.ckpt").string(),
-                   "target.label=" + st.target});
+        ov.insert(ov.end(), {"target.policy=a3c",
+                             "target.checkpoint=" + (fs::path(target.dir) / "best.ckpt").string(),
+                             "target.label=" + st.target});
       }
       Scenario s = load_scenario(st.scenario, ov);
       s.source = fmt::format("{}_{}_{}", st.map, st.target, trial.name);
@@ -162,15 +161,16 @@ int run_experiment(const ExperimentOptions& o) {
 
   check_trials(trials);
   make_dirs(o.out);
-  const bool write_tables = train_share(
-      trials,
-      {.jobs = o.jobs,
-       .workers = o.workers,
-       .budget = o.budget,
-       .plugins = o.plugins,
-       .time_limit_minutes = o.time_limit_minutes},
-      {.shard = o.shard, .merge = o.merge, .command = fmt::format("advat experiment {} --out {}",
-                                                                   o.config, o.out)});
+  const bool write_tables =
+      train_share(trials,
+                  {.jobs = o.jobs,
+                   .workers = o.workers,
+                   .budget = o.budget,
+                   .plugins = o.plugins,
+                   .time_limit_minutes = o.time_limit_minutes},
+                  {.shard = o.shard,
+                   .merge = o.merge,
+                   .command = fmt::format("advat experiment {} --out {}", o.config, o.out)});
   if (!write_tables) return 0;
 
   const auto results = evaluate_trials(trials, runs, settings, episodes, seed, o.out);

@@ -1,6 +1,7 @@
 #include "sweep.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -10,7 +11,6 @@
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
-#include <fmt/format.h>
 #include <map>
 #include <set>
 #include <thread>
@@ -151,11 +151,11 @@ std::vector<std::string> arm_names(const std::vector<Trial>& trials) {
 
 const Trial& sibling_trial(const std::vector<Trial>& trials, const Trial& t, size_t run_index) {
   // The grid point is the part of the arm name after the run's name.
-  const std::string point = t.arm.substr(t.arm.find('@') == std::string::npos ? t.arm.size()
-                                                                              : t.arm.find('@'));
+  const std::string point =
+      t.arm.substr(t.arm.find('@') == std::string::npos ? t.arm.size() : t.arm.find('@'));
   for (const auto& o : trials) {
-    const std::string op = o.arm.substr(o.arm.find('@') == std::string::npos ? o.arm.size()
-                                                                             : o.arm.find('@'));
+    const std::string op =
+        o.arm.substr(o.arm.find('@') == std::string::npos ? o.arm.size() : o.arm.find('@'));
     if (o.run_index == run_index && op == point && o.seed == t.seed) return o;
   }
   throw Error(fmt::format("no trial of run #{} matches trial {}", run_index, t.name));
@@ -329,9 +329,9 @@ class Progress {
                                             double(left + running) / double(jobs_)
                                       : -1;
     std::string line =
-        fmt::format("trials: {} done, {} running, {} left{} | elapsed {} | ETA {}", done_,
-                    running, left, failed_ ? fmt::format(", {} failed", failed_) : "",
-                    minutes(elapsed), eta >= 0 ? minutes(eta) : "after the first trial");
+        fmt::format("trials: {} done, {} running, {} left{} | elapsed {} | ETA {}", done_, running,
+                    left, failed_ ? fmt::format(", {} failed", failed_) : "", minutes(elapsed),
+                    eta >= 0 ? minutes(eta) : "after the first trial");
     // Without a terminal, a line only when a count changes (logs stay short).
     const std::string counts = fmt::format("{} {} {} {}", done_, running, left, failed_);
     if (counts == last_ && !tty_) return;
@@ -373,10 +373,13 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
   const int jobs = std::max(1, o.jobs);
   Progress progress(trials.size(), trials.size() - todo.size(), jobs);
   if (todo.empty()) return result;
+  if (jobs > 1 && o.workers == 0)
+    fmt::print("note: --jobs {} without --workers: every trial runs its config's learner.workers "
+               "threads\n",
+               jobs);
   install_pool_signals();
-  const auto deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                         std::chrono::duration<double>(60 * time_limit_minutes));
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(60 * time_limit_minutes));
   std::vector<Child> running;
   size_t next = 0;
   bool forwarded = false;
@@ -432,8 +435,7 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
   return result;
 }
 
-bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool,
-                 const ShareOptions& o) {
+bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool, const ShareOptions& o) {
   std::optional<MpiSession> mpi;
   Share share = share_from_environment(o.shard);
   if (share.source.empty() && MpiSession::launched_by_mpirun()) {
@@ -462,16 +464,17 @@ bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool,
   for (const auto& t : trials)
     if (!trial_done(t)) missing.push_back(t.name);
   if (sharded && !o.merge) {
-    fmt::print("this share is trained; {} trial(s) of the sweep are not done yet. When all are, "
-               "write the tables with: {} --merge\n",
-               missing.size(), o.command);
+    fmt::print(
+        "this share is trained; {} trial(s) of the sweep are not done yet. When all are, "
+        "write the tables with: {} --merge\n",
+        missing.size(), o.command);
     return false;
   }
   if (!missing.empty()) {
     const size_t n = missing.size();
     if (n > 8) missing.resize(8), missing.push_back("...");
-    throw Error(fmt::format("{} trial(s) not trained yet: {}; run without --merge to train them",
-                            n, fmt::join(missing, ", ")));
+    throw Error(fmt::format("{} trial(s) not trained yet: {}; run without --merge to train them", n,
+                            fmt::join(missing, ", ")));
   }
   return true;
 }

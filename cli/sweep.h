@@ -37,7 +37,7 @@ SweepSpec parse_sweep(const ConfigDoc& doc, const YAML::Node& root);
 struct Trial {
   std::string name;  // "<arm>" or "<arm>/seed<s>": the run directory under --out
   std::string arm;   // "<run>" or "<run>@key=value,key=value"
-  std::string run;  // its entry in `runs:`
+  std::string run;   // its entry in `runs:`
   size_t run_index = 0;
   std::optional<uint64_t> seed;  // set by `seeds:`
   std::string config, dir;
@@ -96,7 +96,6 @@ struct ShareOptions {
 // process, MPI rank 0 or --merge. A shard returns false and says how to merge. Throws
 // TrainingStopped after a clean stop, advat::Error after failed trials or when --merge
 // finds unfinished ones.
-bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool,
-                 const ShareOptions& o);
+bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool, const ShareOptions& o);
 
 }  // namespace advat::cli

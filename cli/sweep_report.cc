@@ -110,9 +110,10 @@ std::vector<double> pick(const std::vector<double>& v, const std::vector<size_t>
 }
 
 // Values of two arms lined up by seed (the trials of one seed share their maps and starts).
-std::pair<std::vector<double>, std::vector<double>> paired_values(
-    const std::vector<Trial>& trials, const std::vector<double>& v, const std::vector<size_t>& a,
-    const std::vector<size_t>& b) {
+std::pair<std::vector<double>, std::vector<double>> paired_values(const std::vector<Trial>& trials,
+                                                                  const std::vector<double>& v,
+                                                                  const std::vector<size_t>& a,
+                                                                  const std::vector<size_t>& b) {
   std::vector<double> x, y;
   for (size_t i : a)
     for (size_t j : b)
@@ -178,7 +179,8 @@ void print_table1(const std::vector<std::string>& arms, const std::vector<Settin
   for (size_t s = 0; s < settings.size(); ++s) {
     fmt::print("{:<8} {:<8}", settings[s].map, settings[s].target);
     for (const auto* m : {&ar, &el})
-      for (size_t a = 0; a < arms.size(); ++a) fmt::print("  {:>{}}", interval_text((*m)[s][a], 0), w);
+      for (size_t a = 0; a < arms.size(); ++a)
+        fmt::print("  {:>{}}", interval_text((*m)[s][a], 0), w);
     fmt::print("\n");
   }
 }
@@ -229,14 +231,16 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
 
   const std::vector<std::string> tail = {format_number(bo.level), std::to_string(bo.samples),
                                          std::to_string(bo.seed)};
-  CsvWriter arms_csv((out / "arms.csv").string(),
-                     {"arm", "metric", "n", "mean", "ci_lo", "ci_hi", "level",
-                      "bootstrap_samples", "bootstrap_seed"});
+  CsvWriter arms_csv((out / "arms.csv").string(), {"arm", "metric", "n", "mean", "ci_lo", "ci_hi",
+                                                   "level", "bootstrap_samples", "bootstrap_seed"});
   for (size_t a = 0; a < g.arms.size(); ++a)
     for (size_t k = 0; k < m.names.size(); ++k) {
       const Interval iv = bootstrap_mean(pick(m.values[k], g.members[a]), bo);
-      std::vector<std::string> row = {g.arms[a], m.names[k], std::to_string(iv.n),
-                                      format_number(iv.mean), format_number(iv.lo),
+      std::vector<std::string> row = {g.arms[a],
+                                      m.names[k],
+                                      std::to_string(iv.n),
+                                      format_number(iv.mean),
+                                      format_number(iv.lo),
                                       format_number(iv.hi)};
       row.insert(row.end(), tail.begin(), tail.end());
       arms_csv.write(row);
@@ -254,9 +258,14 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
       for (size_t k = 0; k < m.names.size(); ++k) {
         auto [x, y] = paired_values(trials, m.values[k], g.members[a], g.members[b]);
         const Interval iv = bootstrap_paired_difference(x, y, bo);
-        std::vector<std::string> row = {g.arms[a], g.arms[b], m.names[k], std::to_string(iv.n),
-                                        format_number(iv.mean), format_number(iv.lo),
-                                        format_number(iv.hi), iv.resolved() ? "1" : "0"};
+        std::vector<std::string> row = {g.arms[a],
+                                        g.arms[b],
+                                        m.names[k],
+                                        std::to_string(iv.n),
+                                        format_number(iv.mean),
+                                        format_number(iv.lo),
+                                        format_number(iv.hi),
+                                        iv.resolved() ? "1" : "0"};
         row.insert(row.end(), tail.begin(), tail.end());
         paired_csv.write(row);
         if (std::find(headline.begin(), headline.end(), m.names[k]) == headline.end()) continue;
@@ -269,8 +278,10 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   std::vector<std::vector<Interval>> ar(settings.size()), el(settings.size());
   for (size_t s = 0; s < settings.size(); ++s)
     for (size_t a = 0; a < g.arms.size(); ++a) {
-      ar[s].push_back(bootstrap_mean(pick(m.get(setting_metric("ar", settings[s])), g.members[a]), bo));
-      el[s].push_back(bootstrap_mean(pick(m.get(setting_metric("el", settings[s])), g.members[a]), bo));
+      ar[s].push_back(
+          bootstrap_mean(pick(m.get(setting_metric("ar", settings[s])), g.members[a]), bo));
+      el[s].push_back(
+          bootstrap_mean(pick(m.get(setting_metric("el", settings[s])), g.members[a]), bo));
     }
   const int level = int(std::lround(100 * bo.level));
   fmt::print(
@@ -280,8 +291,7 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   print_table1(g.arms, settings, ar, el);
 
   fmt::print("\nper arm (validation curve; mean [{}% interval] over seeds):\n", level);
-  fmt::print("  {:<24} {:>22} {:>22} {:>22}\n", "arm", "auc_val_ar", "best_val_ar",
-             "final_val_ar");
+  fmt::print("  {:<24} {:>22} {:>22} {:>22}\n", "arm", "auc_val_ar", "best_val_ar", "final_val_ar");
   for (size_t a = 0; a < g.arms.size(); ++a) {
     fmt::print("  {:<24}", g.arms[a]);
     for (const char* k : {"auc_val_ar", "best_val_ar", "final_val_ar"})

@@ -102,15 +102,15 @@ TuneConfig parse_tune_config(const ConfigDoc& doc, const std::string& path) {
     if (name.find('.') == std::string::npos)
       throw Error(doc.where(kv.first, fpath) + "field '" + name +
                   "' must be an override path like reward.mu");
-    const Params fp = resolve_params(
-        doc, kv.second, fpath,
-        {ParamSpec::Double("min", 0, -1e300, 1e300, "lower bound"),
-         ParamSpec::Double("max", 1, -1e300, 1e300, "upper bound"),
-         ParamSpec::Double("start", std::nan(""), -1e300, 1e300,
-                           "first point of local algorithms (default: the middle)"),
-         ParamSpec::Bool("log", false, "search in log10 space"),
-         ParamSpec::Bool("integer", false, "round to an integer")},
-        "field " + name, {});
+    const Params fp =
+        resolve_params(doc, kv.second, fpath,
+                       {ParamSpec::Double("min", 0, -1e300, 1e300, "lower bound"),
+                        ParamSpec::Double("max", 1, -1e300, 1e300, "upper bound"),
+                        ParamSpec::Double("start", std::nan(""), -1e300, 1e300,
+                                          "first point of local algorithms (default: the middle)"),
+                        ParamSpec::Bool("log", false, "search in log10 space"),
+                        ParamSpec::Bool("integer", false, "round to an integer")},
+                       "field " + name, {});
     if (!kv.second["min"].IsDefined() || !kv.second["max"].IsDefined())
       throw Error(doc.where(kv.second, fpath) + fpath + " needs min and max");
     TuneField f{.name = name,
@@ -167,8 +167,8 @@ int run_tune(const TuneCommandOptions& o) {
       std::ifstream in(id_file);
       const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       if (old != id)
-        throw Error(fmt::format("{} holds another point ({}); tune into a new --out", dir.string(),
-                                old));
+        throw Error(
+            fmt::format("{} holds another point ({}); tune into a new --out", dir.string(), old));
     } else {
       make_dirs(dir.string());
       write_file_atomic(id_file, id);
@@ -197,8 +197,8 @@ int run_tune(const TuneCommandOptions& o) {
       row.push_back(value_text(c.fields[i], p.values[i]));
     row.insert(row.end(),
                {format_number(v), format_number(iv.lo), format_number(iv.hi), std::to_string(iv.n),
-                format_number(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
-                                  .count()),
+                format_number(
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()),
                 is_best ? "1" : "0"});
     csv.write(row);
     fmt::print("point {}: {} = {}  ({}{})\n", run.name, c.objective, format_number(v),
@@ -208,14 +208,14 @@ int run_tune(const TuneCommandOptions& o) {
     return v;
   };
 
-  fmt::print("tuning {} field(s) with {}, {} point(s) at most, {} seed(s) per point, objective "
-             "{} of {} (mean over seeds)\n",
-             c.fields.size(), c.options.algorithm, c.options.max_points, c.sweep.seeds.size(),
-             c.options.maximize ? "max" : "min", c.objective);
+  fmt::print(
+      "tuning {} field(s) with {}, {} point(s) at most, {} seed(s) per point, objective "
+      "{} of {} (mean over seeds)\n",
+      c.fields.size(), c.options.algorithm, c.options.max_points, c.sweep.seeds.size(),
+      c.options.maximize ? "max" : "min", c.objective);
   const TuneResult r = tune(c.fields, c.options, objective);
   fmt::print("\nNLopt ended: {}{}; {} point(s) in {}/trials.csv\n", r.status,
-             r.status == "roundoff_limited" ? " (converged as far as rounding allows: usable)"
-                                            : "",
+             r.status == "roundoff_limited" ? " (converged as far as rounding allows: usable)" : "",
              r.points.size(), o.out);
   if (r.best.index >= 0) {
     std::vector<std::string> kv;
@@ -225,9 +225,10 @@ int run_tune(const TuneCommandOptions& o) {
                format_number(r.best.objective), fmt::join(kv, " "));
   }
   if (r.status == "forced_stop")
-    throw TrainingStopped("tune stopped; every finished point is kept in trials.csv and its "
-                          "trials are resumable: rerun the same command to continue",
-                          0);
+    throw TrainingStopped(
+        "tune stopped; every finished point is kept in trials.csv and its "
+        "trials are resumable: rerun the same command to continue",
+        0);
   if (!r.usable) throw Error(fmt::format("tune ended with {}", r.status));
   return 0;
 }

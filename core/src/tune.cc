@@ -13,9 +13,9 @@ struct Algorithm {
   nlopt::algorithm id;
 };
 constexpr Algorithm kAlgorithms[] = {
-    {"LN_BOBYQA", nlopt::LN_BOBYQA},     {"LN_SBPLX", nlopt::LN_SBPLX},
-    {"LN_COBYLA", nlopt::LN_COBYLA},     {"GN_DIRECT_L", nlopt::GN_DIRECT_L},
-    {"GN_CRS2_LM", nlopt::GN_CRS2_LM},   {"GN_ISRES", nlopt::GN_ISRES},
+    {"LN_BOBYQA", nlopt::LN_BOBYQA},   {"LN_SBPLX", nlopt::LN_SBPLX},
+    {"LN_COBYLA", nlopt::LN_COBYLA},   {"GN_DIRECT_L", nlopt::GN_DIRECT_L},
+    {"GN_CRS2_LM", nlopt::GN_CRS2_LM}, {"GN_ISRES", nlopt::GN_ISRES},
 };
 
 nlopt::algorithm find_algorithm(const std::string& name) {
@@ -29,7 +29,9 @@ nlopt::algorithm find_algorithm(const std::string& name) {
 // NLopt searches x in [lo, hi]; a log field's x is log10 of its value.
 double to_x(const TuneField& f, double v) { return f.log ? std::log10(v) : v; }
 double to_value(const TuneField& f, double x) {
-  double v = f.log ? std::pow(10.0, x) : x;
+  double v = x;
+  // 12 significant digits: 10^log10(0.2) comes back as 0.2, not 0.20000000000000004.
+  if (f.log) v = std::stod(fmt::format("{:.12g}", std::pow(10.0, x)));
   v = std::clamp(v, f.min, f.max);  // pow may step just outside
   return f.integer ? std::round(v) : v;
 }
@@ -42,19 +44,25 @@ void check_fields(const std::vector<TuneField>& fields) {
     if (f.log && f.min <= 0)
       throw Error(fmt::format("field {}: a log-scale field needs min > 0, got {}", f.name, f.min));
     if (!(f.start >= f.min && f.start <= f.max))
-      throw Error(fmt::format("field {}: start {} is outside [{}, {}]", f.name, f.start, f.min,
-                              f.max));
+      throw Error(
+          fmt::format("field {}: start {} is outside [{}, {}]", f.name, f.start, f.min, f.max));
   }
 }
 
 std::string status_name(nlopt::result r) {
   switch (r) {
-    case nlopt::MAXEVAL_REACHED: return "max_points";
-    case nlopt::MAXTIME_REACHED: return "max_time";
-    case nlopt::XTOL_REACHED: return "xtol";
-    case nlopt::FTOL_REACHED: return "ftol";
-    case nlopt::STOPVAL_REACHED: return "stopval";
-    default: return "success";
+    case nlopt::MAXEVAL_REACHED:
+      return "max_points";
+    case nlopt::MAXTIME_REACHED:
+      return "max_time";
+    case nlopt::XTOL_REACHED:
+      return "xtol";
+    case nlopt::FTOL_REACHED:
+      return "ftol";
+    case nlopt::STOPVAL_REACHED:
+      return "stopval";
+    default:
+      return "success";
   }
 }
 
@@ -133,8 +141,8 @@ TuneResult tune(const std::vector<TuneField>& fields, const TuneOptions& o,
   }
   r.best.index = -1;
   for (const auto& p : r.points)
-    if (r.best.index < 0 || (o.maximize ? p.objective > r.best.objective
-                                        : p.objective < r.best.objective))
+    if (r.best.index < 0 ||
+        (o.maximize ? p.objective > r.best.objective : p.objective < r.best.objective))
       r.best = p;
   if (!ctx.stop_message.empty()) r.status = "forced_stop";
   return r;

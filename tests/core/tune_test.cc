@@ -27,7 +27,9 @@ class EveryAlgorithm : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryAlgorithm, FindsTheShiftedQuadraticsMinimumWithinBounds) {
   const bool global = GetParam().rfind("GN_", 0) == 0;
-  TuneOptions o{.algorithm = GetParam(), .max_points = global ? 3000 : 300, .maximize = false,
+  TuneOptions o{.algorithm = GetParam(),
+                .max_points = global ? 3000 : 300,
+                .maximize = false,
                 .xtol_rel = 1e-6};
   int rows = 0;
   const TuneResult r =
@@ -94,7 +96,8 @@ TEST(Tune, StopKeepsTheFinishedPointsAndFailuresSayWhy) {
     if (p.index == 5) throw TuneStop("interrupted");
     return shifted_quadratic(p);
   };
-  const TuneResult r = tune(square(-5, 5, 0), {.algorithm = "LN_SBPLX", .maximize = false}, stop_at_5);
+  const TuneResult r =
+      tune(square(-5, 5, 0), {.algorithm = "LN_SBPLX", .maximize = false}, stop_at_5);
   EXPECT_EQ(r.status, "forced_stop");
   EXPECT_FALSE(r.usable);
   EXPECT_EQ(r.points.size(), 5u);
@@ -111,7 +114,8 @@ TEST(Tune, StopKeepsTheFinishedPointsAndFailuresSayWhy) {
 TEST(Tune, BadFieldsAndAlgorithmsAreUserErrors) {
   auto one = [](const TunePoint&) { return 0.0; };
   EXPECT_THROW(tune({{.name = "x", .min = 1, .max = 1}}, {}, one), Error);
-  EXPECT_THROW(tune({{.name = "x", .min = 0, .max = 1, .start = 0.5, .log = true}}, {}, one), Error);
+  EXPECT_THROW(tune({{.name = "x", .min = 0, .max = 1, .start = 0.5, .log = true}}, {}, one),
+               Error);
   EXPECT_THROW(tune({{.name = "x", .min = 0, .max = 1, .start = 2}}, {}, one), Error);
   try {
     tune(square(0, 1, 0.5), {.algorithm = "LN_BOBYQ"}, one);

@@ -81,8 +81,8 @@ Rows deterministic_part(const fs::path& csv) {
 }
 
 void expect_same_tables(const fs::path& a, const fs::path& b) {
-  for (const char* f : {"table.csv", "trials.csv", "arms.csv", "paired.csv", "summary.csv",
-                        "eval.csv"}) {
+  for (const char* f :
+       {"table.csv", "trials.csv", "arms.csv", "paired.csv", "summary.csv", "eval.csv"}) {
     SCOPED_TRACE(f);
     const Rows ra = deterministic_part(a / f);
     ASSERT_GT(ra.size(), 1u);
@@ -137,7 +137,6 @@ TEST(Sweep, ShardFlagIsChecked) {
   EXPECT_EQ(sh(experiment(scratch() / "bad", " --shard 3/2"), log), 2);
   EXPECT_NE(slurp(log).find("expected K/N with 1 <= K <= N"), std::string::npos) << slurp(log);
 }
-
 
 std::map<fs::path, std::string> files_of(const fs::path& dir) {
   std::map<fs::path, std::string> m;

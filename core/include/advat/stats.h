@@ -20,7 +20,7 @@ struct CurvePoint {
 std::vector<CurvePoint> read_validation_curve(const std::string& metrics_csv);
 
 struct ThresholdReach {
-  double ar = 0;                       // the threshold on the validation AR
+  double ar = 0;                           // the threshold on the validation AR
   double env_steps = 0, wall_seconds = 0;  // at the first row with ar >= threshold; NaN if none
 };
 

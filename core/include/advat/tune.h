@@ -23,16 +23,16 @@ struct TuneField {
 struct TuneOptions {
   // LN_BOBYQA, LN_SBPLX, LN_COBYLA (local), GN_DIRECT_L, GN_CRS2_LM, GN_ISRES (global).
   std::string algorithm = "LN_BOBYQA";
-  int max_points = 20;      // objective evaluations
-  double max_seconds = 0;   // > 0: NLopt's wall-time budget
-  uint64_t seed = 1;        // nlopt::srand, for the algorithms that draw random points
+  int max_points = 20;     // objective evaluations
+  double max_seconds = 0;  // > 0: NLopt's wall-time budget
+  uint64_t seed = 1;       // nlopt::srand, for the algorithms that draw random points
   bool maximize = true;
-  double xtol_rel = 1e-4;   // relative change of the point that counts as converged
+  double xtol_rel = 1e-4;  // relative change of the point that counts as converged
 };
 
 struct TunePoint {
-  int index = 0;                // 0-based, in evaluation order
-  std::vector<double> values;   // one per field, rounded where integer
+  int index = 0;               // 0-based, in evaluation order
+  std::vector<double> values;  // one per field, rounded where integer
   double objective = 0;
 };
 
@@ -41,7 +41,7 @@ struct TuneResult {
   // "roundoff_limited" (usable: the best point so far stands), "forced_stop" (a clean stop:
   // TuneStop, Ctrl-C) or "failure: <message>".
   std::string status;
-  bool usable = false;  // best is a result (every status but forced_stop and failure)
+  bool usable = false;            // best is a result (every status but forced_stop and failure)
   std::vector<TunePoint> points;  // every finished evaluation
   TunePoint best;                 // the best of points (index -1 when there is none)
 };
