@@ -98,9 +98,10 @@ void expect_same_tables(const fs::path& a, const fs::path& b) {
 // One process, one trial at a time: the reference every split must reproduce.
 fs::path reference() {
   const fs::path out = scratch() / "ref";
-  if (!fs::exists(out / "table.csv"))
+  if (!fs::exists(out / "table.csv")) {
     EXPECT_EQ(sh(experiment(out, " --jobs 1"), scratch() / "ref.log"), 0)
         << slurp(scratch() / "ref.log");
+  }
   return out;
 }
 
@@ -231,7 +232,9 @@ TEST(Tune, TinyTuneWritesARowPerPointAndRerunsFromItsPoints) {
   ASSERT_EQ(again.size(), rows.size());
   for (size_t r = 0; r < rows.size(); ++r)
     for (size_t c = 0; c < rows[r].size(); ++c)
-      if (rows[0][c] != "seconds") EXPECT_EQ(again[r][c], rows[r][c]);
+      if (rows[0][c] != "seconds") {
+        EXPECT_EQ(again[r][c], rows[r][c]);
+      }
 }
 
 }  // namespace
