@@ -52,8 +52,23 @@ struct ExperimentOptions {
   std::vector<std::string> overrides;
   int workers = 0;
   int64_t budget = 0;
+  int jobs = 1;                      // trials trained at once
+  std::string shard;                 // "K/N": train only that share of the trials
+  bool merge = false;                // train nothing; evaluate and write the tables
+  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
+  double time_limit_minutes = 0;
 };
 int run_experiment(const ExperimentOptions& o);
+
+struct TuneCommandOptions {
+  std::string config, out = "runs/tune";
+  std::vector<std::string> overrides;
+  int workers = 0, jobs = 1;
+  int64_t budget = 0;
+  std::vector<std::string> plugins;
+  double time_limit_minutes = 0;
+};
+int run_tune(const TuneCommandOptions& o);
 
 int run_list(bool markdown);
 

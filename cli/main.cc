@@ -158,6 +158,30 @@ int main(int argc, char** argv) {
   ex->add_option("--time-limit", time_limit_minutes, time_limit_help)
       ->check(positive_number())
       ->type_name("MIN");
+  ex->add_option("--jobs,-j", exp.jobs, "trials trained at once, each with --workers threads")
+      ->check(CLI::PositiveNumber);
+  ex->add_option("--shard", exp.shard,
+                 "train only share K of N of the trials (1 <= K <= N); Slurm job arrays and "
+                 "mpirun pick their share by themselves")
+      ->type_name("K/N");
+  ex->add_flag("--merge", exp.merge,
+               "train nothing: evaluate the finished trials and write the tables (after shards)");
+
+  TuneCommandOptions tune;
+  std::vector<std::string> tune_words;
+  auto* tu = app.add_subcommand(
+      "tune", "search training-config fields with NLopt; each point trains a few seeds");
+  tu->add_option("inputs", tune_words, "tune config, then key.path=value overrides")->required();
+  tu->add_option("--out,-o", tune.out, "tune directory (trials.csv, points/)");
+  tu->add_option("--workers", tune.workers, "worker threads of every trial")
+      ->check(CLI::PositiveNumber);
+  tu->add_option("--jobs,-j", tune.jobs, "trials of a point trained at once")
+      ->check(CLI::PositiveNumber);
+  tu->add_option("--budget", tune.budget, "global updates of every trial (short version)")
+      ->check(CLI::PositiveNumber);
+  tu->add_option("--time-limit", time_limit_minutes, time_limit_help)
+      ->check(CLI::PositiveNumber)
+      ->type_name("MIN");
 
   try {
     // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
@@ -185,7 +209,7 @@ int main(int argc, char** argv) {
     return 2;
   }
 
-  if (tn->parsed() || ex->parsed()) {
+  if (tn->parsed() || ex->parsed() || tu->parsed()) {
     stop_training_on_signals();
     advat::set_training_time_limit(60 * time_limit_minutes);
   }
@@ -217,7 +241,21 @@ int main(int argc, char** argv) {
         else
           throw advat::Error("advat experiment takes one experiment config");
       if (exp.config.empty()) throw advat::Error("advat experiment needs an experiment config");
+      exp.plugins = plugins;
+      exp.time_limit_minutes = time_limit_minutes;
       return run_experiment(exp);
+    }
+    if (tu->parsed()) {
+      for (const auto& w : tune_words)
+        if (w.find('=') != std::string::npos)
+          tune.overrides.push_back(w);
+        else if (tune.config.empty())
+          tune.config = w;
+        else
+          throw advat::Error("advat tune takes one tune config");
+      tune.plugins = plugins;
+      tune.time_limit_minutes = time_limit_minutes;
+      return run_tune(tune);
     }
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);

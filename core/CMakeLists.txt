@@ -1,3 +1,5 @@
+# NLopt's C++ API (Debian libnlopt-cxx-dev) for advat/tune.h.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 add_library(advat_core SHARED
   src/error.cc
   src/rng.cc
@@ -12,6 +14,8 @@ add_library(advat_core SHARED
   src/train_config.cc
   src/training_stop.cc
   src/training_session.cc
+  src/stats.cc
+  src/tune.cc
 )
 target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -20,7 +24,7 @@ target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 # fmt and Eigen are handed on to in-tree code only, for convenience.
 target_link_libraries(advat_core PUBLIC yaml-cpp Threads::Threads
                                         $<BUILD_INTERFACE:fmt::fmt> $<BUILD_INTERFACE:Eigen3::Eigen>
-                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
+                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS} PkgConfig::NLOPT)
 # A shared library, so that a plugin loaded with dlopen finds every core symbol (and the one
 # registry) whatever the executable itself happens to use.
 set_target_properties(advat_core PROPERTIES OUTPUT_NAME advat)
