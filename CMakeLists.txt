@@ -28,6 +28,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt REQUIRED)  # plugins/analysis: meta-game Nash equilibria
 
 if(ADVAT_BUILD_TESTS)
   enable_testing()

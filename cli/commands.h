@@ -8,6 +8,10 @@
 
 #include "advat/learner.h"
 
+namespace CLI {
+class App;
+}
+
 namespace advat::cli {
 
 // Positional words of a subcommand, split into scenario paths and key.path=value overrides.
@@ -56,5 +60,16 @@ struct ExperimentOptions {
 int run_experiment(const ExperimentOptions& o);
 
 int run_list(bool markdown);
+
+struct NashOptions {
+  std::string payoff, out = "runs/nash", metric = "ar", game = "zero-sum";
+  std::string target_metric = "target_return", episodes_csv;
+  std::vector<std::string> where;  // COLUMN=VALUE row filters
+  int bootstrap = 0;
+  uint64_t seed = 1;
+};
+// Declares the `nash` subcommand and its options on `app`.
+CLI::App* add_nash_command(CLI::App& app, NashOptions& o);
+int run_nash(const NashOptions& o);
 
 }  // namespace advat::cli

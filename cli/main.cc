@@ -119,6 +119,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->type_name("MIN");
 
+  NashOptions nash;
+  auto* na = add_nash_command(app, nash);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -159,6 +162,7 @@ int main(int argc, char** argv) {
       if (exp.config.empty()) throw advat::Error("advat experiment needs an experiment config");
       return run_experiment(exp);
     }
+    if (na->parsed()) return run_nash(nash);
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);

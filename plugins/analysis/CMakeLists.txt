@@ -1,0 +1,14 @@
+# Game-theoretic analysis of a population of trackers and targets: meta-game payoff tables,
+# Nash equilibria (NLopt), bootstrap intervals. A plain library (it registers nothing),
+# linked into the `advat` program for `advat nash`.
+add_library(advat_analysis STATIC meta_game.cc nash.cc bootstrap.cc)
+target_link_libraries(advat_analysis PUBLIC advat_core NLopt::nlopt)
+target_include_directories(advat_analysis PUBLIC ${PROJECT_SOURCE_DIR}/plugins)
+
+# Known-answer games and the certification checks every solver answer must pass, shared by
+# the library test here and the `advat nash` end-to-end test in tests/e2e.
+if(ADVAT_BUILD_TESTS)
+  add_library(advat_analysis_testing STATIC analysis_testing.cc)
+  target_link_libraries(advat_analysis_testing PUBLIC advat_analysis GTest::gtest)
+endif()
+advat_test(analysis_test SOURCES analysis_test.cc LIBS advat_analysis_testing)
