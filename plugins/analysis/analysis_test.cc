@@ -160,11 +160,10 @@ TEST_F(Tables, BadTablesAreOneLineErrors) {
   expect_error(load(file("e.csv", "tracker,target,ar_men\nA,X,1\nA,Y,2\n")),
                {"e.csv", "no column 'ar_mean'", "did you mean 'ar_men'"});
   expect_error(load((dir_ / "none.csv").string()), {"none.csv", "cannot read"});
-  expect_error(
-      [&] {
-        load_payoff_table(file("f.csv", h + "A,X,1\nA,Y,2\n"), {.where = {{"map", "x"}}});
-      },
-      {"f.csv", "no column 'map'"});
+  TableQuery by_map;
+  by_map.where = {{"map", "x"}};
+  expect_error([&] { load_payoff_table(file("f.csv", h + "A,X,1\nA,Y,2\n"), by_map); },
+               {"f.csv", "no column 'map'"});
 }
 
 TEST_F(Tables, EpisodeTablesNeedTheSameEpisodesEverywhere) {
