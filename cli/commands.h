@@ -72,4 +72,12 @@ struct NashOptions {
 CLI::App* add_nash_command(CLI::App& app, NashOptions& o);
 int run_nash(const NashOptions& o);
 
+struct CrossplayOptions {
+  std::vector<std::string> words;  // the config, then key.path=value overrides
+  std::string out = "runs/crossplay";
+  int jobs = 1;
+};
+CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o);
+int run_crossplay(const CrossplayOptions& o);
+
 }  // namespace advat::cli

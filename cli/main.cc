@@ -121,6 +121,8 @@ int main(int argc, char** argv) {
 
   NashOptions nash;
   auto* na = add_nash_command(app, nash);
+  CrossplayOptions crossplay;
+  auto* cp = add_crossplay_command(app, crossplay);
 
   try {
     app.parse(argc, argv);
@@ -163,6 +165,7 @@ int main(int argc, char** argv) {
       return run_experiment(exp);
     }
     if (na->parsed()) return run_nash(nash);
+    if (cp->parsed()) return run_crossplay(crossplay);
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);

@@ -25,6 +25,13 @@ void make_dirs(const std::string& dir) {
   if (ec) throw Error(fmt::format("{}: cannot create directory: {}", dir, ec.message()));
 }
 
+void play_episodes(const Scenario& s, int episodes, uint64_t seed,
+                   const EpisodeCallback& on_episode) {
+  auto match = make_match(s);
+  for (int ep = 0; ep < episodes; ++ep)
+    on_episode(ep, *match, match->play_episode(derive_seed(seed, uint64_t(ep))));
+}
+
 std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
                                     uint64_t seed, const std::string& out_dir) {
   make_dirs(out_dir);
@@ -35,11 +42,9 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
   std::map<std::pair<size_t, std::string>, size_t> index;
   for (size_t si = 0; si < scenarios.size(); ++si) {
     const Scenario& s = scenarios[si];
-    auto match = make_match(s);
     const std::string tracker = agent_label(s.agent.tracker), target = agent_label(s.agent.target);
-    for (int ep = 0; ep < episodes; ++ep) {
-      EpisodeStats e = match->play_episode(derive_seed(seed, uint64_t(ep)));
-      const std::string kind = match->world().map_kind();
+    play_episodes(s, episodes, seed, [&](int ep, const Match& match, const EpisodeStats& e) {
+      const std::string kind = match.world().map_kind();
       auto key = std::make_pair(si, kind);
       if (!index.count(key)) {
         index[key] = results.size();
@@ -49,7 +54,7 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
       eval.row() << scenario_label(s) << s.world.name << kind << tracker << target
                  << static_cast<long long>(seed) << ep << e.tracker_return << e.length
                  << e.terminated << e.truncated << e.success;
-    }
+    });
   }
   CsvWriter summary((fs::path(out_dir) / "summary.csv").string(),
                     {"scenario", "world", "map_kind", "tracker", "target", "episodes", "ar_mean",

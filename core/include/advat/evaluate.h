@@ -2,6 +2,7 @@
 // success rate, one CSV row per episode (eval.csv) and per setting (summary.csv).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,12 @@ struct SettingResult {
 // out_dir/summary.csv; returns one result per (scenario, map kind).
 std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
                                     uint64_t seed, const std::string& out_dir);
+// The episode loop of evaluate(), for one scenario: episode i plays the seed
+// derive_seed(seed, i); `on_episode` sees each episode as it ends, with its match (for the
+// world's map kind).
+using EpisodeCallback = std::function<void(int episode, const Match& m, const EpisodeStats& e)>;
+void play_episodes(const Scenario& s, int episodes, uint64_t seed,
+                   const EpisodeCallback& on_episode);
 // Prints the results as a Table-1-like text table.
 void print_summary(const std::vector<SettingResult>& results);
 

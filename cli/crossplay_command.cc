@@ -1,0 +1,320 @@
+// `advat crossplay`: every tracker against every target in every scenario, K episodes per
+// cell with common random numbers (episode i of every cell plays the same seed, hence the
+// same map and starts), cells in parallel and resumable one by one. The payoff table it
+// writes is what `advat nash` reads.
+#include <fmt/format.h>
+#include <fnmatch.h>
+#include <yaml-cpp/yaml.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <thread>
+
+#include "advat/config.h"
+#include "advat/csv.h"
+#include "advat/error.h"
+#include "advat/evaluate.h"
+#include "advat/metrics.h"
+#include "commands.h"
+
+namespace advat::cli {
+namespace fs = std::filesystem;
+namespace {
+
+const std::vector<std::string> kEpisodeHeader = {
+    "tracker", "target", "scenario", "episode", "tracker_return", "target_return", "el", "success"};
+
+struct Agent {
+  std::string label;
+  std::vector<std::string> overrides;  // role.key=value
+};
+struct Setting {
+  std::string label, scenario;
+  std::vector<std::string> overrides;
+};
+struct Cell {
+  size_t setting, tracker, target;
+  std::string dir;
+  Scenario scenario;
+};
+
+std::string relative_to(const std::string& base_file, const std::string& p) {
+  const fs::path path(p);
+  return path.is_absolute()
+             ? p
+             : (fs::path(base_file).parent_path() / path).lexically_normal().string();
+}
+
+std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& n,
+                                     const std::string& path) {
+  std::vector<std::string> out;
+  if (!n.IsDefined()) return out;
+  if (!n.IsSequence()) throw Error(doc.where(n, path) + path + " must be a list of key=value");
+  for (const auto& x : n) out.push_back(x.Scalar());
+  return out;
+}
+
+YAML::Node nonempty_list(const ConfigDoc& doc, const YAML::Node& n, const std::string& key,
+                         const char* what) {
+  if (!n.IsSequence() || n.size() == 0)
+    throw Error(doc.where(n.IsDefined() ? n : doc.root(), key) +
+                fmt::format("'{}' must be a non-empty list of {}", key, what));
+  return n;
+}
+
+// Checkpoints matching a file-name pattern (snapshots/*.ckpt), sorted.
+std::vector<std::string> expand_glob(const std::string& pattern, const std::string& where) {
+  if (pattern.find_first_of("*?[") == std::string::npos) return {pattern};
+  const fs::path p(pattern);
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(p.parent_path(), ec))
+    if (::fnmatch(p.filename().c_str(), e.path().filename().c_str(), 0) == 0)
+      out.push_back(e.path().string());
+  if (out.empty()) throw Error(fmt::format("{}no checkpoint matches '{}'", where, pattern));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// trackers: / targets: entries {label, policy, checkpoint, overrides}; a checkpoint pattern
+// gives one agent per matching file, labelled label@stem.
+std::vector<Agent> read_agents(const ConfigDoc& doc, const std::string& role) {
+  const std::string key = role + "s";
+  const YAML::Node list = nonempty_list(doc, doc.root()[key], key, "{label, policy, checkpoint}");
+  std::vector<Agent> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string path = fmt::format("{}[{}]", key, i);
+    const Params p = resolve_params(
+        doc, list[i], path,
+        {ParamSpec::String("label", "", "name in the tables (required)"),
+         ParamSpec::String("policy", "", "policy; default a3c with a checkpoint"),
+         ParamSpec::String("checkpoint", "", "weights of an a3c agent; may be a file pattern")},
+        path, {"overrides"});
+    const std::string label = p.get_string("label");
+    if (label.empty()) throw Error(doc.where(list[i], path) + path + ".label is required");
+    std::string policy = p.get_string("policy");
+    const std::string ckpt = p.get_string("checkpoint");
+    if (policy.empty() && ckpt.empty())
+      throw Error(doc.where(list[i], path) + path + " needs a policy or a checkpoint");
+    if (policy.empty()) policy = "a3c";
+    std::vector<std::string> extra;
+    for (const auto& o : string_list(doc, list[i]["overrides"], path + ".overrides"))
+      extra.push_back(role + "." + o);
+    const auto files = ckpt.empty() ? std::vector<std::string>{""}
+                                    : expand_glob(relative_to(doc.source(), ckpt),
+                                                  doc.where(list[i]["checkpoint"], path));
+    for (const auto& f : files) {
+      Agent a{files.size() > 1 ? label + "@" + fs::path(f).stem().string() : label,
+              {role + ".policy=" + policy}};
+      if (!f.empty()) a.overrides.push_back(role + ".checkpoint=" + f);
+      a.overrides.insert(a.overrides.end(), extra.begin(), extra.end());
+      for (const auto& b : out)
+        if (b.label == a.label)
+          throw Error(doc.where(list[i], path) +
+                      fmt::format("duplicated {} label '{}'", role, a.label));
+      out.push_back(std::move(a));
+    }
+  }
+  return out;
+}
+
+std::vector<Setting> read_settings(const ConfigDoc& doc) {
+  const YAML::Node& list =
+      nonempty_list(doc, doc.root()["scenarios"], "scenarios", "{label, scenario}");
+  std::vector<Setting> out;
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string path = fmt::format("scenarios[{}]", i);
+    const Params p = resolve_params(
+        doc, list[i], path,
+        {ParamSpec::String("label", "", "name in the tables (default: the file's stem)"),
+         ParamSpec::String("scenario", "", "scenario file (required)")},
+        path, {"overrides"});
+    if (p.get_string("scenario").empty())
+      throw Error(doc.where(list[i], path) + path + ".scenario is required");
+    Setting s{p.get_string("label"), relative_to(doc.source(), p.get_string("scenario")),
+              string_list(doc, list[i]["overrides"], path + ".overrides")};
+    if (s.label.empty()) s.label = fs::path(s.scenario).stem().string();
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::string cell_rows_path(const Cell& c) { return (fs::path(c.dir) / "episodes.csv").string(); }
+std::string cell_done_path(const Cell& c) { return (fs::path(c.dir) / "done").string(); }
+
+void play_cell(const Cell& c, const std::vector<std::string>& labels, int episodes, uint64_t seed) {
+  make_dirs(c.dir);
+  {
+    CsvWriter w(cell_rows_path(c), kEpisodeHeader);
+    play_episodes(c.scenario, episodes, seed, [&](int ep, const Match&, const EpisodeStats& e) {
+      w.row() << labels[0] << labels[1] << labels[2] << ep << e.tracker_return << e.target_return
+              << e.length << e.success;
+    });
+  }
+  write_file_atomic(cell_done_path(c), "done\n");
+}
+
+// Runs every cell not yet done, `jobs` at a time; rethrows the first failure.
+void play_cells(const std::vector<Cell>& cells, const std::vector<std::vector<std::string>>& labels,
+                int episodes, uint64_t seed, int jobs) {
+  std::atomic<size_t> next{0};
+  std::mutex mu;
+  std::exception_ptr failure;
+  auto work = [&] {
+    for (size_t i; (i = next++) < cells.size();) {
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (failure) return;
+      }
+      if (fs::exists(cell_done_path(cells[i]))) continue;
+      try {
+        play_cell(cells[i], labels[i], episodes, seed);
+        std::lock_guard<std::mutex> lock(mu);
+        fmt::print("cell {}/{}: {} vs {} in {} done\n", i + 1, cells.size(), labels[i][0],
+                   labels[i][1], labels[i][2]);
+        std::fflush(stdout);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < jobs; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+struct Moments {
+  RunningStat s;
+  double sd() const {
+    const double n = double(s.count());
+    return n > 1 ? s.std() * std::sqrt(n / (n - 1)) : std::nan("");
+  }
+  double se() const { return sd() / std::sqrt(double(s.count())); }
+};
+
+}  // namespace
+
+CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o) {
+  auto* c = app.add_subcommand(
+      "crossplay", "every tracker against every target in every scenario: payoff.csv for nash");
+  c->add_option("inputs", o.words, "crossplay config, then key.path=value overrides")->required();
+  c->add_option("--out,-o", o.out, "output directory (resumable: cells already done are kept)");
+  c->add_option("--jobs,-j", o.jobs, "cells played in parallel")->check(CLI::PositiveNumber);
+  return c;
+}
+
+int run_crossplay(const CrossplayOptions& o) {
+  std::string config;
+  std::vector<std::string> overrides;
+  for (const auto& w : o.words)
+    if (w.find('=') != std::string::npos)
+      overrides.push_back(w);
+    else if (config.empty())
+      config = w;
+    else
+      throw Error("advat crossplay takes one crossplay config");
+  if (config.empty()) throw Error("advat crossplay needs a crossplay config");
+  ConfigDoc doc = ConfigDoc::load_file(config);
+  doc.apply_overrides(overrides);
+  const Params top =
+      resolve_params(doc, doc.root(), "crossplay",
+                     {ParamSpec::Int("episodes", 100, 1, 1000000, "episodes per cell"),
+                      ParamSpec::Int("seed", 1, 0, int64_t(1) << 62,
+                                     "episode i of every cell plays derive_seed(seed, i)"),
+                      ParamSpec::String("description", "", "free text")},
+                     "crossplay config", {"trackers", "targets", "scenarios"});
+  const int episodes = int(top.get_int("episodes"));
+  const uint64_t seed = uint64_t(top.get_int("seed"));
+  const auto settings = read_settings(doc);
+  const auto trackers = read_agents(doc, "tracker"), targets = read_agents(doc, "target");
+
+  // Every cell's scenario first, so that a bad entry fails before anything runs.
+  std::vector<Cell> cells;
+  std::vector<std::vector<std::string>> labels;
+  for (size_t s = 0; s < settings.size(); ++s)
+    for (size_t i = 0; i < trackers.size(); ++i)
+      for (size_t j = 0; j < targets.size(); ++j) {
+        std::vector<std::string> ov = settings[s].overrides;
+        ov.insert(ov.end(), trackers[i].overrides.begin(), trackers[i].overrides.end());
+        ov.insert(ov.end(), targets[j].overrides.begin(), targets[j].overrides.end());
+        cells.push_back({s, i, j,
+                         (fs::path(o.out) / "cells" / fmt::format("{}_{}_{}", s, i, j)).string(),
+                         load_scenario(settings[s].scenario, ov)});
+        labels.push_back({trackers[i].label, targets[j].label, settings[s].label});
+      }
+
+  // The resolved cell list: a resumed crossplay must be the same one.
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
+    << YAML::Value << seed << YAML::Key << "cells" << YAML::Value << YAML::BeginSeq;
+  for (size_t c = 0; c < cells.size(); ++c)
+    y << YAML::BeginMap << YAML::Key << "tracker" << YAML::Value << labels[c][0] << YAML::Key
+      << "target" << YAML::Value << labels[c][1] << YAML::Key << "scenario" << YAML::Value
+      << labels[c][2] << YAML::Key << "resolved" << YAML::Value << to_yaml(cells[c].scenario)
+      << YAML::EndMap;
+  y << YAML::EndSeq << YAML::EndMap;
+  const std::string resolved = std::string(y.c_str()) + "\n";
+  const fs::path record = fs::path(o.out) / "resolved.yaml";
+  if (fs::exists(record)) {
+    std::ifstream in(record);
+    const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (old != resolved)
+      throw Error(fmt::format("{}: holds a crossplay of other cells or settings; use another --out",
+                              o.out));
+  }
+  make_dirs(o.out);
+  write_file_atomic(record.string(), resolved);
+
+  size_t done = 0;
+  for (const auto& c : cells) done += fs::exists(cell_done_path(c));
+  fmt::print(
+      "crossplay: {} trackers x {} targets x {} scenarios = {} cells of {} episodes; {} "
+      "done before, {} jobs\n",
+      trackers.size(), targets.size(), settings.size(), cells.size(), episodes, done, o.jobs);
+  std::fflush(stdout);
+  play_cells(cells, labels, episodes, seed, o.jobs);
+
+  // Gather the cells in config order.
+  CsvWriter all((fs::path(o.out) / "crossplay.csv").string(), kEpisodeHeader);
+  CsvWriter pay(
+      (fs::path(o.out) / "payoff.csv").string(),
+      {"tracker", "target", "scenario", "n", "ar_mean", "ar_sd", "ar_se", "target_return_mean",
+       "target_return_sd", "target_return_se", "el_mean", "el_sd", "el_se"});
+  fmt::print("\n{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", "scenario", "tracker", "target",
+             "AR ± se", "target ± se", "EL ± se");
+  for (size_t c = 0; c < cells.size(); ++c) {
+    const auto rows = read_csv(cell_rows_path(cells[c]));
+    if (rows.empty() || rows[0] != kEpisodeHeader || int(rows.size()) != episodes + 1)
+      throw Error(cell_rows_path(cells[c]) +
+                  ": not a finished cell; delete its directory to replay it");
+    Moments m[3];
+    for (size_t r = 1; r < rows.size(); ++r) {
+      all.write(rows[r]);
+      for (int k = 0; k < 3; ++k) m[k].s.add(std::stod(rows[r][4 + k]));
+    }
+    auto row = pay.row();
+    row << labels[c][0] << labels[c][1] << labels[c][2] << episodes;
+    for (const auto& x : m) row << x.s.mean() << x.sd() << x.se();
+    fmt::print("{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", labels[c][2], labels[c][0],
+               labels[c][1], fmt::format("{:.1f} ± {:.1f}", m[0].s.mean(), m[0].se()),
+               fmt::format("{:.1f} ± {:.1f}", m[1].s.mean(), m[1].se()),
+               fmt::format("{:.0f} ± {:.0f}", m[2].s.mean(), m[2].se()));
+  }
+  fmt::print(
+      "\nresults in {0}/crossplay.csv (episodes) and {0}/payoff.csv (cells); "
+      "advat nash {0}/payoff.csv --where scenario=... solves the meta-game\n",
+      o.out);
+  return 0;
+}
+
+}  // namespace advat::cli
