@@ -9,9 +9,10 @@ if(TARGET cli_test)
       NO_ENTRY_PLUGIN="$<TARGET_FILE:advat_no_entry_plugin>")
 endif()
 
-# `advat nash` on the known-answer games of plugins/analysis, through the program.
-advat_test(nash_cli_test SOURCES nash_cli_test.cc LIBS advat_analysis_testing)
-if(TARGET nash_cli_test)
-  add_dependencies(nash_cli_test advat)
-  target_compile_definitions(nash_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+# `advat nash` on the known-answer games of plugins/analysis, and `advat crossplay`, through
+# the program.
+advat_test(analysis_cli_test SOURCES analysis_cli_test.cc LIBS advat_analysis_testing)
+if(TARGET analysis_cli_test)
+  add_dependencies(analysis_cli_test advat)
+  target_compile_definitions(analysis_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()

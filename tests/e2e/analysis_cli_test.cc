@@ -1,10 +1,13 @@
 // `advat nash` end to end: the known-answer games written as payoff tables, solved by the
 // built program, and its nash.csv / value.csv put through the same checks as the library's
 // answers; the bootstrap from an eval.csv-shaped table; bad tables as one-line errors.
+// `advat crossplay`: common random numbers, parallel = serial, resume, and its tables
+// feeding `advat nash`.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,10 +21,10 @@ namespace advat::analysis {
 namespace {
 namespace fs = std::filesystem;
 
-class NashCli : public ::testing::Test {
+class AnalysisCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("advat_nash_cli_" + std::to_string(::getpid()));
+    dir_ = fs::temp_directory_path() / ("advat_analysis_cli_" + std::to_string(::getpid()));
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -56,7 +59,7 @@ class NashCli : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(NashCli, ZeroSumKnownGames) {
+TEST_F(AnalysisCli, ZeroSumKnownGames) {
   for (const auto& g : known_zero_sum_games()) {
     const fs::path p = dir_ / (g.name + ".csv"), out = dir_ / g.name;
     write_payoff_csv(p.string(), g.a);
@@ -67,7 +70,7 @@ TEST_F(NashCli, ZeroSumKnownGames) {
   }
 }
 
-TEST_F(NashCli, GeneralSumKnownGames) {
+TEST_F(AnalysisCli, GeneralSumKnownGames) {
   for (const auto& g : known_general_sum_games()) {
     const fs::path p = dir_ / (g.name + ".csv"), out = dir_ / g.name;
     write_payoff_csv(p.string(), g.a, g.b);
@@ -80,7 +83,7 @@ TEST_F(NashCli, GeneralSumKnownGames) {
 
 // Rock-paper-scissors with noise, plus a dominated tracker D, in eval.csv's columns; the
 // payoff table is its summary.csv-style mean.
-TEST_F(NashCli, BootstrapFromAnEvalCsv) {
+TEST_F(AnalysisCli, BootstrapFromAnEvalCsv) {
   const auto& g = known_zero_sum_games()[4];  // dominated_row
   std::string episodes = "scenario,tracker,target,episode,ar\n";
   std::vector<std::vector<double>> sum(4, std::vector<double>(3, 0));
@@ -119,7 +122,7 @@ TEST_F(NashCli, BootstrapFromAnEvalCsv) {
   EXPECT_EQ(slurp(dir_ / "b1" / "nash.csv"), slurp(dir_ / "b2" / "nash.csv"));
 }
 
-TEST_F(NashCli, BadInputIsOneLine) {
+TEST_F(AnalysisCli, BadInputIsOneLine) {
   const std::string h = "tracker,target,ar_mean\n", out = " --out " + (dir_ / "bad").string();
   expect_user_error("nash " + file("m.csv", h + "A,X,1\nA,Y,2\nB,X,3\n") + out,
                     {"m.csv", "missing cell"});
@@ -133,6 +136,93 @@ TEST_F(NashCli, BadInputIsOneLine) {
   expect_user_error("nash " + file("g.csv", h + "A,X,1\nA,Y,2\n") + " --bootstrap 5" + out,
                     {"--episodes-csv"});
   EXPECT_FALSE(fs::exists(dir_ / "bad")) << "a failed nash must not write its output directory";
+}
+
+// ---- crossplay --------------------------------------------------------------------------
+
+constexpr const char* kCrossplay = R"(episodes: 4
+seed: 3
+scenarios:
+  - {label: Block, scenario: SRC/scenarios/grid_block_nav.yaml}
+trackers:
+  - {label: Oracle, policy: oracle}
+  - {label: Random, policy: random}
+  - {label: Ram, policy: rambler}
+targets:
+  - {label: Nav, policy: navigator}
+  - {label: Ram, policy: rambler}
+)";
+
+std::string with_source_root(std::string text) {
+  const std::string root = fs::current_path().string();
+  for (size_t p; (p = text.find("SRC")) != std::string::npos;) text.replace(p, 3, root);
+  return text;
+}
+
+TEST_F(AnalysisCli, CrossplayTablesParallelResumeAndNash) {
+  const std::string cfg = file("cp.yaml", with_source_root(kCrossplay));
+  const fs::path a = dir_ / "cp_a", b = dir_ / "cp_b";
+  const Result r = advat("crossplay " + cfg + " --jobs 2 --out " + a.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto rows = read_csv((a / "crossplay.csv").string());
+  ASSERT_EQ(rows.size(), 1u + 6 * 4);
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"tracker", "target", "scenario", "episode", "tracker_return",
+                                      "target_return", "el", "success"}));
+  // Common random numbers: the Oracle-Nav cell is `advat eval`'s episodes, same seed.
+  ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml --episodes 4 --seed 3 --out " +
+                  (dir_ / "ev").string())
+                .code,
+            0);
+  const auto ev = read_csv((dir_ / "ev" / "eval.csv").string());
+  for (int e = 0; e < 4; ++e) {
+    EXPECT_EQ(rows[1 + e][0] + rows[1 + e][1], "OracleNav");
+    EXPECT_EQ(rows[1 + e][4], ev[1 + e][7]) << "episode " << e;
+  }
+  // payoff.csv: mean, sample sd and standard error of each cell's rows.
+  const auto pay = read_csv((a / "payoff.csv").string());
+  ASSERT_EQ(pay.size(), 7u);
+  EXPECT_EQ(pay[0][4], "ar_mean");
+  double sum = 0, sq = 0;
+  for (int e = 0; e < 4; ++e) sum += std::stod(rows[5 + e][4]);
+  const double mean = sum / 4;
+  for (int e = 0; e < 4; ++e) sq += std::pow(std::stod(rows[5 + e][4]) - mean, 2);
+  EXPECT_NEAR(std::stod(pay[2][4]), mean, 1e-9);
+  EXPECT_NEAR(std::stod(pay[2][5]), std::sqrt(sq / 3), 1e-9);
+  EXPECT_NEAR(std::stod(pay[2][6]), std::sqrt(sq / 3) / 2, 1e-9);
+  // One job gives the same files; a resumed crossplay replays only the missing cells.
+  ASSERT_EQ(advat("crossplay " + cfg + " --out " + b.string()).code, 0);
+  EXPECT_EQ(slurp(a / "crossplay.csv"), slurp(b / "crossplay.csv"));
+  fs::remove_all(b / "cells" / "0_1_1");
+  fs::remove(b / "cells" / "0_2_0" / "done");
+  const Result resumed = advat("crossplay " + cfg + " --out " + b.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_NE(resumed.out.find("4 done before"), std::string::npos) << resumed.out;
+  EXPECT_EQ(slurp(a / "crossplay.csv"), slurp(b / "crossplay.csv"));
+  EXPECT_EQ(slurp(a / "payoff.csv"), slurp(b / "payoff.csv"));
+  expect_user_error("crossplay " + cfg + " episodes=5 --out " + b.string(),
+                    {b.string(), "another --out"});
+  // The tables are what `advat nash` reads.
+  const Result n = advat("nash " + (a / "payoff.csv").string() + " --bootstrap 20 --episodes-csv " +
+                         (a / "crossplay.csv").string() + " --out " + (dir_ / "cp_nash").string());
+  ASSERT_EQ(n.code, 0) << n.err;
+  const auto nash = read_csv((dir_ / "cp_nash" / "nash.csv").string());
+  EXPECT_EQ(nash[1][1], "Oracle");
+  EXPECT_NEAR(std::stod(nash[1][2]), 1.0, 1e-9) << "the oracle dominates the scripted trackers";
+}
+
+TEST_F(AnalysisCli, CrossplayConfigErrors) {
+  const std::string head = "episodes: 2\nscenarios: [{scenario: " + fs::current_path().string() +
+                           "/scenarios/grid_block_nav.yaml}]\n"
+                           "targets: [{label: Nav, policy: navigator}]\ntrackers:\n";
+  expect_user_error("crossplay " + file("u.yaml", head + "  - {label: O, polcy: oracle}\n"),
+                    {"u.yaml:5:", "unknown key 'polcy'", "did you mean 'policy'"});
+  expect_user_error("crossplay " + file("l.yaml", head + "  - {policy: oracle}\n"),
+                    {"l.yaml:5:", "label is required"});
+  expect_user_error(
+      "crossplay " + file("g.yaml", head + "  - {label: S, checkpoint: none/*.ckpt}\n"),
+      {"g.yaml:5:", "no checkpoint matches"});
+  expect_user_error("crossplay " + file("t.yaml", head), {"t.yaml", "'trackers' must be"});
 }
 
 }  // namespace
