@@ -251,6 +251,9 @@ int run_crossplay(const CrossplayOptions& o) {
                          (fs::path(o.out) / "cells" / fmt::format("{}_{}_{}", s, i, j)).string(),
                          load_scenario(settings[s].scenario, ov)});
         labels.push_back({trackers[i].label, targets[j].label, settings[s].label});
+        // Every agent and every scenario built once (checkpoints loaded), so that a missing
+        // or incompatible checkpoint fails before anything is written.
+        if ((s == 0 && (i == 0 || j == 0)) || (i == 0 && j == 0)) make_match(cells.back().scenario);
       }
 
   // The resolved cell list: a resumed crossplay must be the same one.

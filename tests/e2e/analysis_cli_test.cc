@@ -223,6 +223,12 @@ TEST_F(AnalysisCli, CrossplayConfigErrors) {
       "crossplay " + file("g.yaml", head + "  - {label: S, checkpoint: none/*.ckpt}\n"),
       {"g.yaml:5:", "no checkpoint matches"});
   expect_user_error("crossplay " + file("t.yaml", head), {"t.yaml", "'trackers' must be"});
+  const fs::path out = dir_ / "no_ckpt";
+  expect_user_error("crossplay " +
+                        file("c.yaml", head + "  - {label: L, checkpoint: /no/such.ckpt}\n") +
+                        " --out " + out.string(),
+                    {"/no/such.ckpt", "no such checkpoint"});
+  EXPECT_FALSE(fs::exists(out)) << "a failed crossplay must not write its output directory";
 }
 
 }  // namespace
