@@ -101,6 +101,18 @@ TEST(GeneralSum, SameSeedSameAnswer) {
   }
 }
 
+// A 5 x 5 coordination game (both get 1 on the diagonal) has 2^5 - 1 equilibria; the search
+// must return at least its five pure ones, every one certified.
+TEST(GeneralSum, EveryPureEquilibriumIsFound) {
+  const MatrixXd a = MatrixXd::Identity(5, 5);
+  const auto eqs = solve_general_sum(a, a);
+  for (int k = 0; k < 5; ++k)
+    EXPECT_TRUE(std::any_of(eqs.begin(), eqs.end(),
+                            [&](const Equilibrium& e) { return e.x(k) == 1 && e.y(k) == 1; }))
+        << "pure equilibrium " << k;
+  for (const auto& e : eqs) EXPECT_LE(nash_conv(a, a, e.x, e.y), 1e-9);
+}
+
 TEST(GeneralSum, ZeroSumGamesAgreeWithTheLp) {
   for (const auto& g : known_zero_sum_games()) {
     const auto eqs = solve_general_sum(g.a, -g.a);

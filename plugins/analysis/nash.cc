@@ -21,6 +21,8 @@ using ConstMap = Eigen::Map<const VectorXd>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 // Probabilities above this count as the support when equalising payoffs.
 constexpr double kSupport = 1e-7;
+// General-sum games up to this many cells also start from every pure profile.
+constexpr Eigen::Index kMaxPureStarts = 1024;
 
 // Payoffs mapped affinely onto [0, 1]: equilibria do not change, and the solver's
 // tolerances mean the same thing whatever the unit (AR in hundreds, win rates in 0-1).
@@ -311,14 +313,23 @@ std::vector<Equilibrium> solve_general_sum(const MatrixXd& a, const MatrixXd& b,
                                            const SolverOptions& o) {
   nlopt::srand(o.seed);
   Bilinear bl(a, b);
-  const int starts = o.starts > 0 ? o.starts : std::max<int>(64, 16 * int(bl.m + bl.n));
+  // Starts: the uniform profile; every pure profile, so that every pure equilibrium is found
+  // (the program is at its optimum there, and the first point evaluated is kept); then
+  // seeded random profiles.
+  const Eigen::Index pure = bl.m * bl.n <= kMaxPureStarts ? bl.m * bl.n : 0;
+  const int random = o.starts > 0 ? o.starts : std::max<int>(64, 16 * int(bl.m + bl.n));
+  const Eigen::Index starts = 1 + pure + random;
   std::vector<Equilibrium> found;
-  for (int k = 0; k < starts; ++k) {
-    Rng rng(derive_seed(o.seed, k));
-    const bool uniform = k == 0;
-    bl.solve(uniform ? VectorXd::Constant(bl.m, 1.0 / double(bl.m)) : random_simplex(rng, bl.m),
-             uniform ? VectorXd::Constant(bl.n, 1.0 / double(bl.n)) : random_simplex(rng, bl.n),
-             o.max_evaluations);
+  for (Eigen::Index k = 0; k < starts; ++k) {
+    VectorXd x0 = VectorXd::Constant(bl.m, 1.0 / double(bl.m)),
+             y0 = VectorXd::Constant(bl.n, 1.0 / double(bl.n));
+    if (k >= 1 && k <= pure) {
+      x0 = VectorXd::Unit(bl.m, (k - 1) / bl.n), y0 = VectorXd::Unit(bl.n, (k - 1) % bl.n);
+    } else if (k > pure) {
+      Rng rng(derive_seed(o.seed, uint64_t(k)));
+      x0 = random_simplex(rng, bl.m), y0 = random_simplex(rng, bl.n);
+    }
+    bl.solve(x0, y0, o.max_evaluations);
     std::string solver = "LD_SLSQP";
     for (int round = 0; round < 3 && bl.best_conv > o.tolerance && bl.polish(); ++round)
       if (round == 0) solver += "+support";

@@ -13,7 +13,7 @@ struct SolverOptions {
   // An answer is certified when its gap (NashConv) is at most tolerance x the payoff range.
   double tolerance = 1e-9;
   uint64_t seed = 1;        // general-sum multi-start points (and nlopt::srand)
-  int starts = 0;           // general-sum starting points; 0: max(64, 16 (m + n))
+  int starts = 0;           // general-sum random starts; 0: max(64, 16 (m + n))
   int max_evaluations = 0;  // per NLopt run; 0: 400 per variable + 2000
 };
 
@@ -39,7 +39,8 @@ struct Equilibrium {
   bool certified = false;
   std::string status;
 };
-// Equilibria found by the Mangasarian-Stone program from several seeded starts,
+// Equilibria found by the Mangasarian-Stone program from the uniform profile, every pure
+// profile (up to 1024 cells; then every pure equilibrium is found) and seeded random starts,
 // de-duplicated, certified ones only (an empty result means none was found), ordered by
 // row_value, then column_value, both descending.
 std::vector<Equilibrium> solve_general_sum(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
