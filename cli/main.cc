@@ -183,6 +183,11 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->type_name("MIN");
 
+  NashOptions nash;
+  auto* na = add_nash_command(app, nash);
+  CrossplayOptions crossplay;
+  auto* cp = add_crossplay_command(app, crossplay);
+
   try {
     // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
     for (int i = 1; i < argc; ++i) {
@@ -257,6 +262,8 @@ int main(int argc, char** argv) {
       tune.time_limit_minutes = time_limit_minutes;
       return run_tune(tune);
     }
+    if (na->parsed()) return run_nash(nash);
+    if (cp->parsed()) return run_crossplay(crossplay);
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);
