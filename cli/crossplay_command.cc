@@ -45,22 +45,6 @@ struct Cell {
   Scenario scenario;
 };
 
-std::string relative_to(const std::string& base_file, const std::string& p) {
-  const fs::path path(p);
-  return path.is_absolute()
-             ? p
-             : (fs::path(base_file).parent_path() / path).lexically_normal().string();
-}
-
-std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& n,
-                                     const std::string& path) {
-  std::vector<std::string> out;
-  if (!n.IsDefined()) return out;
-  if (!n.IsSequence()) throw Error(doc.where(n, path) + path + " must be a list of key=value");
-  for (const auto& x : n) out.push_back(x.Scalar());
-  return out;
-}
-
 YAML::Node nonempty_list(const ConfigDoc& doc, const YAML::Node& n, const std::string& key,
                          const char* what) {
   if (!n.IsSequence() || n.size() == 0)
@@ -94,8 +78,8 @@ std::vector<Agent> read_agents(const ConfigDoc& doc, const std::string& role) {
     const Params p = resolve_params(
         doc, list[i], path,
         {ParamSpec::String("label", "", "name in the tables (required)"),
-         ParamSpec::String("policy", "", "policy; default a3c with a checkpoint"),
-         ParamSpec::String("checkpoint", "", "weights of an a3c agent; may be a file pattern")},
+         ParamSpec::String("policy", "", "policy; default: the one that reads the checkpoint"),
+         ParamSpec::String("checkpoint", "", "a trained agent's checkpoint; may be a file pattern")},
         path, {"overrides"});
     const std::string label = p.get_string("label");
     if (label.empty()) throw Error(doc.where(list[i], path) + path + ".label is required");
@@ -103,16 +87,16 @@ std::vector<Agent> read_agents(const ConfigDoc& doc, const std::string& role) {
     const std::string ckpt = p.get_string("checkpoint");
     if (policy.empty() && ckpt.empty())
       throw Error(doc.where(list[i], path) + path + " needs a policy or a checkpoint");
-    if (policy.empty()) policy = "a3c";
     std::vector<std::string> extra;
     for (const auto& o : string_list(doc, list[i]["overrides"], path + ".overrides"))
       extra.push_back(role + "." + o);
     const auto files = ckpt.empty() ? std::vector<std::string>{""}
-                                    : expand_glob(relative_to(doc.source(), ckpt),
+                                    : expand_glob(resolve_relative(doc.source(), ckpt),
                                                   doc.where(list[i]["checkpoint"], path));
     for (const auto& f : files) {
+      // A checkpoint without a policy is played by the policy that reads it.
       Agent a{files.size() > 1 ? label + "@" + fs::path(f).stem().string() : label,
-              {role + ".policy=" + policy}};
+              {role + ".policy=" + (policy.empty() ? checkpoint_policy(f) : policy)}};
       if (!f.empty()) a.overrides.push_back(role + ".checkpoint=" + f);
       a.overrides.insert(a.overrides.end(), extra.begin(), extra.end());
       for (const auto& b : out)
@@ -138,7 +122,7 @@ std::vector<Setting> read_settings(const ConfigDoc& doc) {
         path, {"overrides"});
     if (p.get_string("scenario").empty())
       throw Error(doc.where(list[i], path) + path + ".scenario is required");
-    Setting s{p.get_string("label"), relative_to(doc.source(), p.get_string("scenario")),
+    Setting s{p.get_string("label"), resolve_relative(doc.source(), p.get_string("scenario")),
               string_list(doc, list[i]["overrides"], path + ".overrides")};
     if (s.label.empty()) s.label = fs::path(s.scenario).stem().string();
     out.push_back(std::move(s));

@@ -25,15 +25,6 @@ struct SettingSpec {
   std::vector<std::string> overrides;
 };
 
-std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& n,
-                                     const std::string& path) {
-  std::vector<std::string> out;
-  if (!n.IsDefined()) return out;
-  if (!n.IsSequence()) throw Error(doc.where(n, path) + path + " must be a list of key=value");
-  for (const auto& x : n) out.push_back(x.Scalar());
-  return out;
-}
-
 std::string required(const ConfigDoc& doc, const YAML::Node& n, const std::string& key,
                      const std::string& path) {
   if (!n[key].IsDefined() || !n[key].IsScalar())

@@ -13,17 +13,21 @@
 namespace advat::testing {
 
 // The backticked names in the first cell of each row of the first table under the heading
-// "## <file>...", in order. A name with "<...>" in it (`ar_mean_<run>`) is a pattern.
-inline std::vector<std::string> documented_columns(const std::string& file) {
-  std::ifstream in("docs/csv.md");
+// "## <file>..." (or "### <file>..."), in order. A name with "<...>" in it
+// (`ar_mean_<run>`) is a pattern.
+inline std::vector<std::string> documented_columns(const std::string& file,
+                                                   const std::string& doc = "docs/csv.md") {
+  std::ifstream in(doc);
   std::string line;
   bool in_section = false, in_table = false;
   std::vector<std::string> columns;
   const std::regex name("`([^`]+)`");
   while (std::getline(in, line)) {
-    if (line.rfind("## ", 0) == 0) {
+    if (line.rfind("##", 0) == 0) {
       if (in_section) break;
-      in_section = line.rfind("## " + file, 0) == 0;
+      const size_t title = line.find_first_not_of('#');
+      in_section = title != std::string::npos && line.compare(title, file.size() + 1,
+                                                              " " + file) == 0;
       continue;
     }
     if (!in_section) continue;
@@ -44,30 +48,38 @@ inline std::vector<std::string> documented_columns(const std::string& file) {
 }
 
 inline bool matches_documented(const std::string& column, const std::string& documented) {
-  const size_t open = documented.find('<');
-  if (open == std::string::npos) return column == documented;
-  const size_t close = documented.find('>', open);
-  const std::string prefix = documented.substr(0, open), suffix = documented.substr(close + 1);
-  return column.size() > prefix.size() + suffix.size() && column.rfind(prefix, 0) == 0 &&
-         column.compare(column.size() - suffix.size(), suffix.size(), suffix) == 0;
+  if (documented.find('<') == std::string::npos) return column == documented;
+  // Each "<...>" stands for one or more characters; everything else is literal.
+  std::string re;
+  for (size_t i = 0; i < documented.size(); ++i) {
+    if (documented[i] == '<') {
+      i = documented.find('>', i);
+      re += ".+";
+    } else {
+      if (std::string("\\^$.|?*+()[]{}").find(documented[i]) != std::string::npos) re += '\\';
+      re += documented[i];
+    }
+  }
+  return std::regex_match(column, std::regex(re));
 }
 
 // Every column of `header` is documented for `file`, and, where the document names exact
 // columns, in the document's order and all of them.
 inline void expect_documented_header(const std::string& file,
-                                     const std::vector<std::string>& header) {
-  const std::vector<std::string> doc = documented_columns(file);
-  ASSERT_FALSE(doc.empty()) << "docs/csv.md has no column table under '## " << file << "'";
+                                     const std::vector<std::string>& header,
+                                     const std::string& doc_file = "docs/csv.md") {
+  const std::vector<std::string> doc = documented_columns(file, doc_file);
+  ASSERT_FALSE(doc.empty()) << doc_file << " has no column table under '## " << file << "'";
   bool patterns = false;
   for (const auto& d : doc) patterns |= d.find('<') != std::string::npos;
   if (!patterns) {
-    EXPECT_EQ(header, doc) << file << ": the written header and docs/csv.md differ";
+    EXPECT_EQ(header, doc) << file << ": the written header and " << doc_file << " differ";
     return;
   }
   for (const auto& c : header) {
     bool found = false;
     for (const auto& d : doc) found |= matches_documented(c, d);
-    EXPECT_TRUE(found) << file << ": column '" << c << "' is not in docs/csv.md";
+    EXPECT_TRUE(found) << file << ": column '" << c << "' is not in " << doc_file;
   }
 }
 

@@ -351,6 +351,16 @@ void check_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& 
       throw unknown_key(doc, kv.first, child_path(path, kv.first.Scalar()), owner, known);
 }
 
+std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& list,
+                                     const std::string& path) {
+  std::vector<std::string> out;
+  if (!list.IsDefined()) return out;
+  if (!list.IsSequence())
+    throw Error(doc.where(list, path) + path + " must be a list of key=value");
+  for (const auto& x : list) out.push_back(x.Scalar());
+  return out;
+}
+
 std::string resolve_relative(const std::string& base_file, const std::string& path) {
   const fs::path p(path);
   if (p.is_absolute()) return path;

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "advat/csv.h"
+#include "csv_docs.h"
 #include "advat/rng.h"
 #include "analysis/analysis_testing.h"
 
@@ -113,6 +114,8 @@ TEST_F(AnalysisCli, BootstrapFromAnEvalCsv) {
   EXPECT_LT(hi - lo, 0.3);
   const auto nash = read_csv((dir_ / "b1" / "nash.csv").string());
   ASSERT_EQ(nash.size(), 8u);
+  advat::testing::expect_documented_header("value.csv", value[0]);
+  advat::testing::expect_documented_header("nash.csv", nash[0]);
   EXPECT_EQ(nash[4][1], "T3");
   EXPECT_EQ(std::stod(nash[4][4]), 0.0) << "the dominated tracker is never in the support";
   EXPECT_GT(std::stod(nash[1][4]), 0.9);
@@ -166,9 +169,7 @@ TEST_F(AnalysisCli, CrossplayTablesParallelResumeAndNash) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto rows = read_csv((a / "crossplay.csv").string());
   ASSERT_EQ(rows.size(), 1u + 6 * 4);
-  EXPECT_EQ(rows[0],
-            (std::vector<std::string>{"tracker", "target", "scenario", "episode", "tracker_return",
-                                      "target_return", "el", "success"}));
+  advat::testing::expect_documented_header("crossplay.csv", rows[0]);
   // Common random numbers: the Oracle-Nav cell is `advat eval`'s episodes, same seed.
   ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml --episodes 4 --seed 3 --out " +
                   (dir_ / "ev").string())
@@ -182,6 +183,7 @@ TEST_F(AnalysisCli, CrossplayTablesParallelResumeAndNash) {
   // payoff.csv: mean, sample sd and standard error of each cell's rows.
   const auto pay = read_csv((a / "payoff.csv").string());
   ASSERT_EQ(pay.size(), 7u);
+  advat::testing::expect_documented_header("payoff.csv", pay[0]);
   EXPECT_EQ(pay[0][4], "ar_mean");
   double sum = 0, sq = 0;
   for (int e = 0; e < 4; ++e) sum += std::stod(rows[5 + e][4]);

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "advat/csv.h"
+#include "csv_docs.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -121,6 +122,8 @@ TEST(Sweep, ShardsAndMpiRanksWriteTheTablesOfOneProcess) {
   ASSERT_EQ(sh(experiment(out, " --merge"), log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("paired differences"), std::string::npos);
   expect_same_tables(reference(), out);
+  for (const char* t : {"trials.csv", "arms.csv", "paired.csv", "table.csv"})
+    advat::testing::expect_documented_header(t, advat::read_csv((out / t).string())[0]);
 #ifdef ADVAT_TEST_MPI
   // Under mpirun every rank takes its share by itself; rank 0 waits and writes the tables.
   const fs::path mpi = scratch() / "mpi";
@@ -215,6 +218,7 @@ TEST(Tune, TinyTuneWritesARowPerPointAndRerunsFromItsPoints) {
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"point", "learner.rollout_steps", "objective",
                                                "ci_lo", "ci_hi", "n", "seconds", "best"}));
+  advat::testing::expect_documented_header("trials.csv", rows[0], "docs/tune.md");
   for (size_t r = 1; r < rows.size(); ++r) {
     EXPECT_EQ(rows[r][0], "p000" + std::to_string(r - 1));
     const int steps = std::stoi(rows[r][1]);

@@ -84,6 +84,9 @@ Error unknown_key(const ConfigDoc& doc, const YAML::Node& key_node, const std::s
 // error if `map` is not a map.
 void check_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
                 const std::string& owner, const std::vector<std::string>& known);
+// A YAML list of key=value overrides at `path` (absent: none).
+std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& list,
+                                     const std::string& path);
 // A path written in a config file is relative to that file (absolute paths stay).
 std::string resolve_relative(const std::string& base_file, const std::string& path);
 
