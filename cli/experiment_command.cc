@@ -63,13 +63,26 @@ std::string required(const ConfigDoc& doc, const YAML::Node& n, const std::strin
   return n[key].Scalar();
 }
 
+// The experiment's `profile:` as the override that hands it to every run and every evaluation
+// setting (a run's or setting's own overrides, applied after it, may still change it).
+std::vector<std::string> profile_override(const ConfigDoc& doc, const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return {};
+  const std::vector<std::string> known = known_profiles();
+  if (!n.IsScalar() || std::find(known.begin(), known.end(), n.Scalar()) == known.end())
+    throw Error(fmt::format("{}'profile' must be one of {}, got {}{}", doc.where(n, "profile"),
+                            fmt::join(known, ", "), n.IsScalar() ? "'" + n.Scalar() + "'" : "a map or list",
+                            n.IsScalar() ? did_you_mean(n.Scalar(), known) : ""));
+  return {"profile=" + n.Scalar()};
+}
+
 }  // namespace
 
 int run_experiment(const ExperimentOptions& o) {
   ConfigDoc doc = ConfigDoc::load_file(o.config);
   doc.apply_overrides(o.overrides);
   const YAML::Node& root = doc.root();
-  check_keys(doc, root, "experiment", {"description", "runs", "evaluate"});
+  check_keys(doc, root, "experiment", {"description", "profile", "runs", "evaluate"});
+  const std::vector<std::string> profile = profile_override(doc, root["profile"]);
 
   std::vector<RunSpec> runs;
   const YAML::Node rn = root["runs"];
@@ -127,7 +140,8 @@ int run_experiment(const ExperimentOptions& o) {
   for (const auto& r : runs) {
     TrainOptions t;
     t.inputs.files = {r.config};
-    t.inputs.overrides = r.overrides;
+    t.inputs.overrides = profile;
+    t.inputs.overrides.insert(t.inputs.overrides.end(), r.overrides.begin(), r.overrides.end());
     t.out = (fs::path(o.out) / r.name).string();
     t.workers = o.workers;
     t.budget = o.budget;
@@ -148,7 +162,8 @@ int run_experiment(const ExperimentOptions& o) {
   for (size_t si = 0; si < settings.size(); ++si) {
     const auto& st = settings[si];
     for (size_t ri = 0; ri < runs.size(); ++ri) {
-      std::vector<std::string> ov = st.overrides;
+      std::vector<std::string> ov = profile;
+      ov.insert(ov.end(), st.overrides.begin(), st.overrides.end());
       const std::string ckpt = (fs::path(o.out) / runs[ri].name / "best.ckpt").string();
       ov.insert(ov.end(), {"tracker.policy=a3c", "tracker.checkpoint=" + ckpt,
                            "tracker.label=" + runs[ri].name});
@@ -159,6 +174,7 @@ int run_experiment(const ExperimentOptions& o) {
                    "target.label=" + st.target});
       Scenario s = load_scenario(st.scenario, ov);
       s.source = fmt::format("{}_{}_{}", st.map, st.target, runs[ri].name);
+      write_resolved(s, (fs::path(o.out) / ("resolved-" + s.source + ".yaml")).string());
       scenarios.push_back(std::move(s));
       which.push_back({si, ri});
     }

@@ -4,12 +4,22 @@
 #include <cstdio>
 #include <type_traits>
 
+#include "advat/config.h"
 #include "advat/match.h"
 #include "advat/registry.h"
 #include "commands.h"
 
 namespace advat::cli {
 namespace {
+
+// "10 (code: 11)": the plain default and the default under each profile that declares one.
+std::string defaults_of(const ParamSpec& p, bool md) {
+  const char* q = md ? "`" : "";
+  std::string s = fmt::format("{}{}{}", q, format_param_value(p.default_value), q);
+  for (const auto& [profile, v] : p.profile_defaults)
+    s += fmt::format(" ({}: {}{}{})", profile, q, format_param_value(v), q);
+  return s;
+}
 
 void print_params(const ParamSpecs& specs, bool md) {
   for (const auto& p : specs) {
@@ -20,11 +30,11 @@ void print_params(const ParamSpecs& specs, bool md) {
     else if (p.type == ParamType::kChoice)
       range = fmt::format("{}", fmt::join(p.choices, "|"));
     if (md)
-      fmt::print("| `{}` | {} | `{}` | {} | {} |\n", p.name, param_type_name(p.type),
-                 format_param_value(p.default_value), range, p.help);
+      fmt::print("| `{}` | {} | {} | {} | {} |\n", p.name, param_type_name(p.type),
+                 defaults_of(p, md), range, p.help);
     else
       fmt::print("    {:<18} {:<7} {:<10} {:<20} {}\n", p.name, param_type_name(p.type),
-                 format_param_value(p.default_value), range, p.help);
+                 defaults_of(p, md), range, p.help);
   }
 }
 
@@ -87,6 +97,10 @@ int run_list(bool md) {
       md ? "\n## episode\n\n| param | type | default | range | meaning |\n|---|---|---|---|---|\n"
          : "\nepisode (2D defaults):\n");
   print_params(EpisodeRules::specs(WorldFamily::kGrid2d), md);
+  fmt::print(fmt::runtime(md ? "\n## profiles\n\n{}\n" : "\nprofiles:\n  {}\n"),
+             fmt::format("A scenario's `profile:` (default {}) picks the defaults of the parameters "
+                         "it does not set; \"(code: x)\" above is a default under `code`. Known: {}",
+                         kDefaultProfile, fmt::join(known_profiles(), ", ")));
   return 0;
 }
 

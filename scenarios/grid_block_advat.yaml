@@ -18,4 +18,4 @@ target:
   entropy: 0.2            # paper: lambda_2 = 0.2 in 2D
 episode:
   max_steps: 500
-  lost_steps: 10
+  # lost_steps from the profile: paper 10 consecutive steps with rho > rho_max, code 11

@@ -12,4 +12,4 @@ target:
   policy: rambler
 episode:
   max_steps: 500
-  lost_steps: 10
+  # lost_steps from the profile: paper 10 consecutive steps with rho > rho_max, code 11

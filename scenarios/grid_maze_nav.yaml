@@ -12,4 +12,4 @@ target:
   policy: navigator
 episode:
   max_steps: 500
-  lost_steps: 10       # paper: lost for 10 consecutive steps (rho > rho_max)
+  # lost_steps from the profile: paper 10 consecutive steps with rho > rho_max, code 11

@@ -22,8 +22,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kTopLevelKeys = {"world",  "reward",  "tracker",
-                                                "target", "episode", "plugins"};
+const std::vector<std::string> kTopLevelKeys = {"profile", "world",   "reward", "tracker",
+                                                "target",  "episode", "plugins"};
 constexpr const char* kCommandLine = "command line '";
 
 std::string join(const std::vector<std::string>& names) {
@@ -179,7 +179,8 @@ std::vector<std::string> load_plugins(const ConfigDoc& doc, const YAML::Node& li
 }
 
 // Resolves one agent block: tracker: {policy: name, ...params}.
-Component resolve_agent(const ConfigDoc& doc, Role role, const WorldSpec& world_spec) {
+Component resolve_agent(const ConfigDoc& doc, Role role, const WorldSpec& world_spec,
+                        const std::string& profile) {
   const std::string path = role_name(role);
   const YAML::Node block = doc.root()[path];
   check_map(doc, block, path, "policy: <name> plus its parameters");
@@ -198,7 +199,7 @@ Component resolve_agent(const ConfigDoc& doc, Role role, const WorldSpec& world_
   if (e.adapt_defaults) e.adapt_defaults(world_spec, specs);
   if (e.adapt_role_defaults) e.adapt_role_defaults(role, world_spec, specs);
   const std::string owner = fmt::format("{} policy '{}'", path, e.name);
-  return {e.name, resolve_params(doc, block, path, specs, owner, {"policy"})};
+  return {e.name, resolve_params(doc, block, path, specs, owner, {"policy"}, profile)};
 }
 
 YAML::Node emit_value(const ParamValue& v) {
@@ -221,12 +222,43 @@ void emit_params(YAML::Node& out, const Params& p, const ParamSpecs* specs) {
     if (!done.count(k)) out[k] = emit_value(v);
 }
 
+// The scenario's `profile:`, checked against the profiles the registered specs declare.
+std::string resolve_profile(const ConfigDoc& doc, const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return kDefaultProfile;
+  const std::vector<std::string> known = known_profiles();
+  if (!node.IsScalar() || std::find(known.begin(), known.end(), node.Scalar()) == known.end())
+    throw Error(fmt::format("{}'profile' must be one of {}, got {}{}", doc.where(node, "profile"),
+                            join(known), kind_of(node),
+                            node.IsScalar() ? did_you_mean(node.Scalar(), known) : ""));
+  return node.Scalar();
+}
+
+template <typename Entry>
+void add_profiles(const Table<Entry>& table, std::set<std::string>& out) {
+  for (const auto& n : table.names())
+    for (const ParamSpec& s : table.get(n).params)
+      for (const auto& [p, v] : s.profile_defaults) out.insert(p);
+}
+
 template <typename Entry>
 const ParamSpecs* specs_of(const Table<Entry>& table, const std::string& name) {
   return table.has(name) ? &table.get(name).params : nullptr;
 }
 
 }  // namespace
+
+std::vector<std::string> known_profiles() {
+  std::set<std::string> out = {kDefaultProfile};
+  const Registry& reg = Registry::global();
+  add_profiles(reg.worlds, out);
+  add_profiles(reg.rewards, out);
+  add_profiles(reg.policies, out);
+  add_profiles(reg.learners, out);
+  for (WorldFamily f : {WorldFamily::kGrid2d, WorldFamily::kPhysics3d})
+    for (const ParamSpec& s : EpisodeRules::specs(f))
+      for (const auto& [p, v] : s.profile_defaults) out.insert(p);
+  return {out.begin(), out.end()};
+}
 
 // ---------------------------------------------------------------------------------------------
 // ConfigDoc
@@ -337,8 +369,8 @@ std::string ConfigDoc::where(const YAML::Node& node, const std::string& path) co
 
 Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
                       const ParamSpecs& specs, const std::string& owner,
-                      const std::vector<std::string>& reserved) {
-  Params out = Params::defaults(specs, owner);
+                      const std::vector<std::string>& reserved, const std::string& profile) {
+  Params out = Params::defaults(specs, owner, profile);
   if (!block.IsDefined() || block.IsNull()) return out;
   check_map(doc, block, path, "the parameters of " + owner);
   std::vector<std::string> known;
@@ -399,12 +431,14 @@ Scenario resolve_scenario(const ConfigDoc& doc) {
   s.source = doc.source();
   Registry& reg = Registry::global();
   s.plugins = load_plugins(doc, root["plugins"]);
+  s.profile = resolve_profile(doc, root["profile"]);  // after plugins: they may declare profiles
 
   const YAML::Node world = root["world"];
   check_map(doc, world, "world", "name: <world> plus its parameters");
   const WorldEntry& we = lookup(doc, reg.worlds, world, "world", "name");
   const std::string world_owner = "world '" + we.name + "'";
-  s.world = {we.name, resolve_params(doc, world, "world", we.params, world_owner, {"name"})};
+  s.world = {we.name,
+             resolve_params(doc, world, "world", we.params, world_owner, {"name"}, s.profile)};
   s.world_spec = guarded(doc, world, "world", world_owner, [&] {
     std::unique_ptr<World> w = we.make(s.world.params);
     if (!w) throw Error("its factory returned nothing");
@@ -417,12 +451,13 @@ Scenario resolve_scenario(const ConfigDoc& doc) {
   ParamSpecs reward_specs = re.params;
   if (re.adapt_defaults) re.adapt_defaults(s.world_spec, reward_specs);
   s.reward = {re.name, resolve_params(doc, reward, "reward", reward_specs,
-                                      "reward '" + re.name + "'", {"name"})};
+                                      "reward '" + re.name + "'", {"name"}, s.profile)};
 
-  for (Role r : kRoles) s.agent[r] = resolve_agent(doc, r, s.world_spec);
+  for (Role r : kRoles) s.agent[r] = resolve_agent(doc, r, s.world_spec, s.profile);
 
   s.episode = {"", resolve_params(doc, root["episode"], "episode",
-                                  EpisodeRules::specs(s.world_spec.family), "episode", {})};
+                                  EpisodeRules::specs(s.world_spec.family), "episode", {},
+                                  s.profile)};
   return s;
 }
 
@@ -440,6 +475,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 YAML::Node to_yaml(const Scenario& s) {
   Registry& reg = Registry::global();
   YAML::Node root(YAML::NodeType::Map);
+  root["profile"] = s.profile;
   YAML::Node world(YAML::NodeType::Map);
   world["name"] = s.world.name;
   emit_params(world, s.world.params, specs_of(reg.worlds, s.world.name));

@@ -8,11 +8,13 @@ namespace advat {
 
 ParamSpecs EpisodeRules::specs(WorldFamily family) {
   const bool grid = family == WorldFamily::kGrid2d;
+  ParamSpec lost_steps = ParamSpec::Int("lost_steps", grid ? 10 : 20, 1, 1000000,
+                                        "the episode terminates after this many consecutive lost "
+                                        "steps (2D paper: 10; the reference code ends at 11)");
+  if (grid) lost_steps.profile("code", int64_t{11});
   return {
       ParamSpec::Int("max_steps", 500, 1, 1000000, "episode length limit (truncation)"),
-      ParamSpec::Int("lost_steps", grid ? 10 : 20, 1, 1000000,
-                     "the episode terminates after this many consecutive lost steps "
-                     "(2D paper: 10; the reference code ends at 11)"),
+      lost_steps,
       ParamSpec::Choice("lost_rule", grid ? "distance" : "reward", {"distance", "reward"},
                         "what makes a step lost: rho > lost_distance, or tracker reward <= "
                         "lost_reward (3D reference code)"),

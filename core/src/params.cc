@@ -34,23 +34,33 @@ std::string format_param_value(const ParamValue& v) {
 
 ParamSpec ParamSpec::Int(std::string name, int64_t def, int64_t min, int64_t max,
                          std::string help) {
-  ParamSpec s{std::move(name), ParamType::kInt, def, double(min), double(max), {}, std::move(help)};
+  ParamSpec s{std::move(name), ParamType::kInt, def, double(min), double(max), {}, std::move(help), {}};
   return s;
 }
 ParamSpec ParamSpec::Double(std::string name, double def, double min, double max,
                             std::string help) {
-  return {std::move(name), ParamType::kDouble, def, min, max, {}, std::move(help)};
+  return {std::move(name), ParamType::kDouble, def, min, max, {}, std::move(help), {}};
 }
 ParamSpec ParamSpec::Bool(std::string name, bool def, std::string help) {
-  return {std::move(name), ParamType::kBool, def, 0, 1, {}, std::move(help)};
+  return {std::move(name), ParamType::kBool, def, 0, 1, {}, std::move(help), {}};
 }
 ParamSpec ParamSpec::String(std::string name, std::string def, std::string help) {
-  return {std::move(name), ParamType::kString, std::move(def), 0, 0, {}, std::move(help)};
+  return {std::move(name), ParamType::kString, std::move(def), 0, 0, {}, std::move(help), {}};
 }
 ParamSpec ParamSpec::Choice(std::string name, std::string def, std::vector<std::string> choices,
                             std::string help) {
   return {std::move(name),    ParamType::kChoice, std::move(def), 0, 0,
-          std::move(choices), std::move(help)};
+          std::move(choices), std::move(help), {}};
+}
+
+ParamSpec& ParamSpec::profile(const std::string& profile_name, ParamValue value) {
+  profile_defaults[profile_name] = std::move(value);
+  return *this;
+}
+
+const ParamValue& ParamSpec::default_for(const std::string& profile_name) const {
+  auto it = profile_defaults.find(profile_name);
+  return it == profile_defaults.end() ? default_value : it->second;
 }
 
 std::string ParamSpec::expected() const {
@@ -102,20 +112,28 @@ std::string ParamSpec::check(const ParamValue& v) const {
   return "?";
 }
 
-void set_default(ParamSpecs& specs, const std::string& name, ParamValue value) {
-  for (auto& s : specs) {
-    if (s.name == name) {
-      s.default_value = std::move(value);
-      return;
-    }
-  }
-  throw Error("set_default: no parameter '" + name + "'");
+namespace {
+
+ParamSpec& spec_named(ParamSpecs& specs, const std::string& name, const char* caller) {
+  for (auto& s : specs)
+    if (s.name == name) return s;
+  throw Error(std::string(caller) + ": no parameter '" + name + "'");
 }
 
-Params Params::defaults(const ParamSpecs& specs, std::string owner) {
+}  // namespace
+
+void set_default(ParamSpecs& specs, const std::string& name, ParamValue value) {
+  spec_named(specs, name, "set_default").default_value = std::move(value);
+}
+
+void clear_profile_defaults(ParamSpecs& specs, const std::string& name) {
+  spec_named(specs, name, "clear_profile_defaults").profile_defaults.clear();
+}
+
+Params Params::defaults(const ParamSpecs& specs, std::string owner, const std::string& profile) {
   Params p(std::move(owner));
   for (const auto& s : specs) {
-    ParamValue v = s.default_value;
+    ParamValue v = s.default_for(profile);
     if (s.type == ParamType::kDouble)
       if (auto* i = std::get_if<int64_t>(&v)) v = double(*i);
     p.set(s.name, v);

@@ -28,6 +28,14 @@ std::string relative_to(const std::string& config_path, const std::string& p) {
   return (fs::path(config_path).parent_path() / path).lexically_normal().string();
 }
 
+// `profile=X` picks the profile of every scenario of the run: training, validation and test.
+std::vector<std::string> profile_overrides(const std::vector<std::string>& scenario_overrides) {
+  std::vector<std::string> out;
+  for (const auto& o : scenario_overrides)
+    if (o.rfind("profile=", 0) == 0) out.push_back(o);
+  return out;
+}
+
 std::string scalar_string(const ConfigDoc& doc, const YAML::Node& n, const std::string& path,
                           const std::string& what) {
   if (!n.IsDefined() || !n.IsScalar())
@@ -83,7 +91,8 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   if (v.get_string("scenario").empty())
     throw Error(doc.where(root["validation"], "validation") +
                 "validation.scenario is required (paper: block maps against the Nav target)");
-  run.validation = load_scenario(relative_to(path, v.get_string("scenario")));
+  const std::vector<std::string> profile = profile_overrides(scenario_overrides);
+  run.validation = load_scenario(relative_to(path, v.get_string("scenario")), profile);
   run.validation_episodes = int(v.get_int("episodes"));
   run.validation_every = v.get_int("every");
 
@@ -102,8 +111,10 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
       throw Error(doc.where(test, "test.scenarios") +
                   "test.scenarios must be a list of scenario files");
     for (size_t i = 0; i < list.size(); ++i)
-      run.test.push_back(load_scenario(relative_to(
-          path, scalar_string(doc, list[i], "test.scenarios", "a scenario file path"))));
+      run.test.push_back(load_scenario(
+          relative_to(path,
+                      scalar_string(doc, list[i], "test.scenarios", "a scenario file path")),
+          profile));
     if (test["episodes"].IsDefined()) {
       try {
         run.test_episodes = test["episodes"].as<int>();

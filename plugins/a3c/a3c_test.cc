@@ -309,5 +309,20 @@ TEST(A3cPolicy, CheckpointErrorsAreClear) {
   fs::remove_all(dir);
 }
 
+// `profile=code` on a training's command line reaches its validation and test scenarios too.
+TEST(TrainConfig, ProfileOverrideReachesEveryScenario) {
+  TrainRun run = load_train_config("configs/quick_2d.yaml", {"profile=code"});
+  EXPECT_EQ(run.train.profile, "code");
+  EXPECT_EQ(run.validation.profile, "code");
+  ASSERT_FALSE(run.test.empty());
+  for (const Scenario& t : run.test) {
+    EXPECT_EQ(t.profile, "code") << t.source;
+    EXPECT_EQ(t.episode.params.get_int("lost_steps"), 11) << t.source;
+  }
+  TrainRun paper = load_train_config("configs/quick_2d.yaml", {});
+  EXPECT_EQ(paper.validation.profile, "paper");
+  EXPECT_EQ(paper.validation.episode.params.get_int("lost_steps"), 10);
+}
+
 }  // namespace
 }  // namespace advat::a3c

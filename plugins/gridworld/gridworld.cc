@@ -40,11 +40,16 @@ ParamSpecs GridWorldConfig::specs() {
       ParamSpec::Choice("start", "paper", {"paper", "code"},
                         "target start: paper = a free cell of the 3x3 block around the tracker "
                         "(not its own cell); code = a free cell of the 2x2 block that includes "
-                        "the tracker's cell"),
+                        "the tracker's cell")
+          .profile("code", std::string("code")),
       ParamSpec::Int("view", 13, 1, 201, "side of the square egocentric window, odd"),
       ParamSpec::Choice("encoding", "raw", {"raw", "onehot"},
                         "raw = 1 channel of cell codes 0/1/2/4 (summed where agents share a "
                         "cell); onehot = 3 channels obstacle/tracker/target"),
+      ParamSpec::Choice("shared_cell", "sum", {"sum", "own"},
+                        "view of a cell both agents stand on: sum = both codes (6); own = only "
+                        "the observer's own code, the other agent hidden (reference code)")
+          .profile("code", std::string("own")),
       ParamSpec::Bool("noop", false,
                       "add a 5th action 'stay' for both agents (the paper has 4 moves)"),
   };
@@ -60,6 +65,7 @@ GridWorldConfig GridWorldConfig::from(const Params& p) {
   c.start = p.get_string("start") == "code" ? StartRule::kCode : StartRule::kPaper;
   c.view = static_cast<int>(p.get_int("view"));
   c.encoding = p.get_string("encoding") == "onehot" ? Encoding::kOnehot : Encoding::kRaw;
+  c.shared_cell = p.get_string("shared_cell") == "own" ? SharedCell::kOwn : SharedCell::kSum;
   c.noop = p.get_bool("noop");
   c.validate();
   return c;
@@ -221,7 +227,9 @@ void GridWorld::observe(Role r, float* out) const {
     std::memcpy(out + row * v, src + size_t(row) * padded_w_, sizeof(float) * v);
   }
   const int dx = peer.x - self.x, dy = peer.y - self.y;
-  const bool peer_visible = std::abs(dx) <= h && std::abs(dy) <= h;
+  const bool hidden_on_self =
+      dx == 0 && dy == 0 && cfg_.shared_cell == GridWorldConfig::SharedCell::kOwn;
+  const bool peer_visible = std::abs(dx) <= h && std::abs(dy) <= h && !hidden_on_self;
   const int centre = h * v + h, peer_at = (dy + h) * v + (dx + h);
   if (cfg_.encoding == GridWorldConfig::Encoding::kRaw) {
     // Agents stand on free cells (code 0), so adding codes gives 2, 4, or 6 when shared.

@@ -17,8 +17,8 @@
 
 namespace advat::gridworld {
 
-// Cell codes of the paper; the raw observation shows their sum, so an agent sharing a cell
-// with the other one shows 6.
+// Cell codes of the paper. Where both agents share a cell the raw observation shows their sum
+// (6) by default, or only the observer's own code (SharedCell::kOwn, reference code).
 inline constexpr float kCodeFree = 0, kCodeObstacle = 1, kCodeTracker = 2, kCodeTarget = 4;
 
 // Moves in action-index order; the fifth, "stay", exists only with noop = true.
@@ -33,6 +33,10 @@ struct GridWorldConfig {
   // kRaw: 1 channel of summed cell codes (reference code). kOnehot: 3 channels
   // obstacle / tracker / target, each 0 or 1.
   enum class Encoding { kRaw, kOnehot };
+  // What an agent sees on its own cell when the other agent stands there too. kSum: both
+  // (codes added, 6; both onehot channels). kOwn: only itself, the other agent is hidden
+  // (reference code: the observer's code overwrites the cell).
+  enum class SharedCell { kSum, kOwn };
 
   MapKind map = MapKind::kBlock;
   int size = 80;                  // interior side of a block map; maze side is (size/2)*2+1
@@ -42,6 +46,7 @@ struct GridWorldConfig {
   StartRule start = StartRule::kPaper;
   int view = 13;  // odd window side
   Encoding encoding = Encoding::kRaw;
+  SharedCell shared_cell = SharedCell::kSum;
   bool noop = false;  // adds action 4 "stay" for both agents
 
   static ParamSpecs specs();

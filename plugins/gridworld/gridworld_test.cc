@@ -254,6 +254,45 @@ TEST(GridWindow, SharedCellShowsBothCodes) {
   EXPECT_EQ(obs[2 * 169 + kHalf * kView + kHalf], 1.f);
 }
 
+TEST(GridWindow, SharedCellOwnShowsOnlyTheObserver) {
+  for (Encoding enc : {Encoding::kRaw, Encoding::kOnehot}) {
+    GridWorldConfig c;
+    c.encoding = enc;
+    c.shared_cell = GridWorldConfig::SharedCell::kOwn;
+    GridWorld w(c);
+    w.set_state(room(), {5, 5}, {5, 5});
+    for (Role r : kRoles) {
+      const auto obs = observe(w, r);
+      const int centre = kHalf * kView + kHalf;
+      const float own = r == Role::kTracker ? kCodeTracker : kCodeTarget;
+      if (enc == Encoding::kRaw) {
+        EXPECT_EQ(obs[centre], own) << role_name(r);
+      } else {
+        EXPECT_EQ(obs[169 * (r == Role::kTracker ? 1 : 2) + centre], 1.f) << role_name(r);
+        EXPECT_EQ(obs[169 * (r == Role::kTracker ? 2 : 1) + centre], 0.f) << role_name(r);
+      }
+    }
+    // One cell apart, each sees the other as before.
+    w.set_state(room(), {5, 5}, {6, 5});
+    GridWorldConfig sum_cfg = c;
+    sum_cfg.shared_cell = GridWorldConfig::SharedCell::kSum;
+    GridWorld sum(sum_cfg);
+    sum.set_state(room(), {5, 5}, {6, 5});
+    for (Role r : kRoles) EXPECT_EQ(observe(w, r), observe(sum, r)) << role_name(r);
+  }
+}
+
+TEST(GridWorld, CodeProfileDefaults) {
+  const WorldEntry& e = Registry::global().worlds.get("gridworld");
+  const Params code = Params::defaults(e.params, "world 'gridworld'", "code");
+  EXPECT_EQ(code.get_string("start"), "code");
+  EXPECT_EQ(code.get_string("shared_cell"), "own");
+  const Params paper = Params::defaults(e.params, "world 'gridworld'");
+  EXPECT_EQ(paper.get_string("start"), "paper");
+  EXPECT_EQ(paper.get_string("shared_cell"), "sum");
+  EXPECT_EQ(GridWorldConfig::from(code).shared_cell, GridWorldConfig::SharedCell::kOwn);
+}
+
 TEST(GridWindow, OnehotChannelsSplitTheRawCodes) {
   GridWorldConfig c;
   c.encoding = Encoding::kOnehot;

@@ -4,3 +4,6 @@ advat_test(opponents_test SOURCES opponents_test.cc LIBS advat_opponents)
 # On the real 2D world through the registry and Match (gridworld is a sibling plugin).
 advat_test(opponents_gridworld_test SOURCES opponents_gridworld_test.cc
            LIBS advat_opponents advat_rewards advat_gridworld)
+# The `code` profile against the reference code's statistics (reads scenarios/).
+advat_test(fidelity_test SOURCES fidelity_test.cc
+           LIBS advat_opponents advat_rewards advat_gridworld)

@@ -1,28 +1,35 @@
 #include "opponents/astar.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 
 namespace advat::opponents {
 namespace {
 
-// A strict total order, so the node popped next is the same whatever the heap
-// implementation: lowest f, then lowest h (the one nearer the goal), then lowest index.
-struct Worse {
-  template <typename N>
-  bool operator()(const N& a, const N& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.h != b.h) return a.h > b.h;
-    return a.idx > b.idx;
-  }
-};
-
 constexpr int kDx[4] = {0, 0, -1, 1};
 constexpr int kDy[4] = {-1, 1, 0, 0};
 
-int manhattan(Cell a, Cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); }
-
 }  // namespace
+
+// A strict total order, so the node popped next is the same whatever the heap
+// implementation. Manhattan: lowest f, then lowest h (nearer the goal), then lowest index.
+// Euclidean: lowest f, then lowest g (the reference code's node order), then first pushed.
+bool AStar::Worse::operator()(const Node& a, const Node& b) const {
+  if (a.f != b.f) return a.f > b.f;
+  if (heuristic == Heuristic::kManhattan) {
+    if (a.h != b.h) return a.h > b.h;
+    return a.idx > b.idx;
+  }
+  if (a.g != b.g) return a.g > b.g;
+  return a.seq > b.seq;
+}
+
+double AStar::estimate(Cell from, Cell goal) const {
+  const int dx = std::abs(from.x - goal.x), dy = std::abs(from.y - goal.y);
+  if (heuristic_ == Heuristic::kManhattan) return dx + dy;
+  return std::sqrt(double(dx) * dx + double(dy) * dy);
+}
 
 void AStar::prepare(const Occupancy& occ) {
   const size_t n = static_cast<size_t>(occ.width()) * occ.height();
@@ -43,13 +50,14 @@ void AStar::prepare(const Occupancy& occ) {
   open_.clear();
   path_.clear();
   expanded_ = 0;
+  pushes_ = 0;
 }
 
-void AStar::push(int idx, int g, int h) {
+void AStar::push(int idx, int g, double h) {
   g_[idx] = g;
   seen_[idx] = stamp_;
-  open_.push_back({g + h, h, idx});
-  std::push_heap(open_.begin(), open_.end(), Worse{});
+  open_.push_back({g + h, h, g, pushes_++, idx});
+  std::push_heap(open_.begin(), open_.end(), Worse{heuristic_});
 }
 
 const std::vector<Cell>& AStar::find_path(const Occupancy& occ, Cell start, Cell goal) {
@@ -58,9 +66,9 @@ const std::vector<Cell>& AStar::find_path(const Occupancy& occ, Cell start, Cell
   const int start_idx = start.y * width_ + start.x;
   const int goal_idx = goal.y * width_ + goal.x;
   parent_[start_idx] = -1;
-  push(start_idx, 0, manhattan(start, goal));
+  push(start_idx, 0, estimate(start, goal));
   while (!open_.empty()) {
-    std::pop_heap(open_.begin(), open_.end(), Worse{});
+    std::pop_heap(open_.begin(), open_.end(), Worse{heuristic_});
     const Node node = open_.back();
     open_.pop_back();
     if (closed_[node.idx] == stamp_) continue;  // a stale duplicate
@@ -75,7 +83,7 @@ const std::vector<Cell>& AStar::find_path(const Occupancy& occ, Cell start, Cell
       const int ni = n.y * width_ + n.x;
       if (closed_[ni] == stamp_ || (seen_[ni] == stamp_ && g_[ni] <= g)) continue;
       parent_[ni] = node.idx;
-      push(ni, g, manhattan(n, goal));
+      push(ni, g, estimate(n, goal));
     }
   }
   if (closed_[goal_idx] != stamp_) return path_;

@@ -1,5 +1,7 @@
-// A* shortest paths on an Occupancy grid (4-connected, unit cost, Manhattan heuristic) for
-// the scripted navigator and oracle. One AStar per policy: it keeps its buffers across calls,
+// A* shortest paths on an Occupancy grid (4-connected, unit cost) for the scripted navigator
+// and oracle. The heuristic decides which of the many equally short paths comes out:
+// Manhattan (ties to the node nearest the goal) gives L-shaped paths, Euclidean (ties to the
+// node farthest from the start, as the authors' reference code) gives staircases. One AStar per policy: it keeps its buffers across calls,
 // so planning allocates nothing once the buffers have grown to the map's size.
 #pragma once
 
@@ -10,8 +12,12 @@
 
 namespace advat::opponents {
 
+enum class Heuristic { kManhattan, kEuclidean };
+
 class AStar {
  public:
+  explicit AStar(Heuristic h = Heuristic::kManhattan) : heuristic_(h) {}
+
   // The cells from start to goal, both included ({start} when start == goal), each free but
   // possibly the start, and each 4-adjacent to the next; empty when the goal is blocked, off
   // the grid or unreachable. The start may be a blocked cell (an agent can stand where a
@@ -25,13 +31,23 @@ class AStar {
 
  private:
   struct Node {
-    int f, h, idx;
+    double f, h;
+    int g;
+    uint32_t seq;  // push order
+    int idx;
+  };
+  struct Worse {
+    Heuristic heuristic;
+    bool operator()(const Node& a, const Node& b) const;
   };
   void prepare(const Occupancy& occ);
-  void push(int idx, int g, int h);
+  double estimate(Cell from, Cell goal) const;
+  void push(int idx, int g, double h);
 
+  Heuristic heuristic_;
+  uint32_t pushes_ = 0;
   std::vector<Cell> path_;
-  std::vector<Node> open_;  // binary min-heap on (f, h, idx) with lazy deletion
+  std::vector<Node> open_;  // binary min-heap in Worse order with lazy deletion
   std::vector<int> g_;      // best known cost, valid where seen_ == stamp_
   std::vector<int> parent_;
   std::vector<uint32_t> seen_;    // search stamp when g_/parent_ were last written

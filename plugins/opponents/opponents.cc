@@ -29,18 +29,27 @@ int random_action(int num_actions, Rng& rng) {
 
 int RandomPolicy::act(const PolicyInput& in, Rng& rng) { return random_action(num_actions_, rng); }
 
+void RamblerPolicy::start_plan(Rng& rng) {
+  remaining_ = static_cast<int>(rng.uniform_int(int64_t{p_.hold_min}, int64_t{p_.hold_max}));
+  // Only draw when the switch is on, so the paper's default consumes the same stream as a
+  // rambler that has no such switch.
+  sequence_ = p_.sequence_prob > 0 && rng.bernoulli(p_.sequence_prob);
+  action_ = random_action(num_actions_, rng);
+}
+
 int RamblerPolicy::act(const PolicyInput& in, Rng& rng) {
   if (remaining_ == 0) {
-    remaining_ = static_cast<int>(rng.uniform_int(int64_t{p_.hold_min}, int64_t{p_.hold_max}));
-    // Only draw when the switch is on, so the paper's default consumes the same stream as a
-    // rambler that has no such switch.
-    sequence_ = p_.sequence_prob > 0 && rng.bernoulli(p_.sequence_prob);
-    action_ = random_action(num_actions_, rng);
+    start_plan(rng);
   } else if (sequence_) {
     action_ = random_action(num_actions_, rng);
   }
   --remaining_;
-  return action_;
+  const int action = action_;
+  if (p_.hold_overlap && remaining_ == 0) {
+    start_plan(rng);
+    if (!sequence_) return action_;  // the new hold takes this step over
+  }
+  return action;
 }
 
 // ---------------------------------------------------------------------------- navigator
@@ -147,10 +156,16 @@ int NavigatorPolicy::act(const PolicyInput& in, Rng& rng) {
 
 int OraclePolicy::hold(const WorldView& w, Role self, Cell at, Rng& rng) const {
   if (w.spec().noop_action >= 0) return w.spec().noop_action;
+  // action_toward never picks a blocked move while a free one exists, so the bump into a
+  // blocked neighbour is chosen by the action's name; the grid's moves go up (y-1), down,
+  // left (x-1), right.
+  static constexpr const char* kMoveNames[4] = {"up", "down", "left", "right"};
   const Occupancy& occ = w.occupancy();
+  const std::vector<std::string>& names = w.spec().action_names[self];
   for (int k = 0; k < 4; ++k) {
-    const Cell n{at.x + kDx[k], at.y + kDy[k]};
-    if (occ.blocked(n)) return w.action_toward(self, occ.center_x(n), occ.center_y(n));
+    if (!occ.blocked({at.x + kDx[k], at.y + kDy[k]})) continue;
+    for (size_t a = 0; a < names.size() && int(a) < num_actions_; ++a)
+      if (names[a] == kMoveNames[k]) return int(a);
   }
   return random_action(num_actions_, rng);
 }
@@ -240,16 +255,29 @@ PolicyEntry rambler_entry() {
              ParamSpec::Int("hold_max", 9, 1, 100000,
                             "longest hold, steps (paper: n in [1, 10); 3D reference code: 1-20)"),
              ParamSpec::Double("sequence_prob", 0.0, 0.0, 1.0,
-                               "chance that a hold is a fresh random sequence of that length "
-                               "(reference code) instead of one repeated action (paper: 0)")});
+                               "chance that a plan is a fresh random sequence of that length "
+                               "instead of one repeated action (paper: 0; reference code: a "
+                               "coin flip, 0.5)")
+                 .profile("code", 0.5),
+             ParamSpec::Bool("hold_overlap", false,
+                             "draw the next plan on the last step of the current one; a held "
+                             "action takes that step over and lasts n + 1 steps (reference "
+                             "code)")
+                 .profile("code", true)});
   e.adapt_defaults = [](const WorldSpec& ws, ParamSpecs& specs) {
-    set_default(specs, "hold_max", int64_t{ws.family == WorldFamily::kPhysics3d ? 20 : 9});
+    const bool physics = ws.family == WorldFamily::kPhysics3d;
+    set_default(specs, "hold_max", int64_t{physics ? 20 : 9});
+    if (physics) {  // the code profile describes the 2D reference; its 3D agent only holds
+      clear_profile_defaults(specs, "sequence_prob");
+      clear_profile_defaults(specs, "hold_overlap");
+    }
   };
   e.make = [](const Params& p, const PolicyContext& ctx) -> std::unique_ptr<Policy> {
     RamblerParams rp;
     rp.hold_min = static_cast<int>(p.get_int("hold_min"));
     rp.hold_max = static_cast<int>(p.get_int("hold_max"));
     rp.sequence_prob = p.get_double("sequence_prob");
+    rp.hold_overlap = p.get_bool("hold_overlap");
     if (rp.hold_min > rp.hold_max) {
       throw Error("policy 'rambler': hold_min " + std::to_string(rp.hold_min) + " > hold_max " +
                   std::to_string(rp.hold_max) + "; expected hold_min <= hold_max");
@@ -268,16 +296,24 @@ PolicyEntry navigator_entry() {
        ParamSpec::Int("stuck_steps", 10, 1, 1000000,
                       "steps without progress along the path before drawing a new goal"),
        ParamSpec::Int("goal_draws", 5, 1, 1000,
-                      "goals tried per attempt before one random step (paper: 5)")});
+                      "goals tried per attempt before one random step (paper: 5)"),
+       ParamSpec::Choice("heuristic", "manhattan", {"manhattan", "euclidean"},
+                         "A* heuristic, which picks among equally short paths: manhattan gives "
+                         "L-shaped paths, euclidean staircases (reference code)")
+           .profile("code", std::string("euclidean"))});
   e.adapt_defaults = [](const WorldSpec& ws, ParamSpecs& specs) {
+    const bool physics = ws.family == WorldFamily::kPhysics3d;
     // A 3D agent may spend several steps turning on the spot before it changes cell.
-    set_default(specs, "stuck_steps", int64_t{ws.family == WorldFamily::kPhysics3d ? 20 : 10});
+    set_default(specs, "stuck_steps", int64_t{physics ? 20 : 10});
+    if (physics) clear_profile_defaults(specs, "heuristic");  // the code profile is 2D's
   };
   e.make = [](const Params& p, const PolicyContext& ctx) -> std::unique_ptr<Policy> {
     NavigatorParams np;
     np.goal_radius = p.get_double("goal_radius");
     np.stuck_steps = static_cast<int>(p.get_int("stuck_steps"));
     np.goal_draws = static_cast<int>(p.get_int("goal_draws"));
+    np.heuristic =
+        p.get_string("heuristic") == "euclidean" ? Heuristic::kEuclidean : Heuristic::kManhattan;
     return std::make_unique<NavigatorPolicy>(actions_of(ctx, "navigator"), np);
   };
   return e;

@@ -34,21 +34,25 @@ class StillPolicy : public Policy {
 
 struct RamblerParams {
   int hold_min = 1, hold_max = 9;  // n is uniform in [hold_min, hold_max]
-  double sequence_prob = 0;        // chance a hold is a fresh random sequence instead
+  double sequence_prob = 0;        // chance a plan is a fresh random sequence instead
+  // The next plan is drawn on the last step of the current one, and a held action takes that
+  // step over: it lasts n + 1 steps and the plan before it one step less (reference code).
+  bool hold_overlap = false;
 };
 
-// Ram: a random action repeated n times, n uniform in [hold_min, hold_max] (paper: [1, 10)).
-// With probability sequence_prob the n steps are instead n fresh random actions, as the
-// reference code sometimes does.
+// Ram: plans of n steps, n uniform in [hold_min, hold_max] (paper: [1, 10)): one random action
+// repeated n times or, with probability sequence_prob, n fresh random actions (the reference
+// code flips a coin: 0.5, with hold_overlap).
 class RamblerPolicy : public Policy {
  public:
   RamblerPolicy(int num_actions, const RamblerParams& p) : num_actions_(num_actions), p_(p) {}
   void reset() override { remaining_ = 0; }
   int act(const PolicyInput& in, Rng& rng) override;
-  // Steps left in the current hold, after the last act().
+  // Steps left in the current plan, after the last act().
   int remaining() const { return remaining_; }
 
  private:
+  void start_plan(Rng& rng);
   int num_actions_;
   RamblerParams p_;
   int action_ = 0, remaining_ = 0;
@@ -59,6 +63,7 @@ struct NavigatorParams {
   double goal_radius = 0.5;  // world units; the goal's own cell always counts as reached
   int stuck_steps = 10;      // steps without moving along the path before a new goal
   int goal_draws = 5;        // goals tried per planning attempt before walking randomly
+  Heuristic heuristic = Heuristic::kManhattan;  // which of the shortest paths it walks
 };
 
 // Nav: A* to a uniform random free goal cell, followed waypoint by waypoint with
@@ -67,7 +72,8 @@ struct NavigatorParams {
 // collected once per episode (the map is taken to be static within an episode).
 class NavigatorPolicy : public Policy {
  public:
-  NavigatorPolicy(int num_actions, const NavigatorParams& p) : num_actions_(num_actions), p_(p) {}
+  NavigatorPolicy(int num_actions, const NavigatorParams& p)
+      : num_actions_(num_actions), p_(p), astar_(p.heuristic) {}
   void reset() override;
   int act(const PolicyInput& in, Rng& rng) override;
 

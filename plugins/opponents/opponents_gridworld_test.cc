@@ -8,6 +8,8 @@
 #include "advat/match.h"
 #include "advat/metrics.h"
 #include "advat/registry.h"
+#include "gridworld/gridworld.h"
+#include "opponents/opponents.h"
 
 namespace advat::opponents {
 namespace {
@@ -53,9 +55,38 @@ TEST(OpponentsOnGridworld, OracleNeverLosesANavigator) {
       // Path distance stays <= 2 once caught, so rho <= 2 and r1 >= 1 - 2 * 2 / 6.
       EXPECT_GT(e.tracker_return, 500.0 / 3) << map << " episode " << ep;
     }
-    // Measured about 283 (block) and 268 (maze): a chaser as fast as its target stays about
-    // one cell behind it (r1 = 2/3 per step), and closes in only when the target turns.
+    // Measured about 295 (block) and 294 (maze) over 100 episodes: a chaser as fast as its
+    // target stays about one cell behind it (r1 = 2/3 per step), and closes in only when the
+    // target turns or bumps.
     EXPECT_GT(s.ar.mean(), 250) << map;
+  }
+}
+
+// On the target's cell the oracle holds by bumping a wall, so it stays while the target stays
+// (action_toward alone would step off, as a hold aimed at the blocked cell once did).
+TEST(OpponentsOnGridworld, OracleOnTheTargetsCellStaysThere) {
+  gridworld::GridWorld w;
+  // (2, 2) with only the cell below blocked, then a dead end open only upwards.
+  const std::vector<gridworld::GridMap> maps = {
+      gridworld::GridMap::from_rows({"#####", "##.##", "#...#", "#####"}),
+      gridworld::GridMap::from_rows({"#####", "##.##", "##.##", "#####"})};
+  for (size_t k = 0; k < maps.size(); ++k) {
+    const gridworld::GridMap& map = maps[k];
+    const Cell at{2, 2};
+    w.set_state(map, at, at);
+    OraclePolicy oracle(4);
+    PolicyInput in;
+    in.role = Role::kTracker;
+    in.world = &w;
+    Rng rng(5);
+    for (int t = 0; t < 20; ++t) {
+      JointAction a;
+      a.tracker = oracle.act(in, rng);
+      a.target = gridworld::kDown;  // into the wall below: the target stays
+      w.step(a);
+      ASSERT_EQ(w.cell(Role::kTracker), at) << "step " << t << ", map " << k;
+      ASSERT_EQ(w.cell(Role::kTarget), at);
+    }
   }
 }
 

@@ -37,6 +37,9 @@ class FakeWorld : public World {
     spec_.num_actions = {n, n};
     spec_.observation = {{1, 1, 1}, {1, 1, 1}};
     spec_.noop_action = noop ? 4 : -1;
+    std::vector<std::string> names = {"up", "down", "left", "right"};
+    if (noop) names.push_back("noop");
+    spec_.action_names = {names, names};  // the oracle bumps a wall by the move's name
     for (int y = 0; y < occ_.height(); ++y) {
       for (int x = 0; x < occ_.width(); ++x) {
         const char ch = rows_[y][x];
@@ -199,8 +202,10 @@ TEST(AStar, UnreachableBlockedOrOffGridGoalGivesEmpty) {
   EXPECT_EQ(a.find_path(o, {2, 2}, {3, 2}).size(), 2u);
 }
 
-TEST(AStar, AgreesWithBreadthFirstSearchOnRandomMaps) {
-  AStar a;
+class AStarBothHeuristics : public ::testing::TestWithParam<Heuristic> {};
+
+TEST_P(AStarBothHeuristics, AgreesWithBreadthFirstSearchOnRandomMaps) {
+  AStar a(GetParam());
   Rng rng(7);
   int reachable = 0;
   for (int trial = 0; trial < 300; ++trial) {
@@ -224,6 +229,30 @@ TEST(AStar, AgreesWithBreadthFirstSearchOnRandomMaps) {
     }
   }
   EXPECT_GT(reachable, 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Heuristics, AStarBothHeuristics,
+                         ::testing::Values(Heuristic::kManhattan, Heuristic::kEuclidean));
+
+// Direction changes along a path of 4-adjacent cells.
+int turns_of(const std::vector<Cell>& p) {
+  int turns = 0;
+  for (size_t i = 2; i < p.size(); ++i)
+    turns += (p[i].x - p[i - 1].x != p[i - 1].x - p[i - 2].x) ||
+             (p[i].y - p[i - 1].y != p[i - 1].y - p[i - 2].y);
+  return turns;
+}
+
+TEST(AStar, EuclideanGivesStaircasesManhattanLShapes) {
+  Occupancy o(30, 30);
+  AStar manhattan, euclidean(Heuristic::kEuclidean);
+  const std::vector<Cell> l = manhattan.find_path(o, {2, 2}, {22, 22});
+  const std::vector<Cell> stairs = euclidean.find_path(o, {2, 2}, {22, 22});
+  ASSERT_EQ(l.size(), 41u);
+  ASSERT_EQ(stairs.size(), 41u);  // equally short
+  EXPECT_EQ(turns_of(l), 1);
+  // Nearest the diagonal: runs of about one cell (the reference code's paths).
+  EXPECT_GE(turns_of(stairs), 30);
 }
 
 TEST(AStar, DeterministicAcrossCallsAndInstances) {
@@ -329,6 +358,45 @@ TEST(RamblerPolicy, FixedHoldAndSequenceMode) {
   Holds s = record_holds(*seq, w, 3000, 4);
   EXPECT_FALSE(s.constant_within);  // fresh actions inside a hold
   for (int n : s.lengths) ASSERT_LE(n, 9);
+}
+
+// The reference code draws the next plan on the last step of the current one, and a new hold
+// takes that step: with n = 3 and holds only, the first plan keeps 2 steps, every later one 3,
+// each starting a step early.
+TEST(RamblerPolicy, HoldOverlapStartsEachHoldOnTheLastStepOfThePlanBefore) {
+  FakeWorld w(kSnake);
+  for (bool overlap : {false, true}) {
+    auto p = make("rambler", w.spec(), Role::kTarget,
+                  {{"hold_min", int64_t{3}}, {"hold_max", int64_t{3}}, {"hold_overlap", overlap}});
+    Rng rng(6);
+    std::vector<int> a;
+    for (int i = 0; i < 3000; ++i) a.push_back(p->act(input_for(w, Role::kTarget, i), rng));
+    const int first = overlap ? 2 : 3;  // blocks [0, first), then every 3 steps
+    for (int i = 1; i < first; ++i) ASSERT_EQ(a[i], a[0]);
+    int changes_off_boundary = 0;
+    for (int i = first; i + 2 < int(a.size()); i += 3) {
+      ASSERT_EQ(a[i + 1], a[i]) << "overlap " << overlap << " step " << i;
+      ASSERT_EQ(a[i + 2], a[i]) << "overlap " << overlap << " step " << i;
+    }
+    // A block boundary one step later would show changes inside these blocks.
+    for (int i = first + 1; i + 2 < int(a.size()); i += 3) changes_off_boundary += a[i + 2] != a[i];
+    EXPECT_GT(changes_off_boundary, 500) << overlap;
+  }
+}
+
+TEST(RamblerPolicy, CodeProfileIsACoinFlipIn2dOnly) {
+  const PolicyEntry& e = Registry::global().policies.get("rambler");
+  for (WorldFamily f : {WorldFamily::kGrid2d, WorldFamily::kPhysics3d}) {
+    WorldSpec ws;
+    ws.family = f;
+    ParamSpecs specs = e.params;
+    e.adapt_defaults(ws, specs);
+    const Params code = Params::defaults(specs, "r", "code");
+    const bool grid = f == WorldFamily::kGrid2d;
+    EXPECT_EQ(code.get_double("sequence_prob"), grid ? 0.5 : 0.0);
+    EXPECT_EQ(code.get_bool("hold_overlap"), grid);
+    EXPECT_EQ(Params::defaults(specs, "r").get_double("sequence_prob"), 0.0);
+  }
 }
 
 TEST(RamblerPolicy, Defaults3dAndErrorsAndDeterminism) {

@@ -115,6 +115,37 @@ TEST(Config, DefaultsAdaptToTheWorldFamily) {
   EXPECT_EQ(s3z.reward.params.get_double("zeta"), 0.5);
 }
 
+TEST(Config, ProfileSetsTheDefaultsOfUnsetParameters) {
+  const std::string text =
+      "world: {name: fake_line}\nreward: {name: fake_pzr}\n"
+      "tracker: {policy: fake_oracle}\ntarget: {policy: fake_still}\n";
+  Scenario paper = resolve(text);
+  EXPECT_EQ(paper.profile, "paper");
+  EXPECT_EQ(paper.episode.params.get_int("lost_steps"), 10);
+  Scenario code = resolve("profile: code\n" + text);
+  EXPECT_EQ(code.profile, "code");
+  EXPECT_EQ(code.episode.params.get_int("lost_steps"), 11);
+  EXPECT_EQ(code.reward.params.values(), paper.reward.params.values());
+  // An explicit value wins over the profile, from the file or the command line.
+  EXPECT_EQ(resolve(text + "episode: {lost_steps: 10}\n", {"profile=code"})
+                .episode.params.get_int("lost_steps"),
+            10);
+  EXPECT_EQ(resolve("profile: code\n" + text, {"episode.lost_steps=12"})
+                .episode.params.get_int("lost_steps"),
+            12);
+  // The 3D family declares no code default for it.
+  EXPECT_EQ(resolve(text, {"profile=code", "world.name=fake_line3d"})
+                .episode.params.get_int("lost_steps"),
+            20);
+  // resolved.yaml records the profile and every value; loading it gives the same scenario.
+  const std::string yaml = to_yaml_string(code);
+  EXPECT_CONTAINS(yaml, "profile: code");
+  EXPECT_CONTAINS(yaml, "lost_steps: 11");
+  Scenario again = resolve(yaml);
+  EXPECT_EQ(again.profile, "code");
+  expect_same(code, again);
+}
+
 // ---- errors: each names the file, the line and column, and the expected form ---------------
 
 TEST(ConfigErrors, InvalidYaml) {
@@ -150,7 +181,16 @@ TEST(ConfigErrors, UnknownTopLevelKeySuggests) {
   EXPECT_TRUE(
       starts_with(m, "s.yaml:9:1: unknown top-level key 'rewards' (did you mean 'reward'?)"))
       << m;
-  EXPECT_CONTAINS(m, "world, reward, tracker, target, episode, plugins");
+  EXPECT_CONTAINS(m, "profile, world, reward, tracker, target, episode, plugins");
+}
+
+TEST(ConfigErrors, UnknownProfileSuggests) {
+  std::string m = error_of(fake_scenario_text(), {"profile=cod"});
+  EXPECT_EQ(m, "command line 'profile=cod': 'profile' must be one of code, paper, got 'cod' "
+               "(did you mean 'code'?)");
+  m = error_of("profile: [code]\n" + fake_scenario_text());
+  EXPECT_TRUE(starts_with(m, "s.yaml:1:10: 'profile' must be one of code, paper, got a list"))
+      << m;
 }
 
 TEST(ConfigErrors, UnknownParamKeySuggests) {

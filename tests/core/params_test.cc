@@ -46,6 +46,22 @@ TEST(Params, SetDefaultChangesOnlyThatSpec) {
   EXPECT_THROW(set_default(specs, "nope", 1.0), Error);
 }
 
+TEST(Params, ProfileDefaultsReplaceOnlyTheirOwnSpecs) {
+  ParamSpecs specs = {ParamSpec::Int("lost_steps", 10, 1, 100, "").profile("code", int64_t{11}),
+                      ParamSpec::Double("rho_max", 6, 0, 100, "")};
+  EXPECT_EQ(Params::defaults(specs, "t").get_int("lost_steps"), 10);
+  EXPECT_EQ(Params::defaults(specs, "t", "code").get_int("lost_steps"), 11);
+  EXPECT_DOUBLE_EQ(Params::defaults(specs, "t", "code").get_double("rho_max"), 6.0);
+  EXPECT_EQ(Params::defaults(specs, "t", "other").get_int("lost_steps"), 10);
+  // A family default moves the plain default and keeps the profile's.
+  set_default(specs, "lost_steps", int64_t{20});
+  EXPECT_EQ(Params::defaults(specs, "t").get_int("lost_steps"), 20);
+  EXPECT_EQ(Params::defaults(specs, "t", "code").get_int("lost_steps"), 11);
+  clear_profile_defaults(specs, "lost_steps");
+  EXPECT_EQ(Params::defaults(specs, "t", "code").get_int("lost_steps"), 20);
+  EXPECT_THROW(clear_profile_defaults(specs, "nope"), Error);
+}
+
 TEST(ClosestName, SuggestsTyposOnly) {
   EXPECT_EQ(closest_name("zeat", {"zeta", "mu", "nu"}), "zeta");
   EXPECT_EQ(closest_name("gridwrld", {"gridworld", "odeworld"}), "gridworld");

@@ -244,6 +244,38 @@ TEST(Cli, TrainRefusesToOverwriteARunAndExperimentChecksSettings) {
                     {"evaluate.episodes=0", "must be an integer in [1, 1000000]"});
 }
 
+// One word switches a whole experiment to the reference code's profile: every run's training,
+// validation and test scenarios and every evaluation setting resolve under it.
+TEST(Cli, ExperimentProfileReachesEveryRunAndSetting) {
+  const fs::path dir = scratch() / "profile_exp";
+  fs::create_directories(dir);
+  const std::string quick = fs::absolute("configs/quick_2d.yaml").string();
+  write(dir / "exp.yaml",
+        "runs:\n  A: {config: " + quick +
+            ", overrides: [validation.episodes=1, validation.every=2, test.episodes=1]}\n"
+            "evaluate:\n  episodes: 1\n  settings:\n"
+            "    - {map: Block, target: Ram, scenario: " +
+            fs::absolute("scenarios/grid_block_ram.yaml").string() + "}\n");
+  const fs::path out = dir / "out";
+  Result r = advat("experiment " + (dir / "exp.yaml").string() +
+                   " profile=code --budget 2 --workers 1 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string run = slurp(out / "A" / "resolved.yaml");
+  size_t n = 0;
+  for (size_t p = run.find("profile: code"); p != std::string::npos;
+       p = run.find("profile: code", p + 1))
+    ++n;
+  EXPECT_EQ(n, 2u) << "training and validation scenarios:\n" << run;
+  EXPECT_EQ(run.find("profile: paper"), std::string::npos) << run;
+  EXPECT_NE(run.find("lost_steps: 11"), std::string::npos) << run;
+  const std::string ev = slurp(out / "resolved-Block_Ram_A.yaml");
+  EXPECT_NE(ev.find("profile: code"), std::string::npos) << ev;
+  EXPECT_NE(ev.find("sequence_prob: 0.5"), std::string::npos) << ev;
+  expect_user_error(advat("experiment " + (dir / "exp.yaml").string() + " profile=cod --out " +
+                          (dir / "bad").string()),
+                    {"profile=cod", "'profile' must be one of", "did you mean 'code'?"});
+}
+
 TEST(Cli, Short3dAdvatTrainingRunsEndToEnd) {
   const fs::path out = scratch() / "train3d";
   Result r = advat(

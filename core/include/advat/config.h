@@ -1,7 +1,10 @@
 // Scenarios from YAML, strictly validated against the registry's parameter specs, with
 // `key.path=value` command-line overrides and a fully resolved form for resolved.yaml.
 //
-// A scenario has the top-level keys world, reward, tracker, target, episode, plugins.
+// A scenario has the top-level keys profile, world, reward, tracker, target, episode, plugins.
+// `profile:` (default "paper") picks the defaults of every parameter the scenario does not set:
+// a parameter whose spec declares a default under that profile takes it, any other its plain
+// default; "code" gives the authors' reference code where it differs from the paper.
 // world and reward name their plugin with `name:`, tracker and target with `policy:`; every
 // other key of those blocks is a parameter of that plugin. Every error a user can make
 // (unknown key, wrong type, out-of-range value, unknown plugin name, bad YAML) throws
@@ -29,6 +32,7 @@ struct Component {
 
 struct Scenario {
   std::string source;  // path it was read from
+  std::string profile = kDefaultProfile;
   Component world, reward, episode;
   PerRole<Component> agent;          // agent[Role::kTracker].name is the tracker's policy
   std::vector<std::string> plugins;  // as resolved paths
@@ -59,10 +63,14 @@ class ConfigDoc {
 
 // Checks a mapping against specs and returns resolved Params. `owner` names the block in
 // messages ("reward 'pzr'"), `path` is its dotted path in the document ("reward"), and
-// `reserved` keys (like "name") are skipped.
+// `reserved` keys (like "name") are skipped; unset parameters take their default under `profile`.
 Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
                       const ParamSpecs& specs, const std::string& owner,
-                      const std::vector<std::string>& reserved);
+                      const std::vector<std::string>& reserved,
+                      const std::string& profile = kDefaultProfile);
+
+// "paper" and every profile some registered parameter spec declares, sorted.
+std::vector<std::string> known_profiles();
 
 // Loads, overrides, loads the scenario's plugins, validates. Throws advat::Error.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});

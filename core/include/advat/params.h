@@ -25,6 +25,9 @@ struct ParamSpec {
   double min = -1e300, max = 1e300;  // inclusive, for kInt and kDouble
   std::vector<std::string> choices;  // for kChoice
   std::string help;
+  // Defaults under a named profile (e.g. "code": the authors' reference code where it differs
+  // from the paper's text). A scenario's `profile:` picks them; explicit values still win.
+  std::map<std::string, ParamValue> profile_defaults;
 
   static ParamSpec Int(std::string name, int64_t def, int64_t min, int64_t max, std::string help);
   static ParamSpec Double(std::string name, double def, double min, double max, std::string help);
@@ -33,6 +36,11 @@ struct ParamSpec {
   static ParamSpec Choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string help);
 
+  // Declares the default under `profile_name`; returns *this so declarations chain.
+  ParamSpec& profile(const std::string& profile_name, ParamValue value);
+  // The default under `profile_name`: its profile default if declared, else default_value.
+  const ParamValue& default_for(const std::string& profile_name) const;
+
   // "" when v is acceptable, else what was expected ("an integer in [1, 1000]").
   std::string check(const ParamValue& v) const;
   std::string expected() const;
@@ -40,9 +48,15 @@ struct ParamSpec {
 
 using ParamSpecs = std::vector<ParamSpec>;
 
+// The profile a scenario gets when it names none: the paper's text.
+inline constexpr const char* kDefaultProfile = "paper";
+
 // Sets the default of an existing spec (used for per-world-family defaults, e.g. the 3D
 // column of the paper's Table 2). Throws if the name is not declared.
 void set_default(ParamSpecs& specs, const std::string& name, ParamValue value);
+// Drops every profile default of an existing spec (e.g. a profile that describes only the 2D
+// reference code, in a 3D world). Throws if the name is not declared.
+void clear_profile_defaults(ParamSpecs& specs, const std::string& name);
 
 // Resolved values, every declared parameter present. Getters throw advat::Error on a name
 // that was not declared or a type mismatch, naming the owner.
@@ -50,7 +64,9 @@ class Params {
  public:
   Params() = default;
   explicit Params(std::string owner) : owner_(std::move(owner)) {}
-  static Params defaults(const ParamSpecs& specs, std::string owner);
+  // Every spec's default under `profile` (see ParamSpec::default_for).
+  static Params defaults(const ParamSpecs& specs, std::string owner,
+                         const std::string& profile = kDefaultProfile);
 
   void set(const std::string& name, ParamValue v) { values_[name] = std::move(v); }
   bool has(const std::string& name) const { return values_.count(name) != 0; }
