@@ -70,7 +70,8 @@ std::vector<std::string> profile_override(const ConfigDoc& doc, const YAML::Node
   const std::vector<std::string> known = known_profiles();
   if (!n.IsScalar() || std::find(known.begin(), known.end(), n.Scalar()) == known.end())
     throw Error(fmt::format("{}'profile' must be one of {}, got {}{}", doc.where(n, "profile"),
-                            fmt::join(known, ", "), n.IsScalar() ? "'" + n.Scalar() + "'" : "a map or list",
+                            fmt::join(known, ", "),
+                            n.IsScalar() ? "'" + n.Scalar() + "'" : "a map or list",
                             n.IsScalar() ? did_you_mean(n.Scalar(), known) : ""));
   return {"profile=" + n.Scalar()};
 }

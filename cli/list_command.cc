@@ -97,10 +97,11 @@ int run_list(bool md) {
       md ? "\n## episode\n\n| param | type | default | range | meaning |\n|---|---|---|---|---|\n"
          : "\nepisode (2D defaults):\n");
   print_params(EpisodeRules::specs(WorldFamily::kGrid2d), md);
-  fmt::print(fmt::runtime(md ? "\n## profiles\n\n{}\n" : "\nprofiles:\n  {}\n"),
-             fmt::format("A scenario's `profile:` (default {}) picks the defaults of the parameters "
-                         "it does not set; \"(code: x)\" above is a default under `code`. Known: {}",
-                         kDefaultProfile, fmt::join(known_profiles(), ", ")));
+  fmt::print(
+      fmt::runtime(md ? "\n## profiles\n\n{}\n" : "\nprofiles:\n  {}\n"),
+      fmt::format("A scenario's `profile:` (default {}) picks the defaults of the parameters "
+                  "it does not set; \"(code: x)\" above is a default under `code`. Known: {}",
+                  kDefaultProfile, fmt::join(known_profiles(), ", ")));
   return 0;
 }
 

@@ -455,9 +455,9 @@ Scenario resolve_scenario(const ConfigDoc& doc) {
 
   for (Role r : kRoles) s.agent[r] = resolve_agent(doc, r, s.world_spec, s.profile);
 
-  s.episode = {"", resolve_params(doc, root["episode"], "episode",
-                                  EpisodeRules::specs(s.world_spec.family), "episode", {},
-                                  s.profile)};
+  s.episode = {
+      "", resolve_params(doc, root["episode"], "episode", EpisodeRules::specs(s.world_spec.family),
+                         "episode", {}, s.profile)};
   return s;
 }
 

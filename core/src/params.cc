@@ -34,7 +34,8 @@ std::string format_param_value(const ParamValue& v) {
 
 ParamSpec ParamSpec::Int(std::string name, int64_t def, int64_t min, int64_t max,
                          std::string help) {
-  ParamSpec s{std::move(name), ParamType::kInt, def, double(min), double(max), {}, std::move(help), {}};
+  ParamSpec s{
+      std::move(name), ParamType::kInt, def, double(min), double(max), {}, std::move(help), {}};
   return s;
 }
 ParamSpec ParamSpec::Double(std::string name, double def, double min, double max,
@@ -49,8 +50,14 @@ ParamSpec ParamSpec::String(std::string name, std::string def, std::string help)
 }
 ParamSpec ParamSpec::Choice(std::string name, std::string def, std::vector<std::string> choices,
                             std::string help) {
-  return {std::move(name),    ParamType::kChoice, std::move(def), 0, 0,
-          std::move(choices), std::move(help), {}};
+  return {std::move(name),
+          ParamType::kChoice,
+          std::move(def),
+          0,
+          0,
+          std::move(choices),
+          std::move(help),
+          {}};
 }
 
 ParamSpec& ParamSpec::profile(const std::string& profile_name, ParamValue value) {

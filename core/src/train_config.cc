@@ -112,8 +112,7 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
                   "test.scenarios must be a list of scenario files");
     for (size_t i = 0; i < list.size(); ++i)
       run.test.push_back(load_scenario(
-          relative_to(path,
-                      scalar_string(doc, list[i], "test.scenarios", "a scenario file path")),
+          relative_to(path, scalar_string(doc, list[i], "test.scenarios", "a scenario file path")),
           profile));
     if (test["episodes"].IsDefined()) {
       try {

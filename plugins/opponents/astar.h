@@ -1,8 +1,9 @@
 // A* shortest paths on an Occupancy grid (4-connected, unit cost) for the scripted navigator
 // and oracle. The heuristic decides which of the many equally short paths comes out:
 // Manhattan (ties to the node nearest the goal) gives L-shaped paths, Euclidean (ties to the
-// node farthest from the start, as the authors' reference code) gives staircases. One AStar per policy: it keeps its buffers across calls,
-// so planning allocates nothing once the buffers have grown to the map's size.
+// node with the lowest cost so far, as the authors' reference code) gives staircases. One AStar per
+// policy: it keeps its buffers across calls, so planning allocates nothing once the buffers have
+// grown to the map's size.
 #pragma once
 
 #include <cstdint>

@@ -93,8 +93,8 @@ void measure_walks(const std::string& scenario, std::vector<std::string> overrid
 
 // Episodes of the scenario against a random tracker: starts, AR, EL, the tracker's view of a
 // shared cell, and how many far steps in a row end an episode.
-void measure_episodes(const std::string& scenario, std::vector<std::string> overrides,
-                      int episodes, Stats& out) {
+void measure_episodes(const std::string& scenario, std::vector<std::string> overrides, int episodes,
+                      Stats& out) {
   overrides.push_back("tracker.policy=random");
   const Scenario s = load_scenario(scenario, overrides);
   auto m = make_match(s);
@@ -122,36 +122,38 @@ void measure_episodes(const std::string& scenario, std::vector<std::string> over
   }
 }
 
+// The statistics, in the order of the reference rows below.
+const std::vector<std::string> kStatistics = {"random_tracker_ar",
+                                              "random_tracker_el",
+                                              "move_fraction",
+                                              "displacement_50",
+                                              "displacement_100",
+                                              "reversal_rate",
+                                              "turn_rate",
+                                              "straight_run",
+                                              "start_distance",
+                                              "colocated_start",
+                                              "target_seen_on_shared_cell",
+                                              "far_steps_at_loss"};
+
 struct Setting {
   const char* scenario;
-  std::map<std::string, double> reference;  // the reference code's value of each statistic
+  std::vector<double> reference;  // the reference code's value of each of kStatistics
 };
 
-// The reference code's column of the fidelity issue's table; the last two rows are rules of
+// The reference code's column of the fidelity issue's table; the last two values are rules of
 // its code that no sampling blurs (its tracker's own code overwrites a shared cell; an
 // episode ends when `C_far > 10`).
 const std::vector<Setting>& settings() {
   static const std::vector<Setting> s = {
       {"scenarios/grid_block_ram.yaml",
-       {{"random_tracker_ar", -17.3}, {"random_tracker_el", 42.3}, {"move_fraction", .79},
-        {"displacement_50", 9.1}, {"displacement_100", 12.0}, {"reversal_rate", .18},
-        {"turn_rate", .48}, {"straight_run", 2.1}, {"start_distance", .85},
-        {"colocated_start", .26}, {"target_seen_on_shared_cell", 0}, {"far_steps_at_loss", 11}}},
+       {-17.3, 42.3, .79, 9.1, 12.0, .18, .48, 2.1, .85, .26, 0, 11}},
       {"scenarios/grid_block_nav.yaml",
-       {{"random_tracker_ar", -11.8}, {"random_tracker_el", 17.4}, {"move_fraction", 1.0},
-        {"displacement_50", 33.9}, {"displacement_100", 43.2}, {"reversal_rate", .007},
-        {"turn_rate", .45}, {"straight_run", 2.2}, {"start_distance", .81},
-        {"colocated_start", .31}, {"target_seen_on_shared_cell", 0}, {"far_steps_at_loss", 11}}},
+       {-11.8, 17.4, 1.0, 33.9, 43.2, .007, .45, 2.2, .81, .31, 0, 11}},
       {"scenarios/grid_maze_ram.yaml",
-       {{"random_tracker_ar", -16.9}, {"random_tracker_el", 42.9}, {"move_fraction", .86},
-        {"displacement_50", 9.5}, {"displacement_100", 13.7}, {"reversal_rate", .17},
-        {"turn_rate", .45}, {"straight_run", 2.2}, {"start_distance", .82},
-        {"colocated_start", .28}, {"target_seen_on_shared_cell", 0}, {"far_steps_at_loss", 11}}},
+       {-16.9, 42.9, .86, 9.5, 13.7, .17, .45, 2.2, .82, .28, 0, 11}},
       {"scenarios/grid_maze_nav.yaml",
-       {{"random_tracker_ar", -12.0}, {"random_tracker_el", 17.8}, {"move_fraction", 1.0},
-        {"displacement_50", 34.4}, {"displacement_100", 42.4}, {"reversal_rate", .007},
-        {"turn_rate", .39}, {"straight_run", 2.6}, {"start_distance", .82},
-        {"colocated_start", .29}, {"target_seen_on_shared_cell", 0}, {"far_steps_at_loss", 11}}},
+       {-12.0, 17.8, 1.0, 34.4, 42.4, .007, .39, 2.6, .82, .29, 0, 11}},
   };
   return s;
 }
@@ -179,14 +181,16 @@ Stats measure(const Setting& s, const std::vector<std::string>& overrides) {
 std::vector<std::string> misses(const Setting& s, const Stats& st, const std::string& label) {
   std::vector<std::string> out;
   std::cout << label << " " << s.scenario << "\n";
-  for (const auto& [name, ref] : s.reference) {
+  for (size_t i = 0; i < kStatistics.size(); ++i) {
+    const std::string& name = kStatistics[i];
+    const double ref = s.reference.at(i);
     const RatioStat& r = st.at(name);
     // The reference's own sampling error, taken as ours scaled to its fewer episodes.
     const double se = r.se() * std::sqrt(1.0 + double(r.units()) / kReferenceUnits);
     const double tol = kTolerance * se + rounding(ref);
     const bool ok = std::fabs(r.value() - ref) <= tol;
-    std::cout << "  " << name << ": " << r.value() << " (reference " << ref << ", tolerance "
-              << tol << ")" << (ok ? "" : "  <-- out") << "\n";
+    std::cout << "  " << name << ": " << r.value() << " (reference " << ref << ", tolerance " << tol
+              << ")" << (ok ? "" : "  <-- out") << "\n";
     if (!ok) out.push_back(name);
   }
   return out;
@@ -230,10 +234,11 @@ TEST_P(FidelityReverted, SomeStatisticLeavesItsTolerance) {
 INSTANTIATE_TEST_SUITE_P(
     EachRule, FidelityReverted,
     ::testing::Values(
-        Reverted{"ram_plan", {"target.sequence_prob=0", "target.hold_overlap=false"},
+        Reverted{"ram_plan",
+                 {"target.sequence_prob=0", "target.hold_overlap=false"},
                  "scenarios/grid_block_ram.yaml"},
-        Reverted{"ram_hold_overlap", {"target.hold_overlap=false"},
-                 "scenarios/grid_block_ram.yaml"},
+        Reverted{
+            "ram_hold_overlap", {"target.hold_overlap=false"}, "scenarios/grid_block_ram.yaml"},
         Reverted{"shared_cell_view", {"world.shared_cell=sum"}, "scenarios/grid_block_ram.yaml"},
         Reverted{"nav_heuristic", {"target.heuristic=manhattan"}, "scenarios/grid_block_nav.yaml"},
         Reverted{"start", {"world.start=paper"}, "scenarios/grid_block_ram.yaml"},

@@ -186,11 +186,11 @@ TEST(ConfigErrors, UnknownTopLevelKeySuggests) {
 
 TEST(ConfigErrors, UnknownProfileSuggests) {
   std::string m = error_of(fake_scenario_text(), {"profile=cod"});
-  EXPECT_EQ(m, "command line 'profile=cod': 'profile' must be one of code, paper, got 'cod' "
-               "(did you mean 'code'?)");
+  EXPECT_EQ(m,
+            "command line 'profile=cod': 'profile' must be one of code, paper, got 'cod' "
+            "(did you mean 'code'?)");
   m = error_of("profile: [code]\n" + fake_scenario_text());
-  EXPECT_TRUE(starts_with(m, "s.yaml:1:10: 'profile' must be one of code, paper, got a list"))
-      << m;
+  EXPECT_TRUE(starts_with(m, "s.yaml:1:10: 'profile' must be one of code, paper, got a list")) << m;
 }
 
 TEST(ConfigErrors, UnknownParamKeySuggests) {
