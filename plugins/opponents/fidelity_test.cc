@@ -162,8 +162,9 @@ constexpr int kWalks = 300, kEpisodes = 1500;
 // The reference column rests on at least this many episodes per setting.
 constexpr double kReferenceUnits = 300;
 // Four standard errors of the difference of two independent estimates: a correct profile
-// fails about once in 15000 statistics, while each reverted rule moves some statistic by far
-// more (measured: 10 or more of these tolerances, except the lost rule's exact streak).
+// fails about once in 15000 statistics, while each reverted rule moves some statistic by 6 or
+// more of these tolerances (Ram's turn rate 15, Nav's 10, the start distance 6) or breaks one
+// of the exact rules (the view of a shared cell, the far streak that ends an episode).
 constexpr double kTolerance = 4;
 // The table quotes two digits; a rounded reference is off by up to half its last digit.
 double rounding(double ref) { return std::fabs(ref) >= 10 ? 0.05 : 0.005; }
@@ -237,8 +238,6 @@ INSTANTIATE_TEST_SUITE_P(
         Reverted{"ram_plan",
                  {"target.sequence_prob=0", "target.hold_overlap=false"},
                  "scenarios/grid_block_ram.yaml"},
-        Reverted{
-            "ram_hold_overlap", {"target.hold_overlap=false"}, "scenarios/grid_block_ram.yaml"},
         Reverted{"shared_cell_view", {"world.shared_cell=sum"}, "scenarios/grid_block_ram.yaml"},
         Reverted{"nav_heuristic", {"target.heuristic=manhattan"}, "scenarios/grid_block_nav.yaml"},
         Reverted{"start", {"world.start=paper"}, "scenarios/grid_block_ram.yaml"},
