@@ -235,9 +235,10 @@ TEST_P(FidelityReverted, SomeStatisticLeavesItsTolerance) {
 INSTANTIATE_TEST_SUITE_P(
     EachRule, FidelityReverted,
     ::testing::Values(
-        Reverted{"ram_plan",
-                 {"target.sequence_prob=0", "target.hold_overlap=false"},
-                 "scenarios/grid_block_ram.yaml"},
+        Reverted{
+            "ram_plan",
+            {"target.sequence_prob=0", "target.hold_overlap=false", "target.first_sequence=false"},
+            "scenarios/grid_block_ram.yaml"},
         Reverted{"shared_cell_view", {"world.shared_cell=sum"}, "scenarios/grid_block_ram.yaml"},
         Reverted{"nav_heuristic", {"target.heuristic=manhattan"}, "scenarios/grid_block_nav.yaml"},
         Reverted{"start", {"world.start=paper"}, "scenarios/grid_block_ram.yaml"},

@@ -40,9 +40,11 @@ void RamblerPolicy::start_plan(Rng& rng) {
 int RamblerPolicy::act(const PolicyInput& in, Rng& rng) {
   if (remaining_ == 0) {
     start_plan(rng);
+    if (first_plan_ && p_.first_sequence) sequence_ = true;
   } else if (sequence_) {
     action_ = random_action(num_actions_, rng);
   }
+  first_plan_ = false;
   --remaining_;
   const int action = action_;
   if (p_.hold_overlap && remaining_ == 0) {
@@ -263,14 +265,16 @@ PolicyEntry rambler_entry() {
                              "draw the next plan on the last step of the current one; a held "
                              "action takes that step over and lasts n + 1 steps (reference "
                              "code)")
+                 .profile("code", true),
+             ParamSpec::Bool("first_sequence", false,
+                             "an episode's first plan is a fresh random sequence (reference code)")
                  .profile("code", true)});
   e.adapt_defaults = [](const WorldSpec& ws, ParamSpecs& specs) {
     const bool physics = ws.family == WorldFamily::kPhysics3d;
     set_default(specs, "hold_max", int64_t{physics ? 20 : 9});
-    if (physics) {  // the code profile describes the 2D reference; its 3D agent only holds
-      clear_profile_defaults(specs, "sequence_prob");
-      clear_profile_defaults(specs, "hold_overlap");
-    }
+    if (physics)  // the code profile describes the 2D reference; its 3D agent only holds
+      for (const char* n : {"sequence_prob", "hold_overlap", "first_sequence"})
+        clear_profile_defaults(specs, n);
   };
   e.make = [](const Params& p, const PolicyContext& ctx) -> std::unique_ptr<Policy> {
     RamblerParams rp;
@@ -278,6 +282,7 @@ PolicyEntry rambler_entry() {
     rp.hold_max = static_cast<int>(p.get_int("hold_max"));
     rp.sequence_prob = p.get_double("sequence_prob");
     rp.hold_overlap = p.get_bool("hold_overlap");
+    rp.first_sequence = p.get_bool("first_sequence");
     if (rp.hold_min > rp.hold_max) {
       throw Error("policy 'rambler': hold_min " + std::to_string(rp.hold_min) + " > hold_max " +
                   std::to_string(rp.hold_max) + "; expected hold_min <= hold_max");

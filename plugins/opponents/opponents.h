@@ -38,6 +38,7 @@ struct RamblerParams {
   // The next plan is drawn on the last step of the current one, and a held action takes that
   // step over: it lasts n + 1 steps and the plan before it one step less (reference code).
   bool hold_overlap = false;
+  bool first_sequence = false;  // an episode's first plan is a random sequence (reference code)
 };
 
 // Ram: plans of n steps, n uniform in [hold_min, hold_max] (paper: [1, 10)): one random action
@@ -46,7 +47,10 @@ struct RamblerParams {
 class RamblerPolicy : public Policy {
  public:
   RamblerPolicy(int num_actions, const RamblerParams& p) : num_actions_(num_actions), p_(p) {}
-  void reset() override { remaining_ = 0; }
+  void reset() override {
+    remaining_ = 0;
+    first_plan_ = true;
+  }
   int act(const PolicyInput& in, Rng& rng) override;
   // Steps left in the current plan, after the last act().
   int remaining() const { return remaining_; }
@@ -56,7 +60,7 @@ class RamblerPolicy : public Policy {
   int num_actions_;
   RamblerParams p_;
   int action_ = 0, remaining_ = 0;
-  bool sequence_ = false;
+  bool sequence_ = false, first_plan_ = true;
 };
 
 struct NavigatorParams {

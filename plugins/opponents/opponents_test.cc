@@ -384,6 +384,23 @@ TEST(RamblerPolicy, HoldOverlapStartsEachHoldOnTheLastStepOfThePlanBefore) {
   }
 }
 
+TEST(RamblerPolicy, FirstSequenceMakesOnlyTheFirstPlanRandom) {
+  FakeWorld w(kSnake);
+  auto p = make("rambler", w.spec(), Role::kTarget,
+                {{"hold_min", int64_t{9}}, {"hold_max", int64_t{9}}, {"first_sequence", true}});
+  int first_plan_changes = 0, later_changes = 0;
+  for (uint64_t episode = 0; episode < 50; ++episode) {
+    p->reset();
+    Rng rng(100 + episode);
+    std::vector<int> a;
+    for (int i = 0; i < 27; ++i) a.push_back(p->act(input_for(w, Role::kTarget, i), rng));
+    for (int i = 1; i < 9; ++i) first_plan_changes += a[i] != a[i - 1];
+    for (int i = 10; i < 27; ++i) later_changes += i % 9 != 0 && a[i] != a[i - 1];
+  }
+  EXPECT_GT(first_plan_changes, 200);  // about 3/4 of 400 steps
+  EXPECT_EQ(later_changes, 0);         // holds after the first plan
+}
+
 TEST(RamblerPolicy, CodeProfileIsACoinFlipIn2dOnly) {
   const PolicyEntry& e = Registry::global().policies.get("rambler");
   for (WorldFamily f : {WorldFamily::kGrid2d, WorldFamily::kPhysics3d}) {
@@ -395,6 +412,7 @@ TEST(RamblerPolicy, CodeProfileIsACoinFlipIn2dOnly) {
     const bool grid = f == WorldFamily::kGrid2d;
     EXPECT_EQ(code.get_double("sequence_prob"), grid ? 0.5 : 0.0);
     EXPECT_EQ(code.get_bool("hold_overlap"), grid);
+    EXPECT_EQ(code.get_bool("first_sequence"), grid);
     EXPECT_EQ(Params::defaults(specs, "r").get_double("sequence_prob"), 0.0);
   }
 }
