@@ -9,17 +9,29 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-# The instruction set is fixed (x86-64-v3: AVX2 + FMA, on every machine this project runs
-# on), not -march=native, so that a given build gives the same numbers on any machine.
-option(ADVAT_PORTABLE "Build for baseline x86-64 (SSE2) instead of x86-64-v3" OFF)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-math-errno)
-if(NOT ADVAT_PORTABLE AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  add_compile_options(-march=x86-64-v3)
-endif()
+# The instruction-set level (cmake/isa.cmake): the best one the compiler and this machine's
+# CPU share (x86-64-v4 with AVX-512, else x86-64-v3 with AVX2 + FMA), or the one pinned with
+# -DADVAT_ISA=x86-64-v3. Results are bit-identical for the same build, level and seed.
+include(cmake/isa.cmake)
 
 option(ADVAT_BUILD_TESTS "Build the tests" ON)
 option(ADVAT_BUILD_BENCH "Build the benchmarks" ON)
+# The Python package (docs/python.md), for /usr/bin/python3 unless Python3_EXECUTABLE says
+# otherwise; on by default when pybind11 is installed.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python for the advat package")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(pybind11_FOUND)
+  option(ADVAT_BUILD_PYTHON "Build the Python package advat" ON)
+else()
+  option(ADVAT_BUILD_PYTHON "Build the Python package advat" OFF)
+endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -28,6 +40,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt REQUIRED)  # plugins/analysis: meta-game Nash equilibria
 
 if(ADVAT_BUILD_TESTS)
   enable_testing()
@@ -44,6 +57,9 @@ include(cmake/advat.cmake)
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(cli)
+if(ADVAT_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(ADVAT_BUILD_TESTS)
   add_subdirectory(tests)

@@ -8,6 +8,10 @@
 
 #include "advat/learner.h"
 
+namespace CLI {
+class App;
+}
+
 namespace advat::cli {
 
 // Positional words of a subcommand, split into scenario paths and key.path=value overrides.
@@ -52,9 +56,43 @@ struct ExperimentOptions {
   std::vector<std::string> overrides;
   int workers = 0;
   int64_t budget = 0;
+  int jobs = 1;                      // trials trained at once
+  std::string shard;                 // "K/N": train only that share of the trials
+  bool merge = false;                // train nothing; evaluate and write the tables
+  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
+  double time_limit_minutes = 0;
 };
 int run_experiment(const ExperimentOptions& o);
 
+struct TuneCommandOptions {
+  std::string config, out = "runs/tune";
+  std::vector<std::string> overrides;
+  int workers = 0, jobs = 1;
+  int64_t budget = 0;
+  std::vector<std::string> plugins;
+  double time_limit_minutes = 0;
+};
+int run_tune(const TuneCommandOptions& o);
+
 int run_list(bool markdown);
+
+struct NashOptions {
+  std::string payoff, out = "runs/nash", metric = "ar", game = "zero-sum";
+  std::string target_metric = "target_return", episodes_csv;
+  std::vector<std::string> where;  // COLUMN=VALUE row filters
+  int bootstrap = 0;
+  uint64_t seed = 1;
+};
+// Declares the `nash` subcommand and its options on `app`.
+CLI::App* add_nash_command(CLI::App& app, NashOptions& o);
+int run_nash(const NashOptions& o);
+
+struct CrossplayOptions {
+  std::vector<std::string> words;  // the config, then key.path=value overrides
+  std::string out = "runs/crossplay";
+  int jobs = 1;
+};
+CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o);
+int run_crossplay(const CrossplayOptions& o);
 
 }  // namespace advat::cli

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -13,15 +14,12 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "commands.h"
+#include "sweep.h"
+#include "sweep_report.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
 namespace {
-
-struct RunSpec {
-  std::string name, config;
-  std::vector<std::string> overrides;
-};
 
 struct SettingSpec {
   std::string map, target, scenario, target_from;
@@ -57,13 +55,60 @@ std::vector<std::string> profile_override(const ConfigDoc& doc, const YAML::Node
   return {"profile=" + n.Scalar()};
 }
 
+// `profile` followed by a run's or a setting's own overrides.
+std::vector<std::string> with_profile(const std::vector<std::string>& profile,
+                                      std::vector<std::string> own) {
+  own.insert(own.begin(), profile.begin(), profile.end());
+  return own;
+}
+
+// Every trial's best tracker in every setting; results in setting-major order.
+std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
+                                           const std::vector<RunSpec>& runs,
+                                           const std::vector<SettingSpec>& settings, int episodes,
+                                           uint64_t seed, const std::string& out) {
+  std::vector<Scenario> scenarios;
+  for (size_t si = 0; si < settings.size(); ++si) {
+    const auto& st = settings[si];
+    for (const auto& trial : trials) {
+      std::vector<std::string> ov = st.overrides;
+      const std::string ckpt = (fs::path(trial.dir) / "best.ckpt").string();
+      // Each checkpoint is played by the policy that reads it, whatever learner wrote it.
+      ov.insert(ov.end(), {"tracker.policy=" + checkpoint_policy(ckpt),
+                           "tracker.checkpoint=" + ckpt, "tracker.label=" + trial.arm});
+      if (!st.target_from.empty()) {
+        size_t from = 0;
+        while (runs[from].name != st.target_from) ++from;
+        const Trial& target = sibling_trial(trials, trial, from);
+        const std::string target_ckpt = (fs::path(target.dir) / "best.ckpt").string();
+        ov.insert(ov.end(), {"target.policy=" + checkpoint_policy(target_ckpt),
+                             "target.checkpoint=" + target_ckpt, "target.label=" + st.target});
+      }
+      Scenario s = load_scenario(st.scenario, ov);
+      s.source = fmt::format("{}_{}_{}", st.map, st.target, trial.name);
+      std::string file = "resolved-" + s.source + ".yaml";
+      std::replace(file.begin(), file.end(), '/', '_');  // a seeded trial is "<arm>/seed<k>"
+      write_resolved(s, (fs::path(out) / file).string());
+      scenarios.push_back(std::move(s));
+    }
+  }
+  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", trials.size(),
+             settings.size(), episodes);
+  auto results = evaluate(scenarios, episodes, seed, out);
+  if (results.size() != scenarios.size())
+    throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
+
+  return results;
+}
+
 }  // namespace
 
 int run_experiment(const ExperimentOptions& o) {
   ConfigDoc doc = ConfigDoc::load_file(o.config);
   doc.apply_overrides(o.overrides);
   const YAML::Node& root = doc.root();
-  check_keys(doc, root, "", "an experiment config", {"description", "profile", "runs", "evaluate"});
+  check_keys(doc, root, "", "an experiment config",
+             {"description", "profile", "runs", "evaluate", "seeds", "grid", "statistics"});
   const std::vector<std::string> profile = profile_override(doc, root["profile"]);
 
   std::vector<RunSpec> runs;
@@ -75,12 +120,14 @@ int run_experiment(const ExperimentOptions& o) {
     RunSpec r;
     r.name = kv.first.Scalar();
     const std::string path = "runs." + r.name;
+    r.overrides = profile;
     if (kv.second.IsScalar()) {
       r.config = resolve_relative(o.config, kv.second.Scalar());
     } else {
       check_keys(doc, kv.second, path, path, {"config", "overrides"});
       r.config = resolve_relative(o.config, required(doc, kv.second, "config", path));
-      r.overrides = string_list(doc, kv.second["overrides"], path + ".overrides");
+      r.overrides =
+          with_profile(profile, string_list(doc, kv.second["overrides"], path + ".overrides"));
     }
     runs.push_back(r);
   }
@@ -114,90 +161,41 @@ int run_experiment(const ExperimentOptions& o) {
         throw Error(doc.where(sn[i]["target_from"], path + ".target_from") +
                     fmt::format("target_from '{}' is not one of the runs", s.target_from));
     }
-    s.overrides = string_list(doc, sn[i]["overrides"], path + ".overrides");
+    s.overrides = with_profile(profile, string_list(doc, sn[i]["overrides"], path + ".overrides"));
     settings.push_back(s);
   }
 
+  const std::vector<Trial> trials = expand_trials(runs, parse_sweep(doc, root), o.out);
+  const StatsOptions stats = parse_statistics(doc, root);
+
+  check_trials(trials);
   make_dirs(o.out);
-  for (const auto& r : runs) {
-    TrainOptions t;
-    t.inputs.files = {r.config};
-    t.inputs.overrides = profile;
-    t.inputs.overrides.insert(t.inputs.overrides.end(), r.overrides.begin(), r.overrides.end());
-    t.out = (fs::path(o.out) / r.name).string();
-    t.workers = o.workers;
-    t.budget = o.budget;
-    if (fs::exists(fs::path(t.out) / "best.ckpt") && fs::exists(fs::path(t.out) / "done")) {
-      fmt::print("run '{}': already trained in {}, reusing it\n", r.name, t.out);
-      continue;
-    }
-    if (fs::exists(fs::path(t.out) / "last.ckpt")) t.resume = t.out;  // interrupted: continue
-    fmt::print("\n=== run '{}': {} ===\n", r.name, r.config);
-    std::fflush(stdout);
-    run_train_only(t);
-    write_file_atomic((fs::path(t.out) / "done").string(), "trained\n");
-  }
+  const bool write_tables =
+      train_share(trials,
+                  {.jobs = o.jobs,
+                   .workers = o.workers,
+                   .budget = o.budget,
+                   .plugins = o.plugins,
+                   .time_limit_minutes = o.time_limit_minutes},
+                  {.shard = o.shard,
+                   .merge = o.merge,
+                   .command = fmt::format("advat experiment {} --out {}", o.config, o.out)});
+  if (!write_tables) return 0;
 
-  // Every run's best tracker in every setting.
-  std::vector<Scenario> scenarios;
-  std::vector<std::pair<size_t, size_t>> which;  // (setting, run)
+  const auto results = evaluate_trials(trials, runs, settings, episodes, seed, o.out);
+  std::vector<SettingLabel> labels;
+  std::vector<std::vector<SettingResult>> by_setting(settings.size());
   for (size_t si = 0; si < settings.size(); ++si) {
-    const auto& st = settings[si];
-    for (size_t ri = 0; ri < runs.size(); ++ri) {
-      std::vector<std::string> ov = profile;
-      ov.insert(ov.end(), st.overrides.begin(), st.overrides.end());
-      const std::string ckpt = (fs::path(o.out) / runs[ri].name / "best.ckpt").string();
-      // Each checkpoint is played by the policy that reads it, whatever learner wrote it.
-      ov.insert(ov.end(), {"tracker.policy=" + checkpoint_policy(ckpt),
-                           "tracker.checkpoint=" + ckpt, "tracker.label=" + runs[ri].name});
-      if (!st.target_from.empty()) {
-        const std::string target_ckpt =
-            (fs::path(o.out) / st.target_from / "best.ckpt").string();
-        ov.insert(ov.end(), {"target.policy=" + checkpoint_policy(target_ckpt),
-                             "target.checkpoint=" + target_ckpt, "target.label=" + st.target});
-      }
-      Scenario s = load_scenario(st.scenario, ov);
-      s.source = fmt::format("{}_{}_{}", st.map, st.target, runs[ri].name);
-      write_resolved(s, (fs::path(o.out) / ("resolved-" + s.source + ".yaml")).string());
-      scenarios.push_back(std::move(s));
-      which.push_back({si, ri});
-    }
+    labels.push_back({settings[si].map, settings[si].target});
+    for (size_t t = 0; t < trials.size(); ++t)
+      by_setting[si].push_back(results[si * trials.size() + t]);
   }
-  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", runs.size(),
-             settings.size(), episodes);
-  auto results = evaluate(scenarios, episodes, seed, o.out);
-  if (results.size() != scenarios.size())
-    throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
-
-  // Table 1's shape: one row per (map, target), AR and EL columns per trained tracker.
-  std::vector<std::string> header = {"map", "target"};
-  for (const char* m : {"ar", "el"})
-    for (const auto& r : runs) {
-      header.push_back(fmt::format("{}_mean_{}", m, r.name));
-      header.push_back(fmt::format("{}_std_{}", m, r.name));
-    }
-  CsvWriter table((fs::path(o.out) / "table.csv").string(), header);
-  fmt::print("\n{:<8} {:<8}", "Map", "Target");
-  for (const char* m : {"AR", "EL"})
-    for (const auto& r : runs) fmt::print(" {:>14}", fmt::format("{} {}", m, r.name));
-  fmt::print("\n");
-  for (size_t si = 0; si < settings.size(); ++si) {
-    std::vector<std::string> row = {settings[si].map, settings[si].target};
-    std::string line = fmt::format("{:<8} {:<8}", settings[si].map, settings[si].target);
-    for (int metric = 0; metric < 2; ++metric)
-      for (size_t ri = 0; ri < runs.size(); ++ri) {
-        const RunningStat& st = metric == 0 ? results[si * runs.size() + ri].stats.ar
-                                            : results[si * runs.size() + ri].stats.el;
-        row.push_back(format_number(st.mean()));
-        row.push_back(format_number(st.std()));
-        line += fmt::format(" {:>14}", fmt::format("{:.0f}±{:.0f}", st.mean(), st.std()));
-      }
-    table.write(row);
-    fmt::print("{}\n", line);
-  }
+  write_sweep_report(trials, labels, by_setting, stats, o.out);
+  draw_sweep_plots(o.out);
   fmt::print(
-      "\nresults: {0}/table.csv (Table 1 shape), {0}/summary.csv, {0}/eval.csv; "
-      "training curves: {0}/<run>/metrics.csv\n",
+      "\nresults: {0}/table.csv (Table 1 shape), {0}/trials.csv, {0}/arms.csv, {0}/paired.csv, "
+      "{0}/learning_curves.png, {0}/summary.csv, {0}/eval.csv; training curves: "
+      "{0}/<trial>/metrics.csv\n",
       o.out);
   return 0;
 }

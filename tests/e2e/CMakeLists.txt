@@ -12,3 +12,23 @@ if(TARGET cli_test)
       NO_ENTRY_PLUGIN="$<TARGET_FILE:advat_no_entry_plugin>")
 endif()
 target_link_libraries(advat_bandit_learner PRIVATE advat_core)
+
+# Sweeps: --shard / MPI splits give the one-process tables; a killed sweep loses nothing.
+advat_test(sweep_test SOURCES sweep_test.cc)
+if(TARGET sweep_test)
+  add_dependencies(sweep_test advat)
+  target_compile_definitions(sweep_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+  find_package(MPI COMPONENTS C)
+  find_program(ADVAT_MPIRUN mpirun)
+  if(MPI_C_FOUND AND ADVAT_MPIRUN)
+    target_compile_definitions(sweep_test PRIVATE ADVAT_TEST_MPI)
+  endif()
+endif()
+
+# `advat nash` on the known-answer games of plugins/analysis, and `advat crossplay`, through
+# the program.
+advat_test(analysis_cli_test SOURCES analysis_cli_test.cc LIBS advat_analysis_testing)
+if(TARGET analysis_cli_test)
+  add_dependencies(analysis_cli_test advat)
+  target_compile_definitions(analysis_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()
