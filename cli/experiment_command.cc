@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -32,6 +33,26 @@ std::string required(const ConfigDoc& doc, const YAML::Node& n, const std::strin
   return n[key].Scalar();
 }
 
+// The experiment's `profile:` as the override that hands it to every run and every evaluation
+// setting (a run's or setting's own overrides, applied after it, may still change it).
+std::vector<std::string> profile_override(const ConfigDoc& doc, const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return {};
+  const std::vector<std::string> known = known_profiles();
+  if (!n.IsScalar() || std::find(known.begin(), known.end(), n.Scalar()) == known.end())
+    throw Error(fmt::format("{}'profile' must be one of {}, got {}{}", doc.where(n, "profile"),
+                            fmt::join(known, ", "),
+                            n.IsScalar() ? "'" + n.Scalar() + "'" : "a map or list",
+                            n.IsScalar() ? did_you_mean(n.Scalar(), known) : ""));
+  return {"profile=" + n.Scalar()};
+}
+
+// `profile` followed by a run's or a setting's own overrides.
+std::vector<std::string> with_profile(const std::vector<std::string>& profile,
+                                      std::vector<std::string> own) {
+  own.insert(own.begin(), profile.begin(), profile.end());
+  return own;
+}
+
 // Every trial's best tracker in every setting; results in setting-major order.
 std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
                                            const std::vector<RunSpec>& runs,
@@ -56,6 +77,9 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
       }
       Scenario s = load_scenario(st.scenario, ov);
       s.source = fmt::format("{}_{}_{}", st.map, st.target, trial.name);
+      std::string file = "resolved-" + s.source + ".yaml";
+      std::replace(file.begin(), file.end(), '/', '_');  // a seeded trial is "<arm>/seed<k>"
+      write_resolved(s, (fs::path(out) / file).string());
       scenarios.push_back(std::move(s));
     }
   }
@@ -75,7 +99,8 @@ int run_experiment(const ExperimentOptions& o) {
   doc.apply_overrides(o.overrides);
   const YAML::Node& root = doc.root();
   check_keys(doc, root, "", "an experiment config",
-             {"description", "runs", "evaluate", "seeds", "grid", "statistics"});
+             {"description", "profile", "runs", "evaluate", "seeds", "grid", "statistics"});
+  const std::vector<std::string> profile = profile_override(doc, root["profile"]);
 
   std::vector<RunSpec> runs;
   const YAML::Node rn = root["runs"];
@@ -86,12 +111,14 @@ int run_experiment(const ExperimentOptions& o) {
     RunSpec r;
     r.name = kv.first.Scalar();
     const std::string path = "runs." + r.name;
+    r.overrides = profile;
     if (kv.second.IsScalar()) {
       r.config = resolve_relative(o.config, kv.second.Scalar());
     } else {
       check_keys(doc, kv.second, path, path, {"config", "overrides"});
       r.config = resolve_relative(o.config, required(doc, kv.second, "config", path));
-      r.overrides = string_list(doc, kv.second["overrides"], path + ".overrides");
+      r.overrides =
+          with_profile(profile, string_list(doc, kv.second["overrides"], path + ".overrides"));
     }
     runs.push_back(r);
   }
@@ -125,7 +152,7 @@ int run_experiment(const ExperimentOptions& o) {
         throw Error(doc.where(sn[i]["target_from"], path + ".target_from") +
                     fmt::format("target_from '{}' is not one of the runs", s.target_from));
     }
-    s.overrides = string_list(doc, sn[i]["overrides"], path + ".overrides");
+    s.overrides = with_profile(profile, string_list(doc, sn[i]["overrides"], path + ".overrides"));
     settings.push_back(s);
   }
 

@@ -22,6 +22,14 @@ bool goes_to_config(const std::string& assignment) {
   return false;
 }
 
+// `profile=X` picks the profile of every scenario of the run: training, validation and test.
+std::vector<std::string> profile_overrides(const std::vector<std::string>& scenario_overrides) {
+  std::vector<std::string> out;
+  for (const auto& o : scenario_overrides)
+    if (o.rfind("profile=", 0) == 0) out.push_back(o);
+  return out;
+}
+
 std::string scalar_string(const ConfigDoc& doc, const YAML::Node& n, const std::string& path,
                           const std::string& what) {
   if (!n.IsDefined() || !n.IsScalar())
@@ -102,7 +110,8 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   if (v.get_string("scenario").empty())
     throw Error(doc.where(root["validation"], "validation") +
                 "validation.scenario is required (paper: block maps against the Nav target)");
-  run.validation = load_scenario(resolve_relative(path, v.get_string("scenario")));
+  const std::vector<std::string> profile = profile_overrides(scenario_overrides);
+  run.validation = load_scenario(resolve_relative(path, v.get_string("scenario")), profile);
   run.validation_episodes = int(v.get_int("episodes"));
   run.validation_every = v.get_int("every");
 
@@ -114,8 +123,10 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
       throw Error(doc.where(test, "test.scenarios") +
                   "test.scenarios must be a list of scenario files");
     for (size_t i = 0; i < list.size(); ++i)
-      run.test.push_back(load_scenario(resolve_relative(
-          path, scalar_string(doc, list[i], "test.scenarios", "a scenario file path"))));
+      run.test.push_back(load_scenario(
+          resolve_relative(path,
+                           scalar_string(doc, list[i], "test.scenarios", "a scenario file path")),
+          profile));
     if (test["episodes"].IsDefined()) {
       try {
         run.test_episodes = test["episodes"].as<int>();
