@@ -13,8 +13,6 @@ namespace advat::gridworld {
 namespace {
 
 // Move deltas in action-index order (up, down, left, right, stay); y grows downwards.
-constexpr int kDx[5] = {0, 0, -1, 1, 0};
-constexpr int kDy[5] = {-1, 1, 0, 0, 0};
 constexpr int kMoves = 4;
 constexpr int kPixelsPerCell = 4;
 
@@ -209,8 +207,9 @@ void GridWorld::move(Role r, int action) {
                 " is out of range [0, " + std::to_string(spec_.num_actions[r]) + ")");
   }
   Cell& c = pos_[r];
-  const int nx = c.x + kDx[action], ny = c.y + kDy[action];
-  if (!blocked_at(nx, ny)) c = {nx, ny};
+  if (action == kStay) return;
+  const Cell n = neighbour(c, action);
+  if (!blocked_at(n.x, n.y)) c = n;
 }
 
 void GridWorld::step(const JointAction& a) {
@@ -265,16 +264,18 @@ int GridWorld::action_toward(Role r, double x, double y) const {
   if (goal == c) {
     if (spec_.noop_action >= 0) return spec_.noop_action;
     for (int m = 0; m < kMoves; ++m) {
-      if (blocked_at(c.x + kDx[m], c.y + kDy[m])) return m;  // bumping a wall stays put
+      const Cell n = neighbour(c, m);
+      if (blocked_at(n.x, n.y)) return m;  // bumping a wall stays put
     }
   }
   int best = -1, best_free = -1;
   long best_d = 0, best_free_d = 0;
   for (int m = 0; m < kMoves; ++m) {
-    const long ex = goal.x - (c.x + kDx[m]), ey = goal.y - (c.y + kDy[m]);
+    const Cell n = neighbour(c, m);
+    const long ex = goal.x - n.x, ey = goal.y - n.y;
     const long d = ex * ex + ey * ey;
     if (best < 0 || d < best_d) best = m, best_d = d;
-    if (!blocked_at(c.x + kDx[m], c.y + kDy[m]) && (best_free < 0 || d < best_free_d)) {
+    if (!blocked_at(n.x, n.y) && (best_free < 0 || d < best_free_d)) {
       best_free = m, best_free_d = d;
     }
   }

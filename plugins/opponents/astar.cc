@@ -7,8 +7,6 @@
 namespace advat::opponents {
 namespace {
 
-constexpr int kDx[4] = {0, 0, -1, 1};
-constexpr int kDy[4] = {-1, 1, 0, 0};
 
 }  // namespace
 
@@ -78,7 +76,7 @@ const std::vector<Cell>& AStar::find_path(const Occupancy& occ, Cell start, Cell
     const Cell c{node.idx % width_, node.idx / width_};
     const int g = g_[node.idx] + 1;
     for (int k = 0; k < 4; ++k) {
-      const Cell n{c.x + kDx[k], c.y + kDy[k]};
+      const Cell n = neighbour(c, k);
       if (occ.blocked(n)) continue;
       const int ni = n.y * width_ + n.x;
       if (closed_[ni] == stamp_ || (seen_[ni] == stamp_ && g_[ni] <= g)) continue;

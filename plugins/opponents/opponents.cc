@@ -10,8 +10,6 @@
 namespace advat::opponents {
 namespace {
 
-constexpr int kDx[4] = {0, 0, -1, 1};
-constexpr int kDy[4] = {-1, 1, 0, 0};
 
 const WorldView& privileged(const PolicyInput& in, const char* policy) {
   if (in.world == nullptr) {
@@ -165,7 +163,7 @@ int OraclePolicy::hold(const WorldView& w, Role self, Cell at, Rng& rng) const {
   const Occupancy& occ = w.occupancy();
   const std::vector<std::string>& names = w.spec().action_names[self];
   for (int k = 0; k < 4; ++k) {
-    if (!occ.blocked({at.x + kDx[k], at.y + kDy[k]})) continue;
+    if (!occ.blocked(neighbour(at, k))) continue;
     for (size_t a = 0; a < names.size() && int(a) < num_actions_; ++a)
       if (names[a] == kMoveNames[k]) return int(a);
   }

@@ -70,9 +70,8 @@ class FakeWorld : public World {
   void step(const JointAction& a) override {
     for (Role r : kRoles) {
       if (frozen_[r] || a[r] == spec_.noop_action || a[r] >= 5) continue;  // 5, 6: turns
-      static constexpr int kDx[4] = {0, 0, -1, 1}, kDy[4] = {-1, 1, 0, 0};
       ASSERT_TRUE(a[r] >= 0 && a[r] < 4) << "action " << a[r];
-      const Cell n{pos_[r].x + kDx[a[r]], pos_[r].y + kDy[a[r]]};
+      const Cell n = neighbour(pos_[r], a[r]);
       if (occ_.free(n)) pos_[r] = n;
     }
   }

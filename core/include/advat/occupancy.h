@@ -13,6 +13,13 @@ struct Cell {
   friend bool operator==(const Cell&, const Cell&) = default;
 };
 
+// The 4-connected neighbours of a cell, in the order of the grid world's moves: up (y-1),
+// down, left (x-1), right. Planners and the grid world share this one table.
+inline constexpr Cell kNeighbourSteps[4] = {{0, -1}, {0, 1}, {-1, 0}, {1, 0}};
+inline Cell neighbour(Cell c, int k) {
+  return {c.x + kNeighbourSteps[k].x, c.y + kNeighbourSteps[k].y};
+}
+
 class Occupancy {
  public:
   Occupancy() = default;
