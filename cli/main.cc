@@ -41,6 +41,20 @@ void stop_training_on_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
+// `advat experiment|tune CONFIG key=value...`: one config file, then overrides.
+void split_config_words(const std::vector<std::string>& words, const char* command,
+                        std::string& config, std::vector<std::string>& overrides) {
+  for (const auto& w : words)
+    if (w.find('=') != std::string::npos)
+      overrides.push_back(w);
+    else if (config.empty())
+      config = w;
+    else
+      throw advat::Error(fmt::format("advat {} takes one {} config", command, command));
+  if (config.empty())
+    throw advat::Error(fmt::format("advat {} needs a {} config", command, command));
+}
+
 // Range checks that speak plain numbers, so that an error reads "--episodes: must be at
 // least 1, got 0" (CLI11's own ranges print their type's limits, up to 1.8e308).
 CLI::Validator integer_at_least(long long lo) {
@@ -238,26 +252,13 @@ int main(int argc, char** argv) {
       return run_train(train);
     }
     if (ex->parsed()) {
-      for (const auto& w : exp_words)
-        if (w.find('=') != std::string::npos)
-          exp.overrides.push_back(w);
-        else if (exp.config.empty())
-          exp.config = w;
-        else
-          throw advat::Error("advat experiment takes one experiment config");
-      if (exp.config.empty()) throw advat::Error("advat experiment needs an experiment config");
+      split_config_words(exp_words, "experiment", exp.config, exp.overrides);
       exp.plugins = plugins;
       exp.time_limit_minutes = time_limit_minutes;
       return run_experiment(exp);
     }
     if (tu->parsed()) {
-      for (const auto& w : tune_words)
-        if (w.find('=') != std::string::npos)
-          tune.overrides.push_back(w);
-        else if (tune.config.empty())
-          tune.config = w;
-        else
-          throw advat::Error("advat tune takes one tune config");
+      split_config_words(tune_words, "tune", tune.config, tune.overrides);
       tune.plugins = plugins;
       tune.time_limit_minutes = time_limit_minutes;
       return run_tune(tune);
