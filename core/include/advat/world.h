@@ -16,7 +16,6 @@ namespace advat {
 
 // Which column of the paper's Table 2 (and which episode rules) a world's defaults follow.
 enum class WorldFamily { kGrid2d, kPhysics3d };
-const char* family_name(WorldFamily f);
 
 struct WorldSpec {
   std::string name;  // registry name, e.g. gridworld
