@@ -40,7 +40,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-find_package(NLopt REQUIRED)  # plugins/analysis: meta-game Nash equilibria
+# NLopt with its C++ API (Debian libnlopt-cxx-dev: nlopt.hpp and libnlopt_cxx), found once for
+# advat/tune.h (core) and the meta-game solvers (plugins/analysis). Its sibling libnlopt-dev
+# ships a CMake package of the same name for the C-only build; linking both would give two
+# copies of every nlopt_* symbol, so pkg-config names the one that matches the header.
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 
 if(ADVAT_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,3 @@
-# NLopt's C++ API (Debian libnlopt-cxx-dev) for advat/tune.h.
-pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
 add_library(advat_core SHARED
   src/error.cc
   src/rng.cc

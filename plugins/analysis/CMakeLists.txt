@@ -2,7 +2,7 @@
 # Nash equilibria (NLopt), bootstrap intervals. A plain library (it registers nothing),
 # linked into the `advat` program for `advat nash`.
 add_library(advat_analysis STATIC meta_game.cc nash.cc bootstrap.cc)
-target_link_libraries(advat_analysis PUBLIC advat_core NLopt::nlopt)
+target_link_libraries(advat_analysis PUBLIC advat_core PkgConfig::NLOPT)
 target_include_directories(advat_analysis PUBLIC ${PROJECT_SOURCE_DIR}/plugins)
 
 # Known-answer games and the certification checks every solver answer must pass, shared by
