@@ -191,7 +191,7 @@ struct Moments {
 CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o) {
   auto* c = app.add_subcommand(
       "crossplay", "every tracker against every target in every scenario: payoff.csv for nash");
-  c->add_option("inputs", o.words, "crossplay config, then key.path=value overrides")->required();
+  c->add_option("CONFIG", o.words, "crossplay config, then key.path=value overrides")->required();
   c->add_option("--out,-o", o.out, "output directory (resumable: cells already done are kept)");
   c->add_option("--jobs,-j", o.jobs, "cells played in parallel")->check(CLI::PositiveNumber);
   return c;

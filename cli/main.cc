@@ -99,7 +99,7 @@ int main(int argc, char** argv) {
       ->type_name("PATH");
 
   auto add_inputs = [](CLI::App* sub, std::vector<std::string>& words) {
-    sub->add_option("inputs", words, "scenario files, then key.path=value overrides")->required();
+    sub->add_option("SCENARIO", words, "scenario files, then key.path=value overrides")->required();
   };
 
   bool markdown = false;
@@ -124,10 +124,12 @@ int main(int argc, char** argv) {
         ->check(integer_at_least(0));
     sub->add_option("--out,-o", o.out, out_help);
   };
-  EpisodeOptions trace{.out = "runs/trace"};
+  EpisodeOptions trace;
+  trace.out = "runs/trace";
   auto* tr = app.add_subcommand("trace", "play one episode and write steps.csv and map.png");
   add_episode(tr, trace_words, trace, "output directory");
-  EpisodeOptions render{.out = "runs/render.png"};
+  EpisodeOptions render;
+  render.out = "runs/render.png";
   auto* rd = app.add_subcommand("render", "draw one episode's map and trajectories as PNG");
   add_episode(rd, render_words, render, "output PNG file");
   FrameOptions frames;
@@ -141,7 +143,7 @@ int main(int argc, char** argv) {
   TrainOptions train;
   std::vector<std::string> train_words;
   auto* tn = app.add_subcommand("train", "train the learning agents of a training config");
-  tn->add_option("inputs", train_words, "training config, then key.path=value overrides");
+  tn->add_option("CONFIG", train_words, "training config, then key.path=value overrides");
   tn->add_option("--out,-o", train.out, "run directory");
   tn->add_option("--resume", train.resume, "continue the run in this directory")->type_name("DIR");
   tn->add_flag("--overwrite", train.overwrite,
@@ -162,7 +164,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> exp_words;
   auto* ex = app.add_subcommand(
       "experiment", "train several configs, then evaluate every tracker in every setting");
-  ex->add_option("inputs", exp_words, "experiment config, then key.path=value overrides")
+  ex->add_option("CONFIG", exp_words, "experiment config, then key.path=value overrides")
       ->required();
   ex->add_option("--out,-o", exp.out, "experiment directory (one subdirectory per run)");
   ex->add_option("--workers", exp.workers, "worker threads of every run")
@@ -185,7 +187,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> tune_words;
   auto* tu = app.add_subcommand(
       "tune", "search training-config fields with NLopt; each point trains a few seeds");
-  tu->add_option("inputs", tune_words, "tune config, then key.path=value overrides")->required();
+  tu->add_option("CONFIG", tune_words, "tune config, then key.path=value overrides")->required();
   tu->add_option("--out,-o", tune.out, "tune directory (trials.csv, points/)");
   tu->add_option("--workers", tune.workers, "worker threads of every trial")
       ->check(CLI::PositiveNumber);
@@ -224,7 +226,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    std::fprintf(stderr, "advat: error: %s (see advat --help)\n", e.what());
+    const auto parsed = app.get_subcommands();  // point at the help of the command in use
+    const std::string help =
+        parsed.empty() ? "advat --help" : "advat " + parsed.front()->get_name() + " --help";
+    std::fprintf(stderr, "advat: error: %s (see %s)\n", e.what(), help.c_str());
     return 2;
   }
 
