@@ -146,7 +146,7 @@ def plot_experiment(run):
         x, mean, lo, hi, ys = arm_curve(run, arm)
         c = colors(i % 10)
         for y in ys:
-            ax.plot(x, y, "-", color=c, alpha=0.25, linewidth=0.8)
+            ax.plot(x, y, "-", color=c, alpha=0.5, linewidth=0.7)
         if lo is not None:
             ax.fill_between(x, lo, hi, color=c, alpha=0.2, linewidth=0)
         ax.plot(x, mean, "-o", color=c, markersize=3, label=f"{arm} ({len(ys)} seeds)")
@@ -176,7 +176,10 @@ def plot_experiment(run):
         _errorbar(ax, xs, [arm_stat(run, arm, f"ar[{m}/{t}]") for m, t in st], colors(i % 10),
                   arm)
     ax.set_xticks(range(len(st)))
-    ax.set_xticklabels([f"{m}\n{t} target" for m, t in st])
+    # Map and target on two lines; the axis label says they are targets, so long target
+    # names (AD-VAT) do not run into their neighbours.
+    ax.set_xticklabels([f"{m}\n{t}" for m, t in st], fontsize=9)
+    ax.set_xlabel("map / target")
     ax.set_ylabel("AR")
     ax.set_title("Table 1: evaluation AR of each arm's best trackers")
     ax.grid(alpha=0.3, axis="y")

@@ -444,7 +444,7 @@ class ExperimentTest(TempDirCase):
         self.assertIn("B = 1000, seed 7", curves.get_title())
         self.assertIn("Table 1", fig.axes[2].get_title())
         self.assertEqual([t.get_text() for t in fig.axes[2].get_xticklabels()],
-                         ["Block\nNav target"])
+                         ["Block\nNav"])
         PlotTest.assert_png(self, fig, "exp.png")
 
     def test_summary_text_says_which_differences_are_resolved(self):
