@@ -1,4 +1,5 @@
-// `advat train`: trains, keeps checkpoints and metrics.csv, then tests the best tracker.
+// `advat train`: trains, keeps checkpoints and metrics.csv, then tests the best tracker (or
+// the best target, when it learned against a frozen tracker).
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
@@ -75,7 +76,8 @@ TrainRun run_train_only(TrainOptions o) {
   auto learner = Registry::global().learners.get(run.learner_name).make(run.learner);
   learner->train(run);
   const std::string best = (fs::path(o.out) / "best.ckpt").string();
-  fmt::print("training done: {}/metrics.csv, best tracker {}\n", o.out, best);
+  fmt::print("training done: {}/metrics.csv, best {} {}\n", o.out,
+             role_name(learner->validated_role(run)), best);
   return run;
 }
 
@@ -84,19 +86,25 @@ int run_train(TrainOptions o) {
   const std::string best = (fs::path(run.out_dir) / "best.ckpt").string();
   const std::string out = run.out_dir;
   if (!run.test.empty()) {
-    // The best tracker replaces each test scenario's tracker, played by the policy that
-    // reads the learner's checkpoints.
+    // The best checkpoint replaces each test scenario's learning role (the tracker, or a
+    // target trained against a frozen tracker, which then meets that tracker), played by
+    // the policy that reads the learner's checkpoints.
+    const Role role =
+        Registry::global().learners.get(run.learner_name).make(run.learner)->validated_role(run);
     const std::string policy = checkpoint_policy(best);
     const PolicyEntry& entry = Registry::global().policies.get(policy);
     for (auto& s : run.test) {
-      Component t{policy, Params::defaults(entry.params, "tracker policy '" + policy + "'")};
-      t.params.set("checkpoint", best);
-      t.params.set("label", fs::path(out).filename().string());
-      s.agent.tracker = t;
+      const std::string owner = fmt::format("{} policy '{}'", role_name(role), policy);
+      Component c{policy, Params::defaults(entry.params, owner)};
+      c.params.set("checkpoint", best);
+      c.params.set("label", fs::path(out).filename().string());
+      s.agent[role] = c;
+      if (role == Role::kTarget) s.agent.tracker = run.train.agent.tracker;
     }
     const std::string test_dir = (fs::path(out) / "test").string();
     auto results = evaluate(run.test, run.test_episodes, 1, test_dir);
-    fmt::print("\ntest of the best tracker, {} episodes per setting:\n", run.test_episodes);
+    fmt::print("\ntest of the best {}, {} episodes per setting:\n", role_name(role),
+               run.test_episodes);
     print_summary(results);
     fmt::print("\nresults: {0}/eval.csv, {0}/summary.csv; training curve: {1}/metrics.csv\n",
                test_dir, out);

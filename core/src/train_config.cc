@@ -104,6 +104,9 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
       ParamSpec::String("scenario", "", "validation scenario (paper: block maps, Nav target)"),
       ParamSpec::Int("episodes", 100, 1, 1000000, "greedy episodes per validation"),
       ParamSpec::Int("every", 1000, 1, int64_t(1) << 50, "global updates between validations"),
+      ParamSpec::Choice("opponent", "scenario", {"scenario", "training"},
+                        "who the learning side meets in validation: the validation scenario's "
+                        "agent, or the training scenario's (frozen) one"),
   };
   Params v =
       resolve_params(doc, root["validation"], "validation", validation_specs, "validation", {});
@@ -114,6 +117,9 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   run.validation = load_scenario(resolve_relative(path, v.get_string("scenario")), profile);
   run.validation_episodes = int(v.get_int("episodes"));
   run.validation_every = v.get_int("every");
+  run.validate_against_training_opponent = v.get_string("opponent") == "training";
+  // Both roles: the learning one is replaced by the learner's snapshot anyway.
+  if (run.validate_against_training_opponent) run.validation.agent = run.train.agent;
 
   const YAML::Node test = root["test"];
   if (test.IsDefined() && !test.IsNull()) {
@@ -150,6 +156,7 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   r["validation"]["scenario_source"] = run.validation.source;
   r["validation"]["episodes"] = run.validation_episodes;
   r["validation"]["every"] = run.validation_every;
+  r["validation"]["opponent"] = v.get_string("opponent");
   for (const auto& t : run.test) r["test"]["scenarios"].push_back(t.source);
   r["test"]["episodes"] = run.test_episodes;
   // What the numbers also depend on: one-worker training is bit-reproducible only for the

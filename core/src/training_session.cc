@@ -39,8 +39,12 @@ double mean_or_nan(const RunningStat& s) { return s.count() ? s.mean() : NAN; }
 
 }  // namespace
 
-TrainingSession::TrainingSession(const TrainRun& run, SnapshotFn snapshot)
-    : run_(run), snapshot_(std::move(snapshot)) {}
+std::unique_ptr<Policy> TrainingSnapshot::target_policy() const {
+  throw Error("this learner's snapshots hold no learned target to validate");
+}
+
+TrainingSession::TrainingSession(const TrainRun& run, SnapshotFn snapshot, Role validated)
+    : run_(run), snapshot_(std::move(snapshot)), validated_(validated) {}
 
 void TrainingSession::resume_from(const TrainingProgress& p) {
   start_ = p;
@@ -91,8 +95,8 @@ TrainingProgress TrainingSession::progress_at(int64_t update) const {
   return p;
 }
 
-// Greedy validation of a snapshot's tracker against the validation scenario's target, on
-// fixed episode seeds so that validations are comparable.
+// Greedy validation of a snapshot's learning role against the validation scenario's other
+// role, on fixed episode seeds so that validations are comparable.
 void TrainingSession::validate(int64_t update) {
   std::lock_guard<std::mutex> lock(validation_mutex_);
   std::unique_ptr<TrainingSnapshot> snap = snapshot_();
@@ -100,14 +104,17 @@ void TrainingSession::validate(int64_t update) {
   EvalSummary val;
   {
     PerRole<std::unique_ptr<Policy>> replace;
-    replace.tracker = snap->tracker_policy();
+    replace[validated_] =
+        validated_ == Role::kTracker ? snap->tracker_policy() : snap->target_policy();
     auto match = make_match(run_.validation, std::move(replace));
     for (int i = 0; i < run_.validation_episodes; ++i)
       val.add(match->play_episode(derive_seed(run_.seed, kValidationSeedStream, uint64_t(i))));
   }
+  // A learning target is best when the frozen tracker does worst against it.
+  const bool best = validations_ == 0 || (validated_ == Role::kTracker ? val.ar.mean() > best_ar_
+                                                                       : val.ar.mean() < best_ar_);
   ++validations_;
   last_validated_ = update;
-  const bool best = val.ar.mean() > best_ar_;
   if (best) best_ar_ = val.ar.mean();
   p.best_validation_ar = best_ar_;
   p.validations = validations_;

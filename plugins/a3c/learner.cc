@@ -1,8 +1,11 @@
 // The A3C learner (paper 4.3, Mnih et al. 2016): N worker threads, each with its own world
 // and local copy of the weights, play 20-step rollouts and apply their gradients to the
-// shared weights through shared Adam without a global lock (Hogwild). The tracker always
-// learns; the target learns too when it is an a3c agent (AD-VAT), else it plays its
-// scripted policy (the paper's Ram / Nav baselines). A "global update" is one worker's
+// shared weights through shared Adam without a global lock (Hogwild). The tracker learns
+// when it is an a3c agent without a checkpoint; the target learns too when it is one
+// (AD-VAT), else it plays its scripted policy or checkpoint (the paper's Ram / Nav
+// baselines). A frozen tracker (a checkpoint or a scripted policy) with a learning target
+// trains a best response to that tracker (`advat exploit`): the target is then the
+// validated role, and nothing of the tracker is ever saved. A "global update" is one worker's
 // rollout update (of every learning agent at once). Validation, checkpoint rotation,
 // metrics.csv, progress and the clean stop are the core's TrainingSession.
 #include "advat/learner.h"
@@ -68,11 +71,10 @@ struct WorkerAgent {
 // The shared weights (and Adam moments) of every learning agent at one moment.
 class A3cSnapshot : public TrainingSnapshot {
  public:
-  A3cSnapshot(Checkpoint c, std::shared_ptr<const Net> tracker_net)
-      : c_(std::move(c)), tracker_net_(std::move(tracker_net)) {}
-  std::unique_ptr<Policy> tracker_policy() const override {
-    return std::make_unique<NetPolicy>(tracker_net_, c_.find("tracker")->params, true);
-  }
+  A3cSnapshot(Checkpoint c, PerRole<std::shared_ptr<const Net>> nets)
+      : c_(std::move(c)), nets_(std::move(nets)) {}
+  std::unique_ptr<Policy> tracker_policy() const override { return policy(Role::kTracker); }
+  std::unique_ptr<Policy> target_policy() const override { return policy(Role::kTarget); }
   void save(const std::string& path, const TrainingProgress& p) const override {
     Checkpoint c = c_;
     c.global_updates = p.global_updates;
@@ -84,14 +86,22 @@ class A3cSnapshot : public TrainingSnapshot {
   }
 
  private:
+  std::unique_ptr<Policy> policy(Role r) const {
+    const AgentCheckpoint* a = c_.find(role_name(r));
+    if (!a)
+      throw Error(fmt::format("this run's {} does not learn; it has no snapshot", role_name(r)));
+    return std::make_unique<NetPolicy>(nets_[r], a->params, true);
+  }
+
   Checkpoint c_;
-  std::shared_ptr<const Net> tracker_net_;
+  PerRole<std::shared_ptr<const Net>> nets_;
 };
 
 class A3cLearner : public Learner {
  public:
   explicit A3cLearner(const Params& p) : cfg_(LearnerConfig::from(p)) {}
   void train(const TrainRun& run) override;
+  Role validated_role(const TrainRun& run) const override;
 
  private:
   TrainingProgress setup(const TrainRun& run);
@@ -125,16 +135,30 @@ ParamSpecs learner_params() {
   };
 }
 
+Role A3cLearner::validated_role(const TrainRun& run) const {
+  const Scenario& s = run.train;
+  if (learns(s.agent.tracker)) return Role::kTracker;
+  if (!learns(s.agent.target))
+    throw Error(fmt::format(
+        "{}: nothing to train: neither the tracker ('{}') nor the target ('{}') is an a3c "
+        "agent without a checkpoint",
+        s.source, s.agent.tracker.name, s.agent.target.name));
+  // Validating the target against the validation scenario's own tracker would pick the
+  // target that beats some other tracker, not the frozen one it trains against.
+  if (!run.validate_against_training_opponent)
+    throw Error(fmt::format(
+        "{}: the tracker is frozen ('{}' does not learn) and only the target learns; validate "
+        "the target against that tracker with validation.opponent=training",
+        s.source, s.agent.tracker.name));
+  return Role::kTarget;
+}
+
 // Builds the learning agents' networks and shared state; on resume loads RUN/last.ckpt and
 // returns its counters.
 TrainingProgress A3cLearner::setup(const TrainRun& run) {
   run_ = &run;
   const Scenario& s = run.train;
-  if (!learns(s.agent.tracker))
-    throw Error(
-        fmt::format("{}: the tracker must learn: set tracker.policy to a3c without a "
-                    "checkpoint (it is '{}')",
-                    s.source, s.agent.tracker.name));
+  validated_role(run);  // throws when there is nothing sensible to train
   for (Role r : kRoles) {
     if (!learns(s.agent[r])) continue;
     auto a = std::make_unique<LearningAgent>();
@@ -189,7 +213,9 @@ std::unique_ptr<TrainingSnapshot> A3cLearner::snapshot() const {
         throw Error(fmt::format("the {}'s weights hold NaN or inf; not saved", ac.role));
     c.agents.push_back(std::move(ac));
   }
-  return std::make_unique<A3cSnapshot>(std::move(c), tracker_->net);
+  return std::make_unique<A3cSnapshot>(
+      std::move(c), PerRole<std::shared_ptr<const Net>>{tracker_ ? tracker_->net : nullptr,
+                                                        target_ ? target_->net : nullptr});
 }
 
 // One agent's A3C update from the rollout its policy just recorded. Returns false (after
@@ -304,15 +330,17 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
 void A3cLearner::train(const TrainRun& run) {
   const TrainingProgress progress = setup(run);
   start_updates_ = progress.global_updates;
-  fmt::print(stderr,
-             "training {} with {} worker(s), {} global updates; tracker: {} ({} weights){}\n",
-             run.train.source, run.workers, run.global_updates, tracker_->setup.network,
-             tracker_->net->num_params(),
+  fmt::print(stderr, "training {} with {} worker(s), {} global updates; tracker: {}{}\n",
+             run.train.source, run.workers, run.global_updates,
+             tracker_ ? fmt::format("{} ({} weights)", tracker_->setup.network,
+                                    tracker_->net->num_params())
+                      : fmt::format("{} (frozen)", run.train.agent.tracker.name),
              target_ ? fmt::format("; target learns: {} ({} weights, tracker_aware={}, trp={})",
                                    target_->setup.network, target_->net->num_params(),
                                    target_->setup.spec.tracker_aware, target_->setup.spec.trp)
                      : fmt::format("; target: {} (scripted)", run.train.agent.target.name));
-  TrainingSession session(run, [this] { return snapshot(); });
+  const Role validated = validated_role(run);
+  TrainingSession session(run, [this] { return snapshot(); }, validated);
   session.resume_from(progress);
   session.run_workers([this, &session](int w) { worker_loop(session, w); });
 }

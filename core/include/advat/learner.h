@@ -18,6 +18,10 @@ struct TrainRun {
   std::string config_path;  // the training config as given
   Scenario train;           // where the agents learn
   Scenario validation;      // where the tracker is validated (greedy), e.g. vs Nav on blocks
+  // `validation.opponent: training`: the validation scenario's agents are the training
+  // scenario's, so the learning side is validated against the frozen opponent it trains
+  // against (a best response); `scenario` (default): as the validation scenario says.
+  bool validate_against_training_opponent = false;
   int validation_episodes = 100;
   int64_t validation_every = 0;  // global updates between validations
   Params learner;                // the learner's resolved parameters (common ones included)
@@ -51,6 +55,13 @@ class Learner {
   // training_stop_requested() turns true it stops at the next update boundary, saves its
   // last checkpoint and throws TrainingStopped.
   virtual void train(const TrainRun& run) = 0;
+  // The learning role `train(run)` validates and keeps in best.ckpt: the tracker, or for a
+  // learner that trains a target against a frozen tracker, the target. Throws advat::Error
+  // when the run has no agent this learner can train.
+  virtual Role validated_role(const TrainRun& run) const {
+    (void)run;
+    return Role::kTracker;
+  }
 };
 
 // Stopping a training early but cleanly (Ctrl-C, SIGTERM, `--time-limit`): every finished

@@ -41,6 +41,9 @@ class TrainingSnapshot {
   virtual ~TrainingSnapshot() = default;
   // The tracker of this snapshot, playing greedily (paper 4.3's evaluation).
   virtual std::unique_ptr<Policy> tracker_policy() const = 0;
+  // The learned target of this snapshot, greedy; needed only by a session that validates
+  // the target (a target trained against a frozen tracker).
+  virtual std::unique_ptr<Policy> target_policy() const;
   // Writes the learner's checkpoint (weights, optimiser state, progress) atomically.
   virtual void save(const std::string& path, const TrainingProgress& progress) const = 0;
 };
@@ -51,8 +54,11 @@ inline constexpr uint64_t kValidationSeedStream = 2;
 class TrainingSession {
  public:
   using SnapshotFn = std::function<std::unique_ptr<TrainingSnapshot>()>;
-  // `snapshot` is called under the session's validation lock, from any worker.
-  TrainingSession(const TrainRun& run, SnapshotFn snapshot);
+  // `snapshot` is called under the session's validation lock, from any worker. `validated`
+  // is the learning role whose snapshot replaces that role in the validation scenario: the
+  // tracker (best = highest AR), or a target learning against a frozen tracker (best =
+  // lowest AR: the target that exploits the tracker most).
+  TrainingSession(const TrainRun& run, SnapshotFn snapshot, Role validated = Role::kTracker);
   TrainingSession(const TrainingSession&) = delete;
   TrainingSession& operator=(const TrainingSession&) = delete;
 
@@ -91,6 +97,7 @@ class TrainingSession {
   using Clock = std::chrono::steady_clock;
   const TrainRun& run_;
   SnapshotFn snapshot_;
+  Role validated_;
   TrainingProgress start_;
   std::atomic<int64_t> updates_{0}, env_steps_{0};
   Clock::time_point started_;
