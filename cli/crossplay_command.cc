@@ -23,6 +23,7 @@
 #include "advat/evaluate.h"
 #include "advat/metrics.h"
 #include "commands.h"
+#include "crossplay.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
@@ -31,14 +32,8 @@ namespace {
 const std::vector<std::string> kEpisodeHeader = {
     "tracker", "target", "scenario", "episode", "tracker_return", "target_return", "el", "success"};
 
-struct Agent {
-  std::string label;
-  std::vector<std::string> overrides;  // role.key=value
-};
-struct Setting {
-  std::string label, scenario;
-  std::vector<std::string> overrides;
-};
+using Agent = CrossplayAgent;
+using Setting = CrossplaySetting;
 struct Cell {
   size_t setting, tracker, target;
   std::string dir;
@@ -67,9 +62,11 @@ std::vector<std::string> expand_glob(const std::string& pattern, const std::stri
   return out;
 }
 
+}  // namespace
+
 // trackers: / targets: entries {label, policy, checkpoint, overrides}; a checkpoint pattern
 // gives one agent per matching file, labelled label@stem.
-std::vector<Agent> read_agents(const ConfigDoc& doc, const std::string& role) {
+std::vector<Agent> read_crossplay_agents(const ConfigDoc& doc, const std::string& role) {
   const std::string key = role + "s";
   const YAML::Node list = nonempty_list(doc, doc.root()[key], key, "{label, policy, checkpoint}");
   std::vector<Agent> out;
@@ -108,6 +105,8 @@ std::vector<Agent> read_agents(const ConfigDoc& doc, const std::string& role) {
   }
   return out;
 }
+
+namespace {
 
 std::vector<Setting> read_settings(const ConfigDoc& doc) {
   const YAML::Node& list =
@@ -197,6 +196,56 @@ CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o) {
   return c;
 }
 
+ParamSpecs crossplay_params() {
+  return {ParamSpec::Int("episodes", 100, 1, 1000000, "episodes per cell"),
+          ParamSpec::Int("seed", 1, 0, int64_t(1) << 62,
+                         "episode i of every cell plays derive_seed(seed, i)"),
+          ParamSpec::String("description", "", "free text")};
+}
+
+CrossplaySpec read_crossplay_spec(const ConfigDoc& doc, const Params& top) {
+  CrossplaySpec spec;
+  spec.episodes = int(top.get_int("episodes"));
+  spec.seed = uint64_t(top.get_int("seed"));
+  spec.settings = read_settings(doc);
+  spec.trackers = read_crossplay_agents(doc, "tracker");
+  spec.targets = read_crossplay_agents(doc, "target");
+  return spec;
+}
+
+namespace {
+
+// Every cell's scenario, in config order; every agent and every scenario is built once
+// (checkpoints loaded), so that a missing or incompatible checkpoint fails before anything
+// is written.
+std::vector<Cell> build_cells(const CrossplaySpec& spec, const std::string& out,
+                              std::vector<std::vector<std::string>>& labels) {
+  const auto& settings = spec.settings;
+  const auto &trackers = spec.trackers, &targets = spec.targets;
+  std::vector<Cell> cells;
+  labels.clear();
+  for (size_t s = 0; s < settings.size(); ++s)
+    for (size_t i = 0; i < trackers.size(); ++i)
+      for (size_t j = 0; j < targets.size(); ++j) {
+        std::vector<std::string> ov = settings[s].overrides;
+        ov.insert(ov.end(), trackers[i].overrides.begin(), trackers[i].overrides.end());
+        ov.insert(ov.end(), targets[j].overrides.begin(), targets[j].overrides.end());
+        cells.push_back({s, i, j,
+                         (fs::path(out) / "cells" / fmt::format("{}_{}_{}", s, i, j)).string(),
+                         load_scenario(settings[s].scenario, ov)});
+        labels.push_back({trackers[i].label, targets[j].label, settings[s].label});
+        if ((s == 0 && (i == 0 || j == 0)) || (i == 0 && j == 0)) make_match(cells.back().scenario);
+      }
+  return cells;
+}
+
+}  // namespace
+
+void check_crossplay(const CrossplaySpec& spec) {
+  std::vector<std::vector<std::string>> labels;
+  build_cells(spec, "", labels);
+}
+
 int run_crossplay(const CrossplayOptions& o) {
   std::string config;
   std::vector<std::string> overrides;
@@ -210,35 +259,22 @@ int run_crossplay(const CrossplayOptions& o) {
   if (config.empty()) throw Error("advat crossplay needs a crossplay config");
   ConfigDoc doc = ConfigDoc::load_file(config);
   doc.apply_overrides(overrides);
-  const Params top =
-      resolve_params(doc, doc.root(), "crossplay",
-                     {ParamSpec::Int("episodes", 100, 1, 1000000, "episodes per cell"),
-                      ParamSpec::Int("seed", 1, 0, int64_t(1) << 62,
-                                     "episode i of every cell plays derive_seed(seed, i)"),
-                      ParamSpec::String("description", "", "free text")},
-                     "crossplay config", {"trackers", "targets", "scenarios"});
-  const int episodes = int(top.get_int("episodes"));
-  const uint64_t seed = uint64_t(top.get_int("seed"));
-  const auto settings = read_settings(doc);
-  const auto trackers = read_agents(doc, "tracker"), targets = read_agents(doc, "target");
+  const Params top = resolve_params(doc, doc.root(), "crossplay", crossplay_params(),
+                                    "crossplay config", {"trackers", "targets", "scenarios"});
+  run_crossplay_spec(read_crossplay_spec(doc, top), o.out, o.jobs);
+  fmt::print(
+      "\nresults in {0}/crossplay.csv (episodes) and {0}/payoff.csv (cells); "
+      "advat nash {0}/payoff.csv --where scenario=... solves the meta-game\n",
+      o.out);
+  return 0;
+}
 
-  // Every cell's scenario first, so that a bad entry fails before anything runs.
-  std::vector<Cell> cells;
+std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const std::string& out,
+                                              int jobs) {
+  const int episodes = spec.episodes;
+  const uint64_t seed = spec.seed;
   std::vector<std::vector<std::string>> labels;
-  for (size_t s = 0; s < settings.size(); ++s)
-    for (size_t i = 0; i < trackers.size(); ++i)
-      for (size_t j = 0; j < targets.size(); ++j) {
-        std::vector<std::string> ov = settings[s].overrides;
-        ov.insert(ov.end(), trackers[i].overrides.begin(), trackers[i].overrides.end());
-        ov.insert(ov.end(), targets[j].overrides.begin(), targets[j].overrides.end());
-        cells.push_back({s, i, j,
-                         (fs::path(o.out) / "cells" / fmt::format("{}_{}_{}", s, i, j)).string(),
-                         load_scenario(settings[s].scenario, ov)});
-        labels.push_back({trackers[i].label, targets[j].label, settings[s].label});
-        // Every agent and every scenario built once (checkpoints loaded), so that a missing
-        // or incompatible checkpoint fails before anything is written.
-        if ((s == 0 && (i == 0 || j == 0)) || (i == 0 && j == 0)) make_match(cells.back().scenario);
-      }
+  const std::vector<Cell> cells = build_cells(spec, out, labels);
 
   // The resolved cell list: a resumed crossplay must be the same one.
   YAML::Emitter y;
@@ -251,15 +287,15 @@ int run_crossplay(const CrossplayOptions& o) {
       << YAML::EndMap;
   y << YAML::EndSeq << YAML::EndMap;
   const std::string resolved = std::string(y.c_str()) + "\n";
-  const fs::path record = fs::path(o.out) / "resolved.yaml";
+  const fs::path record = fs::path(out) / "resolved.yaml";
   if (fs::exists(record)) {
     std::ifstream in(record);
     const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (old != resolved)
       throw Error(fmt::format("{}: holds a crossplay of other cells or settings; use another --out",
-                              o.out));
+                              out));
   }
-  make_dirs(o.out);
+  make_dirs(out);
   write_file_atomic(record.string(), resolved);
 
   size_t done = 0;
@@ -267,18 +303,20 @@ int run_crossplay(const CrossplayOptions& o) {
   fmt::print(
       "crossplay: {} trackers x {} targets x {} scenarios = {} cells of {} episodes; {} "
       "done before, {} jobs\n",
-      trackers.size(), targets.size(), settings.size(), cells.size(), episodes, done, o.jobs);
+      spec.trackers.size(), spec.targets.size(), spec.settings.size(), cells.size(), episodes,
+      done, jobs);
   std::fflush(stdout);
-  play_cells(cells, labels, episodes, seed, o.jobs);
+  play_cells(cells, labels, episodes, seed, jobs);
 
   // Gather the cells in config order.
-  CsvWriter all((fs::path(o.out) / "crossplay.csv").string(), kEpisodeHeader);
+  CsvWriter all((fs::path(out) / "crossplay.csv").string(), kEpisodeHeader);
   CsvWriter pay(
-      (fs::path(o.out) / "payoff.csv").string(),
+      (fs::path(out) / "payoff.csv").string(),
       {"tracker", "target", "scenario", "n", "ar_mean", "ar_sd", "ar_se", "target_return_mean",
        "target_return_sd", "target_return_se", "el_mean", "el_sd", "el_se"});
   fmt::print("\n{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", "scenario", "tracker", "target",
              "AR ± se", "target ± se", "EL ± se");
+  std::vector<CrossplayCell> result;
   for (size_t c = 0; c < cells.size(); ++c) {
     const auto rows = read_csv(cell_rows_path(cells[c]));
     if (rows.empty() || rows[0] != kEpisodeHeader || int(rows.size()) != episodes + 1)
@@ -289,6 +327,8 @@ int run_crossplay(const CrossplayOptions& o) {
       all.write(rows[r]);
       for (int k = 0; k < 3; ++k) m[k].s.add(std::stod(rows[r][4 + k]));
     }
+    result.push_back({labels[c][0], labels[c][1], labels[c][2], episodes, m[0].s.mean(),
+                      m[0].se(), m[1].s.mean(), m[2].s.mean()});
     auto row = pay.row();
     row << labels[c][0] << labels[c][1] << labels[c][2] << episodes;
     for (const auto& x : m) row << x.s.mean() << x.sd() << x.se();
@@ -297,11 +337,7 @@ int run_crossplay(const CrossplayOptions& o) {
                fmt::format("{:.1f} ± {:.1f}", m[1].s.mean(), m[1].se()),
                fmt::format("{:.0f} ± {:.0f}", m[2].s.mean(), m[2].se()));
   }
-  fmt::print(
-      "\nresults in {0}/crossplay.csv (episodes) and {0}/payoff.csv (cells); "
-      "advat nash {0}/payoff.csv --where scenario=... solves the meta-game\n",
-      o.out);
-  return 0;
+  return result;
 }
 
 }  // namespace advat::cli

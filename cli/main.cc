@@ -201,6 +201,8 @@ int main(int argc, char** argv) {
   auto* na = add_nash_command(app, nash);
   CrossplayOptions crossplay;
   auto* cp = add_crossplay_command(app, crossplay);
+  ExploitOptions exploit;
+  auto* xp = add_exploit_command(app, exploit);
 
   try {
     // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
@@ -231,6 +233,10 @@ int main(int argc, char** argv) {
   if (tn->parsed() || ex->parsed() || tu->parsed()) {
     stop_training_on_signals();
     advat::set_training_time_limit(60 * time_limit_minutes);
+  }
+  if (xp->parsed()) {
+    stop_training_on_signals();
+    advat::set_training_time_limit(60 * exploit.time_limit_minutes);
   }
   try {
     for (const auto& p : plugins) advat::load_plugin(p);
@@ -265,6 +271,10 @@ int main(int argc, char** argv) {
     }
     if (na->parsed()) return run_nash(nash);
     if (cp->parsed()) return run_crossplay(crossplay);
+    if (xp->parsed()) {
+      exploit.plugins = plugins;
+      return run_exploit(exploit);
+    }
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);
