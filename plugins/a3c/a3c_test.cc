@@ -309,6 +309,91 @@ TEST(A3cPolicy, CheckpointErrorsAreClear) {
   fs::remove_all(dir);
 }
 
+// A best response (advat exploit): the target learns against a frozen checkpoint tracker.
+// The tracker's weights are never touched or written; validation measures the target
+// against that tracker, and the best checkpoint is the one with the lowest tracker AR.
+class FrozenTrackerTraining : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temp_dir("frozen");
+    fs::create_directories(dir_ / "cfg_tracker");
+    fs::create_directories(dir_ / "cfg_target");
+    tracker_cfg_ = write_config(dir_ / "cfg_tracker", "{policy: navigator}", 20);
+    train_into(tracker_cfg_, dir_ / "tracker");
+    frozen_ = (dir_ / "tracker" / "best.ckpt").string();
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  // 120 updates of a learning target against the frozen tracker, validated every 20.
+  void train_best_response(const fs::path& out) {
+    const std::string cfg = write_config(dir_ / "cfg_target", "{policy: a3c}", 120);
+    train_into(cfg, out, false,
+               {"tracker.checkpoint=" + frozen_, "validation.opponent=training",
+                "validation.every=20"});
+  }
+  fs::path dir_;
+  std::string tracker_cfg_, frozen_;
+};
+
+TEST_F(FrozenTrackerTraining, TrackerWeightsStayBitIdentical) {
+  const std::string before = read_all(frozen_);
+  const FloatVec weights = load_checkpoint(frozen_).find("tracker")->params;
+  train_best_response(dir_ / "br");
+  EXPECT_EQ(read_all(frozen_), before) << "the frozen tracker's checkpoint changed";
+  EXPECT_EQ(load_checkpoint(frozen_).find("tracker")->params, weights);
+  // Nothing of the tracker is written as if it had learned: the run keeps only the target.
+  for (const char* f : {"best.ckpt", "last.ckpt"}) {
+    const Checkpoint c = load_checkpoint((dir_ / "br" / f).string());
+    EXPECT_EQ(c.find("tracker"), nullptr) << f;
+    ASSERT_NE(c.find("target"), nullptr) << f;
+    EXPECT_EQ(c.agents.size(), 1u) << f;
+  }
+  const auto rows = read_csv((dir_ / "br" / "metrics.csv").string());
+  const auto& h = rows[0];
+  const size_t entropy = size_t(std::find(h.begin(), h.end(), "tracker_entropy") - h.begin());
+  for (size_t r = 1; r < rows.size(); ++r) EXPECT_EQ(rows[r][entropy], "nan") << "row " << r;
+}
+
+TEST_F(FrozenTrackerTraining, BestCheckpointIsTheLowestValidationAr) {
+  train_best_response(dir_ / "br");
+  const auto rows = read_csv((dir_ / "br" / "metrics.csv").string());
+  ASSERT_EQ(rows.size(), 7u);  // validations at 20, 40, ..., 120
+  const auto& h = rows[0];
+  auto col = [&](const char* name) {
+    return size_t(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  const size_t ar = col("val_ar_mean"), best = col("best"), updates = col("global_updates");
+  double lowest = INFINITY, highest = -INFINITY;
+  int64_t lowest_at = 0;
+  for (size_t r = 1; r < rows.size(); ++r) {
+    const double v = std::stod(rows[r][ar]);
+    EXPECT_EQ(rows[r][best], v < lowest ? "1" : "0") << "row " << r << ": best marks a new minimum";
+    if (v < lowest) lowest = v, lowest_at = std::stoll(rows[r][updates]);
+    highest = std::max(highest, v);
+  }
+  ASSERT_LT(lowest, highest) << "every validation alike: the test could not tell min from max";
+  const Checkpoint c = load_checkpoint((dir_ / "br" / "best.ckpt").string());
+  EXPECT_EQ(c.global_updates, lowest_at);
+  EXPECT_DOUBLE_EQ(c.best_validation_ar, lowest);
+}
+
+TEST_F(FrozenTrackerTraining, NeedsValidationAgainstTheFrozenTracker) {
+  const std::string cfg = write_config(dir_ / "cfg_target", "{policy: a3c}", 20);
+  try {
+    train_into(cfg, dir_ / "br", false, {"tracker.checkpoint=" + frozen_});
+    FAIL() << "a frozen tracker validated against the validation scenario's oracle";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("validation.opponent=training"), std::string::npos)
+        << e.what();
+  }
+  try {
+    train_into(tracker_cfg_, dir_ / "none", false,
+               {"tracker.checkpoint=" + frozen_, "validation.opponent=training"});
+    FAIL() << "neither agent learns";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nothing to train"), std::string::npos) << e.what();
+  }
+}
+
 // `profile=code` on a training's command line reaches its validation and test scenarios too.
 TEST(TrainConfig, ProfileOverrideReachesEveryScenario) {
   TrainRun run = load_train_config("configs/quick_2d.yaml", {"profile=code"});
