@@ -326,9 +326,9 @@ class FrozenTrackerTraining : public ::testing::Test {
   // 120 updates of a learning target against the frozen tracker, validated every 20.
   void train_best_response(const fs::path& out) {
     const std::string cfg = write_config(dir_ / "cfg_target", "{policy: a3c}", 120);
-    train_into(cfg, out, false,
-               {"tracker.checkpoint=" + frozen_, "validation.opponent=training",
-                "validation.every=20"});
+    train_into(
+        cfg, out, false,
+        {"tracker.checkpoint=" + frozen_, "validation.opponent=training", "validation.every=20"});
   }
   fs::path dir_;
   std::string tracker_cfg_, frozen_;

@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -14,9 +15,9 @@
 #include <sstream>
 
 #include "advat/csv.h"
-#include "csv_docs.h"
 #include "advat/rng.h"
 #include "analysis/analysis_testing.h"
+#include "csv_docs.h"
 
 namespace advat::analysis {
 namespace {
@@ -231,6 +232,99 @@ TEST_F(AnalysisCli, CrossplayConfigErrors) {
                         " --out " + out.string(),
                     {"/no/such.ckpt", "no such checkpoint"});
   EXPECT_FALSE(fs::exists(out)) << "a failed crossplay must not write its output directory";
+}
+
+// `advat exploit` end to end: a tiny tracker from `advat train`, frozen; two best-response
+// targets of 200 updates each; cross-play with the population; tables for `advat nash`.
+TEST_F(AnalysisCli, ExploitTrainsBestResponsesAndFeedsNash) {
+  const fs::path tracker = dir_ / "tracker";
+  const Result t = advat(
+      "train configs/ram_2d.yaml --budget 20 --workers 1 episode.max_steps=50 "
+      "validation.episodes=2 validation.every=10 --out " +
+      tracker.string());
+  ASSERT_EQ(t.code, 0) << t.err;
+  const std::string ckpt = (tracker / "best.ckpt").string();
+  const std::string before = slurp(ckpt);
+  const std::string frozen = "'trackers=[{label: Tiny, checkpoint: " + ckpt + "}]'";
+  const fs::path out = dir_ / "exploit";
+  const Result r =
+      advat("exploit tests/e2e/tiny_exploit.yaml " + frozen + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+  EXPECT_EQ(slurp(ckpt), before) << "the frozen tracker's checkpoint changed";
+  for (const char* seed : {"seed1", "seed2"})
+    EXPECT_TRUE(fs::exists(out / "train" / "Tiny" / seed / "done")) << seed;
+
+  const auto ex = read_csv((out / "exploit.csv").string());
+  ASSERT_EQ(ex.size(), 2u);
+  advat::testing::expect_documented_header("exploit.csv", ex[0]);
+  const auto br = read_csv((out / "best_responses.csv").string());
+  ASSERT_EQ(br.size(), 3u);
+  advat::testing::expect_documented_header("best_responses.csv", br[0]);
+  const auto pay = read_csv((out / "payoff.csv").string());
+  ASSERT_EQ(pay.size(), 1u + 4);  // Tiny x {Nav, Ram, BR-Tiny@seed1, BR-Tiny@seed2}
+  advat::testing::expect_documented_header("payoff.csv", pay[0]);
+  EXPECT_EQ(pay[3][1], "BR-Tiny@seed1");
+  EXPECT_EQ(pay[4][1], "BR-Tiny@seed2");
+  // exploit.csv from the cells: the mean over seeds of the best-response cells, and the
+  // worst case is the lowest AR of any target.
+  auto col = [](const std::vector<std::string>& h, const char* name) {
+    return size_t(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  const double br1 = std::stod(pay[3][4]), br2 = std::stod(pay[4][4]);
+  EXPECT_NEAR(std::stod(ex[1][col(ex[0], "br_ar_mean")]), (br1 + br2) / 2, 1e-9);
+  EXPECT_LE(std::stod(ex[1][col(ex[0], "br_ar_low")]), std::min(br1, br2) + 1e-9);
+  EXPECT_GE(std::stod(ex[1][col(ex[0], "br_ar_high")]), std::max(br1, br2) - 1e-9);
+  double lowest = INFINITY, population = INFINITY;
+  for (size_t i = 1; i < pay.size(); ++i) {
+    lowest = std::min(lowest, std::stod(pay[i][4]));
+    if (i <= 2) population = std::min(population, std::stod(pay[i][4]));
+  }
+  EXPECT_NEAR(std::stod(ex[1][col(ex[0], "overall_worst_ar")]), lowest, 1e-9);
+  EXPECT_NEAR(std::stod(ex[1][col(ex[0], "population_worst_ar")]), population, 1e-9);
+
+  const Result n =
+      advat("nash " + (out / "payoff.csv").string() + " --bootstrap 20 --episodes-csv " +
+            (out / "crossplay.csv").string() + " --out " + (out / "nash").string());
+  ASSERT_EQ(n.code, 0) << n.err;
+  const auto nash = read_csv((out / "nash" / "nash.csv").string());
+  ASSERT_EQ(nash.size(), 1u + 1 + 4);
+  EXPECT_EQ(nash[4][1], "BR-Tiny@seed1");
+
+  // Run again: every trial and cell is kept, nothing retrained.
+  const Result again =
+      advat("exploit tests/e2e/tiny_exploit.yaml " + frozen + " --out " + out.string());
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_NE(again.out.find("4 done before"), std::string::npos) << again.out;
+  EXPECT_EQ(again.out.find("running"), std::string::npos) << again.out;
+}
+
+TEST_F(AnalysisCli, ExploitBadInputIsOneLine) {
+  const std::string cfg = "tests/e2e/tiny_exploit.yaml ";
+  const std::string oracle = "'trackers=[{label: O, policy: oracle}]' ";
+  const std::string out = " --out " + (dir_ / "bad").string();
+  expect_user_error("exploit " + cfg + "'trackers=[{label: T, checkpoint: /no/such.ckpt}]'" + out,
+                    {"/no/such.ckpt", "no such checkpoint"});
+  // A tracker-only checkpoint cannot be a frozen target (--target).
+  const fs::path tracker = dir_ / "tracker";
+  ASSERT_EQ(advat("train configs/ram_2d.yaml --budget 2 --workers 1 episode.max_steps=20 "
+                  "validation.episodes=1 validation.every=2 --out " +
+                  tracker.string())
+                .code,
+            0);
+  const std::string tracker_only = (tracker / "best.ckpt").string();
+  expect_user_error("exploit " + cfg + oracle +
+                        "--target 'targets=[{label: T, checkpoint: " + tracker_only + "}]'" + out,
+                    {"best.ckpt", "no trained target in this checkpoint", "it holds: tracker"});
+  expect_user_error("exploit " + file("u.yaml", "seeds: 2\nepisods: 3\n") + out,
+                    {"u.yaml:2:", "unknown key 'episods'", "did you mean 'episodes'"});
+  expect_user_error("exploit " + cfg + oracle + "exploited=[Nobody]" + out,
+                    {"exploited[0]", "'Nobody' is not one of the trackers"});
+  expect_user_error("exploit " + cfg + oracle + "seeds=0" + out, {"seeds", "integer >= 1"});
+  // The best responses must be what the training config trains: ram_2d trains a tracker.
+  expect_user_error("exploit " + cfg + "'trackers=[{label: T, checkpoint: " + tracker_only +
+                        "}]' train=../../configs/ram_2d.yaml overrides=[]" + out,
+                    {"ram_2d.yaml", "nothing to train"});
+  EXPECT_FALSE(fs::exists(dir_ / "bad")) << "a failed exploit must not write its output";
 }
 
 }  // namespace
