@@ -76,6 +76,20 @@ int run_tune(const TuneCommandOptions& o);
 
 int run_list(bool markdown);
 
+struct ExploitOptions {
+  std::vector<std::string> words;  // the config, then key.path=value overrides
+  std::string config;
+  std::vector<std::string> overrides;
+  std::string out = "runs/exploit";
+  bool target = false;  // exploit the targets (exploit=target)
+  int jobs = 1, workers = 0;
+  int64_t budget = 0;
+  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
+  double time_limit_minutes = 0;
+};
+CLI::App* add_exploit_command(CLI::App& app, ExploitOptions& o);
+int run_exploit(ExploitOptions o);
+
 struct NashOptions {
   std::string payoff, out = "runs/nash", metric = "ar", game = "zero-sum";
   std::string target_metric = "target_return", episodes_csv;
@@ -94,19 +108,5 @@ struct CrossplayOptions {
 };
 CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o);
 int run_crossplay(const CrossplayOptions& o);
-
-struct ExploitOptions {
-  std::vector<std::string> words;  // the config, then key.path=value overrides
-  std::string config;
-  std::vector<std::string> overrides;
-  std::string out = "runs/exploit";
-  bool target = false;  // exploit the targets (exploit=target)
-  int jobs = 1, workers = 0;
-  int64_t budget = 0;
-  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
-  double time_limit_minutes = 0;
-};
-CLI::App* add_exploit_command(CLI::App& app, ExploitOptions& o);
-int run_exploit(ExploitOptions o);
 
 }  // namespace advat::cli

@@ -197,12 +197,12 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->type_name("MIN");
 
+  ExploitOptions exploit;
+  auto* xp = add_exploit_command(app, exploit);
   NashOptions nash;
   auto* na = add_nash_command(app, nash);
   CrossplayOptions crossplay;
   auto* cp = add_crossplay_command(app, crossplay);
-  ExploitOptions exploit;
-  auto* xp = add_exploit_command(app, exploit);
 
   try {
     // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
@@ -269,12 +269,12 @@ int main(int argc, char** argv) {
       tune.time_limit_minutes = time_limit_minutes;
       return run_tune(tune);
     }
-    if (na->parsed()) return run_nash(nash);
-    if (cp->parsed()) return run_crossplay(crossplay);
     if (xp->parsed()) {
       exploit.plugins = plugins;
       return run_exploit(exploit);
     }
+    if (na->parsed()) return run_nash(nash);
+    if (cp->parsed()) return run_crossplay(crossplay);
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);
