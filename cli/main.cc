@@ -199,6 +199,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->type_name("MIN");
 
+  ExploitOptions exploit;
+  auto* xp = add_exploit_command(app, exploit);
   NashOptions nash;
   auto* na = add_nash_command(app, nash);
   CrossplayOptions crossplay;
@@ -237,6 +239,10 @@ int main(int argc, char** argv) {
     stop_training_on_signals();
     advat::set_training_time_limit(60 * time_limit_minutes);
   }
+  if (xp->parsed()) {
+    stop_training_on_signals();
+    advat::set_training_time_limit(60 * exploit.time_limit_minutes);
+  }
   try {
     for (const auto& p : plugins) advat::load_plugin(p);
     if (list->parsed()) return run_list(markdown);
@@ -267,6 +273,10 @@ int main(int argc, char** argv) {
       tune.plugins = plugins;
       tune.time_limit_minutes = time_limit_minutes;
       return run_tune(tune);
+    }
+    if (xp->parsed()) {
+      exploit.plugins = plugins;
+      return run_exploit(exploit);
     }
     if (na->parsed()) return run_nash(nash);
     if (cp->parsed()) return run_crossplay(crossplay);
