@@ -95,4 +95,13 @@ struct CrossplayOptions {
 CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o);
 int run_crossplay(const CrossplayOptions& o);
 
+struct PopulationOptions {
+  std::string run_dir, out, scenario;  // out: default RUN/population
+  int episodes = 20, jobs = 1, every = 1;
+  uint64_t seed = 1;
+  double z = 2;  // cycling threshold in standard errors
+};
+CLI::App* add_population_command(CLI::App& app, PopulationOptions& o);
+int run_population(const PopulationOptions& o);
+
 }  // namespace advat::cli

@@ -201,6 +201,8 @@ int main(int argc, char** argv) {
   auto* na = add_nash_command(app, nash);
   CrossplayOptions crossplay;
   auto* cp = add_crossplay_command(app, crossplay);
+  PopulationOptions population;
+  auto* po = add_population_command(app, population);
 
   try {
     // CLI11 reports a mistyped subcommand as "a subcommand is required"; name it instead.
@@ -265,6 +267,7 @@ int main(int argc, char** argv) {
     }
     if (na->parsed()) return run_nash(nash);
     if (cp->parsed()) return run_crossplay(crossplay);
+    if (po->parsed()) return run_population(population);
     if (rd->parsed()) {
       render.inputs = Inputs::split(render_words);
       return run_render(render, frames);

@@ -306,15 +306,20 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   for (const auto& l : unresolved) fmt::print("{}\n", l);
 }
 
-void draw_sweep_plots(const std::string& out_dir) {
-  const fs::path out(out_dir);
+void draw_exported_plots(const std::string& dir, const std::string& png,
+                         const std::string& notebook, const std::string& what) {
   const std::string cmd = fmt::format(
       "MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 '{}' '{}' --png '{}' "
       "--notebook '{}' >/dev/null",
-      ADVAT_EXPORTER, out_dir, (out / "learning_curves.png").string(),
-      (out / "experiment.ipynb").string());
+      ADVAT_EXPORTER, dir, png, notebook);
   if (std::system(cmd.c_str()) != 0)
-    fmt::print("learning curves not drawn (the tables are written); retry with: {}\n", cmd);
+    fmt::print("{} not drawn (the tables are written); retry with: {}\n", what, cmd);
+}
+
+void draw_sweep_plots(const std::string& out_dir) {
+  const fs::path out(out_dir);
+  draw_exported_plots(out_dir, (out / "learning_curves.png").string(),
+                      (out / "experiment.ipynb").string(), "learning curves");
 }
 
 }  // namespace advat::cli

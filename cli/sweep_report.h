@@ -35,5 +35,8 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
 // Draws out_dir/learning_curves.png and out_dir/experiment.ipynb with the Python exporter;
 // says so (and how to retry) when it cannot, since the tables are already written.
 void draw_sweep_plots(const std::string& out_dir);
+// The same for any directory the exporter knows: `what` names the plot in the message.
+void draw_exported_plots(const std::string& dir, const std::string& png,
+                         const std::string& notebook, const std::string& what);
 
 }  // namespace advat::cli

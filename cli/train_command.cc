@@ -64,6 +64,7 @@ TrainRun run_train_only(TrainOptions o) {
     for (const char* f : {"last.ckpt", "best.ckpt", "metrics.csv", "done"})
       fs::remove(fs::path(o.out) / f);
     fs::remove_all(fs::path(o.out) / "test");
+    fs::remove_all(fs::path(o.out) / "snapshots");
   }
   make_dirs(o.out);
   if (!run.resume) save_command(o);

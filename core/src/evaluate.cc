@@ -37,7 +37,7 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
   make_dirs(out_dir);
   CsvWriter eval((fs::path(out_dir) / "eval.csv").string(),
                  {"scenario", "world", "map_kind", "tracker", "target", "seed", "episode", "ar",
-                  "el", "terminated", "truncated", "success"});
+                  "el", "terminated", "truncated", "success", "target_return", "penalty"});
   std::vector<SettingResult> results;
   std::map<std::pair<size_t, std::string>, size_t> index;
   for (size_t si = 0; si < scenarios.size(); ++si) {
@@ -53,17 +53,20 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
       results[index[key]].stats.add(e);
       eval.row() << scenario_label(s) << s.world.name << kind << tracker << target
                  << static_cast<long long>(seed) << ep << e.tracker_return << e.length
-                 << e.terminated << e.truncated << e.success;
+                 << e.terminated << e.truncated << e.success << e.target_return << e.penalty;
     });
   }
   CsvWriter summary((fs::path(out_dir) / "summary.csv").string(),
                     {"scenario", "world", "map_kind", "tracker", "target", "episodes", "ar_mean",
-                     "ar_std", "el_mean", "el_std", "success_rate"});
+                     "ar_std", "el_mean", "el_std", "success_rate", "target_return_mean",
+                     "target_return_std", "penalty_mean", "penalty_std"});
   for (const auto& r : results)
     summary.row() << r.scenario << r.world << r.map_kind << r.tracker << r.target
                   << static_cast<long long>(r.stats.ar.count()) << r.stats.ar.mean()
                   << r.stats.ar.std() << r.stats.el.mean() << r.stats.el.std()
-                  << r.stats.success.mean();
+                  << r.stats.success.mean() << r.stats.target_return.mean()
+                  << r.stats.target_return.std() << r.stats.penalty.mean()
+                  << r.stats.penalty.std();
   return results;
 }
 

@@ -114,6 +114,7 @@ const Transition& Match::step(const JointAction& a) {
 
   stats_.tracker_return += tr.reward.tracker;
   stats_.target_return += tr.reward.target;
+  stats_.penalty += reward_->penalty(tr.relation);
   stats_.length = t_;
   stats_.terminated = tr.terminated;
   stats_.truncated = tr.truncated;

@@ -46,6 +46,8 @@ ParamSpecs learner_common_params() {
                      "training budget in global updates (paper: 150K)"),
       ParamSpec::Int("seed", 1, 0, int64_t(1) << 62, "seed of init, episodes and actions"),
       ParamSpec::Double("progress_seconds", 2, 0.05, 3600, "seconds between progress lines"),
+      ParamSpec::Int("snapshot_every", 0, 0, int64_t(1) << 50,
+                     "keep the weights every N global updates in RUN/snapshots/; 0: off"),
   };
 }
 
@@ -99,6 +101,7 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   run.global_updates = run.learner.get_int("global_updates");
   run.seed = uint64_t(run.learner.get_int("seed"));
   run.progress_seconds = run.learner.get_double("progress_seconds");
+  run.snapshot_every = run.learner.get_int("snapshot_every");
 
   const ParamSpecs validation_specs = {
       ParamSpec::String("scenario", "", "validation scenario (paper: block maps, Nav target)"),

@@ -39,6 +39,10 @@ double mean_or_nan(const RunningStat& s) { return s.count() ? s.mean() : NAN; }
 
 }  // namespace
 
+std::string snapshot_path(const std::string& out_dir, int64_t update) {
+  return (fs::path(out_dir) / "snapshots" / fmt::format("u{:010d}.ckpt", update)).string();
+}
+
 TrainingSession::TrainingSession(const TrainRun& run, SnapshotFn snapshot)
     : run_(run), snapshot_(std::move(snapshot)) {}
 
@@ -69,6 +73,15 @@ void TrainingSession::finish_update(int64_t update, const EpisodeStats* finished
   }
   const int64_t every = run_.validation_every;
   if ((every > 0 && update % every == 0) || update == run_.global_updates) validate(update);
+  if (run_.snapshot_every > 0 && update % run_.snapshot_every == 0) keep_snapshot(update);
+}
+
+// Under the validation lock, as validation takes its snapshot, so that a snapshot and a
+// best/last checkpoint of the same update hold the same weights (with one worker). Its name
+// is its update, so a resumed run rewrites a snapshot it redoes instead of adding one.
+void TrainingSession::keep_snapshot(int64_t update) {
+  std::lock_guard<std::mutex> lock(validation_mutex_);
+  snapshot_()->save(snapshot_path(run_.out_dir, update), progress_at(update));
 }
 
 void TrainingSession::fail(const std::string& message) {
@@ -181,6 +194,13 @@ void TrainingSession::run_workers(const std::function<void(int)>& worker) {
   }
   updates_ = start_.global_updates;
   env_steps_ = start_.env_steps;
+  if (run_.snapshot_every > 0) {
+    std::error_code ec;
+    fs::create_directories(fs::path(run_.out_dir) / "snapshots", ec);
+    if (ec)
+      throw Error(fmt::format("{}/snapshots: cannot create directory: {}", run_.out_dir,
+                              ec.message()));
+  }
   tty_ = ::isatty(2);
   started_ = Clock::now();
   const int64_t budget = run_.global_updates;

@@ -61,6 +61,18 @@ double PzrReward::tracker_reward(const Relation& rel) const {
   return std::clamp(r1, -p_.A, p_.A);
 }
 
+double PzrReward::penalty(const Relation& rel) const {
+  if (p_.target_penalty == PzrParams::TargetPenalty::kNone) return 0;
+  const double half_fov = p_.theta_max / 2;
+  double far = std::max(rel.rho - p_.rho_max, 0.0);
+  double aside = std::max(std::abs(rel.theta) - half_fov, 0.0);
+  if (p_.target_penalty == PzrParams::TargetPenalty::kNormalized) {
+    far /= p_.rho_max;
+    aside /= half_fov;
+  }
+  return p_.mu * far + p_.nu * aside;
+}
+
 JointReward PzrReward::operator()(const Relation& rel) const {
   const double r1 = tracker_reward(rel);
   JointReward r;
@@ -69,15 +81,8 @@ JointReward PzrReward::operator()(const Relation& rel) const {
     r.target = -r1;
     return r;
   }
-  const double half_fov = p_.theta_max / 2;
-  double far = std::max(rel.rho - p_.rho_max, 0.0);
-  double aside = std::max(std::abs(rel.theta) - half_fov, 0.0);
-  if (p_.target_penalty == PzrParams::TargetPenalty::kNormalized) {
-    far /= p_.rho_max;
-    aside /= half_fov;
-  }
   // Inside the observable zone both penalties are exactly 0.0, so r2 is exactly -r1 there.
-  r.target = std::clamp(-r1 - p_.mu * far - p_.nu * aside, -p_.A, p_.A);
+  r.target = std::clamp(-r1 - penalty(rel), -p_.A, p_.A);
   return r;
 }
 

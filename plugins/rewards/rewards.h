@@ -33,6 +33,9 @@ class PzrReward : public RewardShape {
   double tracker_reward(const Relation& rel) const;
   JointReward operator()(const Relation& rel) const override;
   double bound() const override { return p_.A; }
+  // Eq. 6's mu and nu terms (0 inside the observable zone and for zero_sum); r2 is
+  // clip(-r1 - penalty, -A, A).
+  double penalty(const Relation& rel) const override;
   const PzrParams& params() const { return p_; }
 
  private:

@@ -27,6 +27,7 @@ struct TrainRun {
   int64_t global_updates = 0;  // the budget
   uint64_t seed = 1;
   double progress_seconds = 2;
+  int64_t snapshot_every = 0;  // global updates between RUN/snapshots/ checkpoints; 0: none
   std::string out_dir;
   bool resume = false;  // continue from out_dir's last checkpoint
   // After training: the best tracker is evaluated in these scenarios (their trackers are
@@ -40,7 +41,8 @@ struct TrainRun {
 
 // The `learner:` parameters every learner has, declared by the core so that `--workers`,
 // `--budget` and the seeds of sweeps mean the same for every learner: workers,
-// global_updates, seed, progress_seconds. A learner entry declares only its own.
+// global_updates, seed, progress_seconds, snapshot_every. A learner entry declares only its
+// own.
 ParamSpecs learner_common_params();
 
 class Learner {

@@ -42,7 +42,8 @@ struct Transition {
 struct EpisodeStats {
   double tracker_return = 0;  // AR: summed tracker reward
   double target_return = 0;
-  int length = 0;  // EL
+  double penalty = 0;  // summed RewardShape::penalty (0 for zero-sum shapes)
+  int length = 0;      // EL
   bool terminated = false, truncated = false;
   bool success = false;  // the episode reached max_steps
 };

@@ -29,11 +29,12 @@ class RunningStat {
 };
 
 struct EvalSummary {
-  RunningStat ar, el, target_return, success;
+  RunningStat ar, el, target_return, penalty, success;
   void add(const EpisodeStats& e) {
     ar.add(e.tracker_return);
     el.add(e.length);
     target_return.add(e.target_return);
+    penalty.add(e.penalty);
     success.add(e.success ? 1.0 : 0.0);
   }
 };

@@ -1,8 +1,9 @@
 // What every learner needs around its algorithm, so that a learner is only its algorithm:
 // the run's counters (restored on resume), worker threads that share the global-update
 // budget, periodic greedy validation of the learning tracker with best/last checkpoint
-// rotation, metrics.csv rows, progress lines, failure propagation and the clean stop
-// (`--time-limit`, Ctrl-C). plugins/a3c/learner.cc is its first user.
+// rotation, snapshots every `learner.snapshot_every` updates, metrics.csv rows, progress
+// lines, failure propagation and the clean stop (`--time-limit`, Ctrl-C).
+// plugins/a3c/learner.cc is its first user.
 #pragma once
 
 #include <atomic>
@@ -45,6 +46,10 @@ class TrainingSnapshot {
   virtual void save(const std::string& path, const TrainingProgress& progress) const = 0;
 };
 
+// RUN/snapshots/uNNNNNNNNNN.ckpt: the checkpoint of global update `update`, zero-padded to
+// ten digits so that the file names sort chronologically.
+std::string snapshot_path(const std::string& out_dir, int64_t update);
+
 // The seed streams the session uses; learners derive theirs from other stream numbers.
 inline constexpr uint64_t kValidationSeedStream = 2;
 
@@ -66,7 +71,7 @@ class TrainingSession {
   // number (from 1), or 0 when the budget is spent (the rollout is then discarded).
   int64_t claim_update(int env_steps);
   // After update `update` is applied: counts the episode that just ended (if any), then
-  // validates and rotates checkpoints when one is due.
+  // validates and rotates checkpoints when one is due, and keeps a snapshot when one is.
   void finish_update(int64_t update, const EpisodeStats* finished_episode);
   // A learner statistic of this update (a metrics_columns() name), averaged into the next
   // metrics row; columns nobody fills are nan.
@@ -84,6 +89,7 @@ class TrainingSession {
 
  private:
   void validate(int64_t update);
+  void keep_snapshot(int64_t update);
   void progress_line(bool final);
   double wall_seconds() const;
   TrainingProgress progress_at(int64_t update) const;
