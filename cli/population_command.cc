@@ -174,12 +174,14 @@ int run_population(const PopulationOptions& o) {
   write_nash_over_time(g, out);
   const std::string verdict = write_cycling(
       analysis::load_episode_table((out / "crossplay.csv").string(), ar), o.z, out);
-  draw_exported_plots(out.string(), (out / "population.png").string(),
-                      (out / "population.ipynb").string(), "population plots");
+  const fs::path png = out / "population.png";
+  fs::remove(png);  // so that a stale plot is not reported as drawn
+  draw_exported_plots(out.string(), png.string(), (out / "population.ipynb").string(),
+                      "population plots");
   fmt::print(
-      "\nresults in {0}: payoff.csv, crossplay.csv (snapshot x snapshot), nash_over_time.csv, "
-      "cycling.csv, population.png, population.ipynb\n{1}\n",
-      out.string(), verdict);
+      "\nresults in {}: payoff.csv, crossplay.csv (snapshot x snapshot), nash_over_time.csv, "
+      "cycling.csv{}\n{}\n",
+      out.string(), fs::exists(png) ? ", population.png, population.ipynb" : "", verdict);
   return 0;
 }
 

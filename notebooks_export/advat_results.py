@@ -49,7 +49,7 @@ SCHEMAS = {
 
 # Plot name (png / ipynb file stem) for each kind of directory.
 PLOT_NAMES = {"train": "learning_curve", "eval": "summary", "trace": "trace",
-              "experiment": "learning_curves"}
+              "experiment": "learning_curves", "population": "population"}
 
 
 # ---------------------------------------------------------------------------------------
@@ -192,6 +192,8 @@ def detect_kind(run_dir):
     if not os.path.isdir(run_dir):
         raise ResultsError(f"{run_dir} is not a directory")
     has = lambda name: os.path.isfile(os.path.join(run_dir, name))
+    if has("nash_over_time.csv") and has("payoff.csv"):
+        return "population"
     if has("trials.csv") and has("arms.csv"):
         return "experiment"
     if has("metrics.csv"):
@@ -284,7 +286,11 @@ def load_run(run_dir):
     """Reads a train, eval or trace directory into a Run."""
     kind = detect_kind(run_dir)
     tables, curves = {}, {}
-    if kind == "experiment":
+    if kind == "population":
+        import population_results
+
+        tables = population_results.load_tables(run_dir)
+    elif kind == "experiment":
         import sweep_results
 
         tables, curves = sweep_results.load_tables(run_dir)
@@ -705,6 +711,10 @@ def plot(run):
         import sweep_results
 
         return sweep_results.plot_experiment(run)
+    if run.kind == "population":
+        import population_results
+
+        return population_results.plot_population(run)
     return {"train": plot_learning_curve, "eval": plot_summary, "trace": plot_trace}[run.kind](run)
 
 
@@ -764,6 +774,10 @@ def summary_text(run):
         import sweep_results
 
         return sweep_results.summary_text(run)
+    if run.kind == "population":
+        import population_results
+
+        return population_results.summary_text(run)
     m = run.tables["metrics"]
     out = []
     best = [i for i, b in enumerate(m["best"]) if b == 1]

@@ -1,10 +1,12 @@
 #!/usr/bin/python3
-"""Turns an advat run directory (train / eval / trace) into a PNG plot and a Jupyter notebook.
+"""Turns an advat run directory (train / eval / trace / experiment / population) into a PNG
+plot and a Jupyter notebook.
 
 usage: /usr/bin/python3 notebooks_export/export.py RUN_DIR [--png OUT.png] [--notebook OUT.ipynb]
 
 By default writes RUN_DIR/<plot>.png and RUN_DIR/<plot>.ipynb, where <plot> is
-learning_curve (train), summary (eval) or trace (trace), and prints the paths written.
+learning_curve (train), summary (eval), trace (trace), learning_curves (experiment) or
+population (population), and prints the paths written.
 """
 
 import argparse
@@ -28,12 +30,13 @@ def _provenance_markdown(run):
         fname = {"metrics": "metrics.csv", "eval": "eval.csv", "summary": "summary.csv",
                  "steps": "steps.csv", "test_eval": "test/eval.csv",
                  "test_summary": "test/summary.csv", "trials": "trials.csv", "arms": "arms.csv",
-                 "paired": "paired.csv"}[name]
+                 "paired": "paired.csv", "payoff": "payoff.csv",
+                 "nash_over_time": "nash_over_time.csv", "cycling": "cycling.csv"}[name]
         lines.append(f"- `{fname}`: {ar.n_rows(t)} rows")
     if "summary" in run.tables and not os.path.isfile(os.path.join(run.path, "summary.csv")):
         lines.append("- (`summary.csv` is missing: the summary is recomputed from `eval.csv`)")
     produced_by = {"train": "`advat train`", "eval": "`advat eval`", "trace": "`advat trace`",
-                   "experiment": "`advat experiment`"}
+                   "experiment": "`advat experiment`", "population": "`advat population`"}
     lines += ["", f"Produced by {produced_by[run.kind]}."]
     rerun = ar.rerun_command(run)
     if rerun:
@@ -87,6 +90,15 @@ def build_notebook(run):
                                  "statistics and Table 1 with their intervals (`arms.csv`)."),
             v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
         ]
+    elif run.kind == "population":
+        cells += [
+            v4.new_markdown_cell("## Snapshots against each other\nLeft: mean AR of every "
+                                 "tracker snapshot (rows) against every target snapshot "
+                                 "(columns); red boxes mark the pairs of the cycling test that "
+                                 "cycle. Middle and right: each snapshot's probability in the "
+                                 "zero-sum meta-Nash of the first k snapshots of each side."),
+            v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
+        ]
     elif run.kind == "eval":
         cells += [
             v4.new_markdown_cell("## Evaluation summary\nAR and EL per setting (mean ± std), "
@@ -129,7 +141,7 @@ def export(run_dir, png=None, notebook=None):
 def main(argv=None):
     p = argparse.ArgumentParser(
         prog="export.py",
-        description="Plot an advat run directory (train, eval or trace) and write a Jupyter "
+        description="Plot an advat run directory (train, eval, trace, experiment or population) and write a Jupyter "
                     "notebook that loads it.")
     p.add_argument("run_dir", metavar="RUN_DIR", help="directory written by advat train / "
                    "eval / trace")

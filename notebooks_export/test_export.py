@@ -578,5 +578,80 @@ class SchemaMatchesDocs(unittest.TestCase):
             for column in required:
                 self.assertIn(column, documented, f"{file_name}: '{column}'")
 
+# A population directory (`advat population`): three snapshots a side; tracker u2 loses to
+# target u0 by more than 2 se (one cycling pair of three).
+POP_PAYOFF = "tracker,target,scenario,n,ar_mean,ar_sd,ar_se,target_return_mean,target_return_sd,target_return_se,el_mean,el_sd,el_se\n" + "".join(
+    f"u000000000{i},u000000000{j},train,4,{v},1,0.5,{-v},1,0.5,100,10,5\n"
+    for (i, j), v in {(0, 0): 10, (0, 1): 5, (0, 2): 1, (1, 0): 20, (1, 1): 12, (1, 2): 4,
+                      (2, 0): 6, (2, 1): 30, (2, 2): 15}.items())
+POP_NASH = "k,role,strategy,probability,value,gap\n" + "".join(
+    f"{k},{role},u000000000{s},{p},{v},0\n" for k, v, probs in [
+        (1, 10, {"tracker": [1], "target": [1]}),
+        (2, 12, {"tracker": [0, 1], "target": [0, 1]}),
+        (3, 9, {"tracker": [0, 0.6, 0.4], "target": [0.25, 0, 0.75]})]
+    for role in ("tracker", "target") for s, p in enumerate(probs[role]))
+POP_CYCLING = """tracker,target,tracker_ar,contemporary_ar,difference,se,cycles
+u0000000001,u0000000000,20,10,10,1,0
+u0000000002,u0000000000,6,10,-4,1,1
+u0000000002,u0000000001,30,12,18,1,0
+"""
+
+
+def make_population(dir_):
+    write(dir_, "payoff.csv", POP_PAYOFF)
+    write(dir_, "nash_over_time.csv", POP_NASH)
+    write(dir_, "cycling.csv", POP_CYCLING)
+    write(dir_, "crossplay.csv", "tracker,target,scenario,episode,tracker_return,"
+          "target_return,el,success\n")
+    return dir_
+
+
+class PopulationTest(TempDirCase):
+    export_cli, run_cells, check = NotebookTest.export_cli, NotebookTest.run_cells, NotebookTest.check
+
+    def test_population_directory_is_detected_and_read(self):
+        import population_results as pr
+        d = make_population(self.sub("pop"))
+        self.assertEqual(ar.detect_kind(d), "population")
+        run = ar.load_run(d)
+        trackers, targets, m = pr.payoff_matrix(run)
+        self.assertEqual(trackers, ["u0000000000", "u0000000001", "u0000000002"])
+        self.assertEqual(m[2][1], 30)
+        ks, strategies, mass = pr.nash_mass(run, "target")
+        self.assertEqual(ks, [1, 2, 3])
+        self.assertEqual(mass[2][2], 0.75)
+        self.assertTrue(ar.isnan(mass[2][0]))  # snapshot 2 is not in the game of k = 1
+        self.assertEqual(pr.short_label("u0000000150"), "150")
+        self.assertEqual(pr.verdict(run), "cycling: 1 of 3 pairs (a later tracker loses to an "
+                         "earlier target)")
+
+    def test_plot_has_the_heatmap_and_the_nash_mass_of_both_roles(self):
+        run = ar.load_run(make_population(self.sub("pop")))
+        fig = ar.plot(run)
+        heat, tracker_mass, target_mass = fig.axes[:3]  # then their colour bars
+        self.assertEqual([t.get_text() for t in heat.get_xticklabels()], ["0", "1", "2"])
+        self.assertEqual(heat.get_images()[0].get_array()[2, 1], 30)
+        boxes = [p for p in heat.patches if p.get_edgecolor()[:3] == (1.0, 0.0, 0.0)]
+        self.assertEqual([(b.get_x(), b.get_y()) for b in boxes], [(-0.5, 1.5)])  # u2 vs u0
+        self.assertEqual(target_mass.get_images()[0].get_array()[2, 2], 0.75)
+        self.assertIn("tracker", tracker_mass.get_title())
+        self.assertIn("cycling: 1 of 3", fig._suptitle.get_text())
+        PlotTest.assert_png(self, fig, "pop.png")
+
+    def test_population_notebook(self):
+        d = make_population(self.sub("pop"))
+        nb = self.check(d, "population",
+                                ["population run", "k=3: value 9, gap 0; tracker 1 0.60, 2 0.40 "
+                                 "| target 0 0.25, 2 0.75", "cycling: 1 of 3 pairs"])
+        self.assertIn("`advat population`", nb.cells[0].source)
+
+    def test_population_columns_are_documented(self):
+        import population_results as pr
+        for file_name, (required, _) in pr.SCHEMAS.items():
+            documented = documented_columns(file_name)
+            for column in required:
+                self.assertIn(column, documented, f"{file_name}: '{column}'")
+
+
 if __name__ == "__main__":
     unittest.main()

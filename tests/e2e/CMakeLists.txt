@@ -32,3 +32,11 @@ if(TARGET analysis_cli_test)
   add_dependencies(analysis_cli_test advat)
   target_compile_definitions(analysis_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()
+
+# Snapshots, learned targets from checkpoints, eval.csv's general-sum columns and
+# `advat population` on a tiny AD-VAT run.
+advat_test(population_cli_test SOURCES population_test.cc)
+if(TARGET population_cli_test)
+  add_dependencies(population_cli_test advat)
+  target_compile_definitions(population_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()
