@@ -26,9 +26,10 @@ namespace {
 std::vector<fs::path> list_snapshots(const fs::path& run, int every) {
   const fs::path dir = run / "snapshots";
   if (!fs::is_directory(dir))
-    throw Error(fmt::format("{}: no snapshots/ folder; train the run with "
-                            "learner.snapshot_every=N to keep them",
-                            run.string()));
+    throw Error(
+        fmt::format("{}: no snapshots/ folder; train the run with "
+                    "learner.snapshot_every=N to keep them",
+                    run.string()));
   std::vector<fs::path> all;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.path().extension() == ".ckpt" && e.path().filename().string().rfind('u', 0) == 0)
@@ -37,10 +38,9 @@ std::vector<fs::path> list_snapshots(const fs::path& run, int every) {
   std::vector<fs::path> kept;
   for (size_t i = 0; i < all.size(); i += size_t(every)) kept.push_back(all[i]);
   if (kept.size() < 2)
-    throw Error(fmt::format("{}: {} snapshot(s){}, the population needs at least 2", dir.string(),
-                            all.size(), every > 1 ? fmt::format(", {} with --every {}",
-                                                                kept.size(), every)
-                                                  : ""));
+    throw Error(fmt::format(
+        "{}: {} snapshot(s){}, the population needs at least 2", dir.string(), all.size(),
+        every > 1 ? fmt::format(", {} with --every {}", kept.size(), every) : ""));
   return kept;
 }
 
@@ -48,9 +48,10 @@ std::vector<fs::path> list_snapshots(const fs::path& run, int every) {
 std::string training_scenario(const fs::path& run, const fs::path& out) {
   const fs::path resolved = run / "resolved.yaml";
   if (!fs::exists(resolved))
-    throw Error(fmt::format("{}: no resolved.yaml (not a training run directory); give "
-                            "--scenario FILE",
-                            run.string()));
+    throw Error(
+        fmt::format("{}: no resolved.yaml (not a training run directory); give "
+                    "--scenario FILE",
+                    run.string()));
   YAML::Node scenario;
   try {
     scenario = YAML::LoadFile(resolved.string())["scenario"];
@@ -82,9 +83,8 @@ std::string write_crossplay_config(const PopulationOptions& o, const fs::path& o
   for (const char* role : {"trackers", "targets"}) {
     y << YAML::Key << role << YAML::Value << YAML::BeginSeq;
     for (const auto& s : snapshots)
-      y << YAML::Flow << YAML::BeginMap << YAML::Key << "label" << YAML::Value
-        << s.stem().string() << YAML::Key << "checkpoint" << YAML::Value
-        << fs::absolute(s).string() << YAML::EndMap;
+      y << YAML::Flow << YAML::BeginMap << YAML::Key << "label" << YAML::Value << s.stem().string()
+        << YAML::Key << "checkpoint" << YAML::Value << fs::absolute(s).string() << YAML::EndMap;
     y << YAML::EndSeq;
   }
   y << YAML::EndMap;
@@ -121,8 +121,8 @@ void write_nash_over_time(const analysis::MetaGame& g, const fs::path& out) {
 // cycling.csv; returns the verdict line.
 std::string write_cycling(const analysis::EpisodeGame& g, double z, const fs::path& out) {
   const analysis::CyclingTest t = analysis::cycling_test(g, z);
-  CsvWriter w((out / "cycling.csv").string(), {"tracker", "target", "tracker_ar",
-                                               "contemporary_ar", "difference", "se", "cycles"});
+  CsvWriter w((out / "cycling.csv").string(),
+              {"tracker", "target", "tracker_ar", "contemporary_ar", "difference", "se", "cycles"});
   for (const auto& p : t.pairs)
     w.row() << g.trackers[size_t(p.later)] << g.targets[size_t(p.earlier)] << p.later_ar
             << p.earlier_ar << p.difference << p.se << p.cycles;
@@ -172,8 +172,8 @@ int run_population(const PopulationOptions& o) {
   const analysis::TableQuery ar;  // the tracker's AR; the target's payoff is its negative
   const analysis::MetaGame g = analysis::load_payoff_table((out / "payoff.csv").string(), ar);
   write_nash_over_time(g, out);
-  const std::string verdict = write_cycling(
-      analysis::load_episode_table((out / "crossplay.csv").string(), ar), o.z, out);
+  const std::string verdict =
+      write_cycling(analysis::load_episode_table((out / "crossplay.csv").string(), ar), o.z, out);
   const fs::path png = out / "population.png";
   fs::remove(png);  // so that a stale plot is not reported as drawn
   draw_exported_plots(out.string(), png.string(), (out / "population.ipynb").string(),

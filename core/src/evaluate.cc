@@ -65,8 +65,7 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
                   << static_cast<long long>(r.stats.ar.count()) << r.stats.ar.mean()
                   << r.stats.ar.std() << r.stats.el.mean() << r.stats.el.std()
                   << r.stats.success.mean() << r.stats.target_return.mean()
-                  << r.stats.target_return.std() << r.stats.penalty.mean()
-                  << r.stats.penalty.std();
+                  << r.stats.target_return.std() << r.stats.penalty.mean() << r.stats.penalty.std();
   return results;
 }
 

@@ -198,8 +198,8 @@ void TrainingSession::run_workers(const std::function<void(int)>& worker) {
     std::error_code ec;
     fs::create_directories(fs::path(run_.out_dir) / "snapshots", ec);
     if (ec)
-      throw Error(fmt::format("{}/snapshots: cannot create directory: {}", run_.out_dir,
-                              ec.message()));
+      throw Error(
+          fmt::format("{}/snapshots: cannot create directory: {}", run_.out_dir, ec.message()));
   }
   tty_ = ::isatty(2);
   started_ = Clock::now();

@@ -18,14 +18,16 @@ std::vector<ZeroSumSolution> nash_of_prefixes(const Eigen::MatrixXd& a, const So
 CyclingTest cycling_test(const EpisodeGame& g, double z) {
   const int n = int(g.trackers.size());
   if (n != int(g.targets.size()))
-    throw Error(fmt::format("the cycling test needs the same snapshots on both sides; got {} "
-                            "trackers and {} targets",
-                            n, g.targets.size()));
+    throw Error(
+        fmt::format("the cycling test needs the same snapshots on both sides; got {} "
+                    "trackers and {} targets",
+                    n, g.targets.size()));
   const int episodes = int(g.episodes.size());
   if (episodes < 2)
-    throw Error(fmt::format("the cycling test needs at least 2 episodes per cell (got {}): the "
-                            "standard error of a paired difference is undefined with one",
-                            episodes));
+    throw Error(
+        fmt::format("the cycling test needs at least 2 episodes per cell (got {}): the "
+                    "standard error of a paired difference is undefined with one",
+                    episodes));
   CyclingTest t;
   t.z = z;
   t.episodes = episodes;

@@ -23,7 +23,7 @@ struct CyclingPair {
   int later = 0, earlier = 0;           // i, j: snapshot indices, training order
   double later_ar = 0, earlier_ar = 0;  // mean AR(t_i, g_j), AR(t_j, g_j)
   double difference = 0;                // mean over episodes e of AR_e(t_i,g_j) - AR_e(t_j,g_j)
-  double se = 0;  // its standard error: sample sd of the paired differences / sqrt(n)
+  double se = 0;        // its standard error: sample sd of the paired differences / sqrt(n)
   bool cycles = false;  // difference < -z se
 };
 

@@ -99,7 +99,8 @@ TEST(CyclingTest, SteadyProgressDoesNotCycleAndPairingMatters) {
   const CyclingTest t = cycling_test(steady);
   EXPECT_EQ(t.pairs.size(), 6u);
   EXPECT_EQ(t.cycling(), 0);
-  EXPECT_EQ(t.verdict(steady.trackers, steady.targets).rfind("no cycling detected: 0 of 6 pairs", 0), 0u);
+  EXPECT_EQ(
+      t.verdict(steady.trackers, steady.targets).rfind("no cycling detected: 0 of 6 pairs", 0), 0u);
 
   // Cells swing by 100 between episodes (sd ~55), the later tracker is 1 to 1.2 worse in
   // every one of them: the paired difference has se 0.058.

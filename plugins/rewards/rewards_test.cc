@@ -127,6 +127,23 @@ TEST(Pzr, Hand3dValues) {
   EXPECT_NEAR((*n)(rel(5.5, 0)).target, 0.0, 1e-12);
 }
 
+TEST(Pzr, PenaltyIsEq6sTermBeforeTheClip) {
+  auto r = make_reward("pzr");
+  EXPECT_EQ(r->penalty(rel(3)), 0.0);  // inside the observable zone
+  EXPECT_DOUBLE_EQ(r->penalty(rel(7.5)), 1.5);
+  EXPECT_DOUBLE_EQ(r->penalty(rel(10)), 4.0);  // r2 clips at -A; the penalty does not
+  // Where the clip does not bite, r2 = -r1 - penalty.
+  EXPECT_DOUBLE_EQ((*r)(rel(7.5)).target, -(*r)(rel(7.5)).tracker - r->penalty(rel(7.5)));
+  auto n =
+      make_reward("pzr", WorldFamily::kGrid2d, {{"target_penalty", std::string("normalized")}});
+  EXPECT_DOUBLE_EQ(n->penalty(rel(10)), 4.0 / 6);
+  // 3D: mu 2 per unit beyond rho_max 5, nu 2 per degree beyond theta_max/2 = 45.
+  auto d3 = make_reward("pzr", WorldFamily::kPhysics3d);
+  EXPECT_NEAR(d3->penalty(rel(5.5, -54)), 2 * 0.5 + 2 * 9, 1e-12);
+  auto z = make_reward("zero_sum");
+  EXPECT_EQ(z->penalty(rel(50, 170)), 0.0);
+}
+
 TEST(Pzr, AngleErrorGoesTheShortWayRound) {
   auto r = make_reward("pzr", WorldFamily::kPhysics3d, {{"theta_star", 170.0}});
   // -170 is 20 deg from 170: r1 = 1 - 2 * 0 - 2 * 20 / 90.

@@ -25,7 +25,8 @@ struct Result {
 
 fs::path scratch() {
   static fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("advat_population_test_" + std::to_string(::getpid()));
+    fs::path p =
+        fs::temp_directory_path() / ("advat_population_test_" + std::to_string(::getpid()));
     fs::remove_all(p);
     fs::create_directories(p);
     return p;
@@ -42,8 +43,8 @@ std::string slurp(const fs::path& p) {
 
 Result advat(const std::string& args) {
   const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd = std::string(ADVAT_BIN) + " " + args + " >" + out.string() + " 2>" +
-                          err.string();
+  const std::string cmd =
+      std::string(ADVAT_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -123,9 +124,10 @@ TEST(Snapshots, WrittenAtEveryNthUpdateAndKeptByResume) {
   const fs::path again = scratch() / "overwritten";
   fs::create_directories(again);
   fs::copy(run, again, fs::copy_options::recursive);
-  Result o = advat("train configs/quick_2d.yaml --budget 2 --workers 1 validation.episodes=1 "
-                   "test.episodes=1 --overwrite --out " +
-                   again.string());
+  Result o = advat(
+      "train configs/quick_2d.yaml --budget 2 --workers 1 validation.episodes=1 "
+      "test.episodes=1 --overwrite --out " +
+      again.string());
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_FALSE(fs::exists(again / "snapshots"));
 }
@@ -190,9 +192,15 @@ TEST(EvalColumns, ZeroSumTargetReturnIsMinusArAndNoPenalty) {
 TEST(EvalColumns, PzrPenaltyIsTheSummedOutOfRangeDistance) {
   const fs::path ev = scratch() / "pzr_eval", tr = scratch() / "pzr_trace";
   ASSERT_EQ(advat("eval scenarios/grid_block_nav.yaml tracker.policy=random --episodes 4 --seed 5 "
-                  "--out " + ev.string()).code, 0);
+                  "--out " +
+                  ev.string())
+                .code,
+            0);
   ASSERT_EQ(advat("trace scenarios/grid_block_nav.yaml tracker.policy=random --seed 5 "
-                  "--episode 3 --out " + tr.string()).code, 0);
+                  "--episode 3 --out " +
+                  tr.string())
+                .code,
+            0);
   const auto episode = table(ev / "eval.csv").at(3);
   double penalty = 0, target_return = 0;
   for (const auto& s : table(tr / "steps.csv")) {
@@ -245,8 +253,8 @@ TEST(Population, SnapshotMatrixNashOverTimeAndVerdict) {
     cycling += cyc[i][6] == "1";
   }
   const std::string last = r.out.substr(r.out.rfind('\n', r.out.size() - 2) + 1);
-  const std::string expected =
-      cycling ? "cycling: " + std::to_string(cycling) + " of 6 pairs" : "no cycling detected: 0 of 6 pairs";
+  const std::string expected = cycling ? "cycling: " + std::to_string(cycling) + " of 6 pairs"
+                                       : "no cycling detected: 0 of 6 pairs";
   EXPECT_EQ(last.rfind(expected, 0), 0u) << last;
   EXPECT_TRUE(fs::exists(out / "population.png"));
   EXPECT_TRUE(fs::exists(out / "population.ipynb"));
@@ -267,7 +275,8 @@ TEST(Population, BadInputsAreOneLineErrors) {
                     {"no snapshots/ folder", "learner.snapshot_every"});
   const fs::path one = scratch() / "one_snapshot";
   fs::create_directories(one / "snapshots");
-  fs::copy_file(advat_run() / "snapshots" / "u0000000050.ckpt", one / "snapshots" / "u0000000050.ckpt");
+  fs::copy_file(advat_run() / "snapshots" / "u0000000050.ckpt",
+                one / "snapshots" / "u0000000050.ckpt");
   expect_user_error(advat("population " + one.string()), {"1 snapshot(s)", "at least 2"});
   expect_user_error(advat("population " + advat_run().string() + " --every 4"),
                     {"1 with --every 4", "at least 2"});
