@@ -140,15 +140,21 @@ CLI::App* add_population_command(CLI::App& app, PopulationOptions& o) {
       ->required();
   c->add_option("--out,-o", o.out, "output directory (default RUN/population; resumable)");
   c->add_option("--episodes", o.episodes, "episodes per (tracker, target) cell")
+      ->capture_default_str()
       ->check(CLI::Range(2, 1000000));
   c->add_option("--scenario", o.scenario,
                 "scenario file the snapshots meet in (default: the run's training scenario)");
-  c->add_option("--jobs,-j", o.jobs, "cells played in parallel")->check(CLI::PositiveNumber);
+  c->add_option("--jobs,-j", o.jobs, "cells played in parallel")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   c->add_option("--every", o.every, "use every M-th snapshot (the first, then every M-th)")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  c->add_option("--seed", o.seed, "episode i of every cell plays derive_seed(seed, i)");
+  c->add_option("--seed", o.seed, "episode i of every cell plays derive_seed(seed, i)")
+      ->capture_default_str();
   c->add_option("--z", o.z,
                 "cycling threshold: a pair cycles when the paired difference is below -z se")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   return c;
 }
