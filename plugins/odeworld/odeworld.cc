@@ -13,7 +13,10 @@
 #include <ode/threading_impl.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
 #include <numbers>
 
@@ -37,6 +40,7 @@ constexpr ActionDef kActions[kNumActions] = {{"forward", 100, 0},
                                              {"noop", 0, 0}};
 constexpr double kMaxSpeed = 1.0;  // m/s, the fastest action
 constexpr int kMaxContacts = 4;
+constexpr double kRestingDepth = 1e-9, kRestingSpeed = 1e-9;  // m, m/s
 constexpr int kReferenceWidth = 160, kReferenceHeight = 120;
 
 constexpr double kDeg = std::numbers::pi / 180;
@@ -51,9 +55,29 @@ double wrap_deg(double a) {
   return w - 180.0;
 }
 
+// ODE's message handler is process-wide; the world stepping on this thread (if any) gets
+// the LCP messages of its dWorldStep attributed to it.
+std::atomic<int64_t> g_lcp_messages{0};
+thread_local int64_t* t_stepping_world_count = nullptr;
+
+void on_ode_message(int num, const char* msg, va_list ap) {
+  if (num == d_ERR_LCP) {
+    g_lcp_messages.fetch_add(1, std::memory_order_relaxed);
+    if (t_stepping_world_count) ++*t_stepping_world_count;
+    return;
+  }
+  // Anything else keeps ODE's own wording on stderr.
+  std::fprintf(stderr, "ODE Message %d: ", num);
+  std::vfprintf(stderr, msg, ap);
+  std::fprintf(stderr, "\n");
+}
+
 void ensure_ode() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dInitODE2(0);
+    dSetMessageHandler(&on_ode_message);
+  });
   thread_local bool allocated = false;
   if (!allocated) {
     dAllocateODEDataForThread(dAllocateMaskAll);
@@ -177,6 +201,7 @@ struct OdeWorld::Physics {
   dGeomID ray = nullptr;
   PerRole<dBodyID> body{};
   PerRole<dGeomID> geom{};
+  int64_t lcp_messages = 0;  // ODE's "LCP internal error" messages of this world's steps
 
   Physics() {
     world = dWorldCreate();
@@ -211,6 +236,7 @@ struct OdeWorld::Physics {
     dContact c[kMaxContacts];
     const int n = dCollide(a, b, kMaxContacts, &c[0].geom, sizeof(dContact));
     for (int i = 0; i < n; ++i) {
+      if (resting(c[i].geom)) continue;
       // Frictionless, stiff contacts: an agent pushed into a wall slides along it.
       c[i].surface.mode = dContactSoftERP | dContactSoftCFM;
       c[i].surface.mu = 0;
@@ -219,6 +245,23 @@ struct OdeWorld::Physics {
       dJointID j = dJointCreateContact(world, contacts, &c[i]);
       dJointAttach(j, dGeomGetBody(a), dGeomGetBody(b));
     }
+  }
+  // A touch without overlap that nothing drives deeper needs no force. An agent that stops
+  // at a wall, in a corner or against the other agent leaves such contacts (ERP shrinks the
+  // depth to rounding noise); their rows have a zero right-hand side, Dantzig's pivoting then
+  // meets a zero step, prints "LCP internal error, s <= 0" and drops the rest of the
+  // solution. Left out, they are picked up again as soon as an agent moves into them.
+  static bool resting(const dContactGeom& g) {
+    if (g.depth > kRestingDepth) return false;
+    dReal v[3] = {0, 0, 0};
+    for (auto [geom, sign] : {std::pair{g.g1, 1.0}, std::pair{g.g2, -1.0}}) {
+      if (dBodyID body = dGeomGetBody(geom)) {
+        const dReal* u = dBodyGetLinearVel(body);
+        for (int k = 0; k < 3; ++k) v[k] += sign * u[k];
+      }
+    }
+    // The normal points the way g1 leaves g2.
+    return v[0] * g.normal[0] + v[1] * g.normal[1] + v[2] * g.normal[2] > -kRestingSpeed;
   }
   static void near_callback(void* data, dGeomID a, dGeomID b) {
     static_cast<Physics*>(data)->add_contacts(a, b);
@@ -459,7 +502,9 @@ void OdeWorld::step(const JointAction& a) {
                      &Physics::near_callback);
     }
     ph.add_contacts(ph.geom[Role::kTracker], ph.geom[Role::kTarget]);
+    t_stepping_world_count = &ph.lcp_messages;
     dWorldStep(ph.world, dt);
+    t_stepping_world_count = nullptr;
     dJointGroupEmpty(ph.contacts);
     for (Role r : kRoles) {
       dBodyID b = ph.body[r];
@@ -474,6 +519,12 @@ void OdeWorld::step(const JointAction& a) {
   }
   snow_seed_ = {rng_.next_u64(), rng_.next_u64()};
   update_relation();
+}
+
+int64_t OdeWorld::lcp_messages() const { return phys_->lcp_messages; }
+
+int64_t OdeWorld::lcp_messages_in_process() {
+  return g_lcp_messages.load(std::memory_order_relaxed);
 }
 
 void OdeWorld::set_poses_for_test(const Pose& tracker, const Pose& target) {

@@ -83,6 +83,11 @@ class OdeWorld final : public World {
   const Scene& scene() const { return scene_; }
   // Distance from obstacles that ODE's contacts keep an agent's centre at (radius + skin).
   double contact_radius() const { return contact_radius_; }
+  // ODE's "LCP internal error" messages (the Dantzig solver gave up on a step and kept a
+  // partial solution) during this world's steps, and during any step in this process. ODE
+  // prints none of them: they are counted instead.
+  int64_t lcp_messages() const;
+  static int64_t lcp_messages_in_process();
   // "core" or "compatibility" profile of this world's OpenGL context (creates it).
   std::string renderer_profile() const;
 

@@ -150,6 +150,77 @@ TEST(OdeWorld, AgentsDoNotPassThroughPillarsOrEachOther) {
   }
 }
 
+// Agents that stop while touching a wall or each other leave contacts of (nearly) zero depth
+// and zero speed; given to ODE's Dantzig solver they made it print "LCP internal error, s <=
+// 0" at every sub-step. The poses are ones that driving there produced, to the last bit.
+TEST(OdeWorld, AgentsRestingInContactRaiseNoLcpMessages) {
+  OdeWorld w(config(SceneKind::kDrRoom));
+  const int64_t in_process = OdeWorld::lcp_messages_in_process();
+  // The tracker turning on the spot against the east wall, touching the target; then the
+  // target standing in the south-west corner, touching both walls.
+  w.set_poses_for_test({9.7125000000000004, 2.8107298093608182, -127.8},
+                       {9.3727509371966047, 2.3468380393064074, -122.5});
+  for (int t = 0; t < 10; ++t) w.step({kTurnRight, kTurnLeft});
+  const Pose corner{0.28749999999999992, 0.28749999999999998, -123.4};
+  w.set_poses_for_test({5, 5, 0}, corner);
+  for (int t = 0; t < 10; ++t) w.step({kForward, kNoop});
+  EXPECT_EQ(w.lcp_messages(), 0);  // 80 before resting contacts were left out
+  EXPECT_EQ(OdeWorld::lcp_messages_in_process(), in_process);
+  EXPECT_EQ(w.pose(Role::kTarget).x, corner.x);
+  EXPECT_EQ(w.pose(Role::kTarget).y, corner.y);
+  // Resting contacts are left out only while nothing drives into them: the target still
+  // stops at the walls when it pushes into the corner.
+  w.set_poses_for_test({5, 5, 0}, {corner.x, corner.y, -135});
+  for (int t = 0; t < 20; ++t) w.step({kNoop, kForward});
+  EXPECT_GE(w.pose(Role::kTarget).x, w.config().agent_radius);
+  EXPECT_GE(w.pose(Role::kTarget).y, w.config().agent_radius);
+  EXPECT_EQ(w.lcp_messages(), 0);
+}
+
+// Held actions (as learned policies hold them) drive agents into corners and against each
+// other for many steps: before resting contacts were left out these 40000 steps produced 103
+// LCP messages. Two worlds with the same seed stay identical.
+TEST(OdeWorld, HeldActionsRaiseNoLcpMessagesAndStayDeterministic) {
+  const OdeWorldConfig c = config(SceneKind::kDrRoom);
+  OdeWorld a(c), b(c);
+  Rng ra(7), rb(7), actions(3);
+  a.reset(ra);
+  b.reset(rb);
+  JointAction act{kNoop, kNoop};
+  for (int t = 0; t < 40000; ++t) {
+    if (t % 500 == 0) {
+      a.reset(ra);
+      b.reset(rb);
+    }
+    if (t % 23 == 0) act.tracker = int(actions.uniform_int(uint64_t(kNumActions)));
+    if (t % 37 == 0) act.target = int(actions.uniform_int(uint64_t(kNumActions)));
+    a.step(act);
+    b.step(act);
+    for (Role r : kRoles) {
+      ASSERT_EQ(std::bit_cast<uint64_t>(a.pose(r).x), std::bit_cast<uint64_t>(b.pose(r).x));
+      ASSERT_EQ(std::bit_cast<uint64_t>(a.pose(r).y), std::bit_cast<uint64_t>(b.pose(r).y));
+    }
+  }
+  EXPECT_EQ(a.lcp_messages(), 0);
+  EXPECT_EQ(b.lcp_messages(), 0);
+}
+
+// ODE's handler is process-wide: a message from outside any world's step is counted for the
+// process, attributed to no world, and printed nowhere.
+TEST(OdeWorld, LcpMessagesAreCountedInsteadOfPrinted) {
+  OdeWorld w(config(SceneKind::kDrRoom));
+  Rng rng(1);
+  w.reset(rng);  // installs the handler
+  const int64_t before = OdeWorld::lcp_messages_in_process();
+  ::testing::internal::CaptureStderr();
+  dMessage(d_ERR_LCP, "LCP internal error, s <= 0 (s=%.4e)", 0.0);
+  std::thread other([] { dMessage(d_ERR_LCP, "LCP internal error, s <= 0 (s=%.4e)", 0.0); });
+  other.join();
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
+  EXPECT_EQ(OdeWorld::lcp_messages_in_process(), before + 2);
+  EXPECT_EQ(w.lcp_messages(), 0);
+}
+
 TEST(OdeWorld, RelationIsInTheTrackersFrame) {
   OdeWorld w(config(SceneKind::kDrRoom));
   w.set_poses_for_test({5, 5, 90}, {5, 7.5, 0});
