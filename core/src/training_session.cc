@@ -21,7 +21,7 @@ const std::vector<std::string>& metrics_columns() {
       "train_target_return", "train_episodes", "val_ar_mean",    "val_ar_std",
       "val_el_mean",     "val_el_std",         "val_success_rate", "target_trp_loss",
       "tracker_entropy", "tracker_value_loss", "target_entropy", "target_value_loss",
-      "best"};
+      "physics_warnings", "best"};
   return columns;
 }
 
@@ -104,6 +104,7 @@ void TrainingSession::validate(int64_t update) {
     auto match = make_match(run_.validation, std::move(replace));
     for (int i = 0; i < run_.validation_episodes; ++i)
       val.add(match->play_episode(derive_seed(run_.seed, kValidationSeedStream, uint64_t(i))));
+    count_physics_warnings(match->world().physics_warnings());
   }
   ++validations_;
   last_validated_ = update;
@@ -137,6 +138,7 @@ void TrainingSession::validate(int64_t update) {
       {"val_el_mean", val.el.mean()},
       {"val_el_std", val.el.std()},
       {"val_success_rate", val.success.mean()},
+      {"physics_warnings", double(physics_warnings_.exchange(0))},
       {"best", best ? 1.0 : 0.0},
   };
   std::vector<std::string> row;

@@ -229,6 +229,8 @@ TEST(A3cTraining, MetricsRecordEachLearnersEntropyAndValueLoss) {
   for (const char* col : {"target_entropy", "target_value_loss"})
     for (double x : metrics_column(dir / "nav", col))
       EXPECT_TRUE(std::isnan(x)) << col << " of a scripted target";
+  for (const char* run : {"advat", "nav"})
+    for (double x : metrics_column(dir / run, "physics_warnings")) EXPECT_EQ(x, 0) << run;
   fs::remove_all(dir);
 }
 

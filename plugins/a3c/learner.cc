@@ -270,6 +270,7 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
         derive_seed(run_->seed, kWorkerStream, uint64_t(w) * 1000003 + resume_round, episode++));
   };
   next_episode();
+  int64_t physics_warnings = 0;  // of this worker's world, counted into metrics.csv
   while (!session.stopping()) {
     for (auto& wa : was) {
       std::memcpy(wa.local.data(), wa.agent->shared->params.data(),
@@ -288,6 +289,8 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
       }
     }
     const bool done = match->done();
+    session.count_physics_warnings(match->world().physics_warnings() - physics_warnings);
+    physics_warnings = match->world().physics_warnings();
     const int64_t update = session.claim_update(steps);
     if (update == 0) break;
     for (auto& wa : was)

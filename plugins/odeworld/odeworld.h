@@ -72,6 +72,7 @@ class OdeWorld final : public World {
   void observe(Role r, float* out) const override;
   std::string map_kind() const override { return scene_kind_name(cfg_.scene.kind); }
   TopDown top_down() const override;
+  int64_t physics_warnings() const override { return lcp_messages(); }
 
   // Places both agents (z follows the ground) and recomputes the relation; for tests and
   // hand-made situations. Does not check for collisions.

@@ -71,6 +71,9 @@ class TrainingSession {
   // A learner statistic of this update (a metrics_columns() name), averaged into the next
   // metrics row; columns nobody fills are nan.
   void add_statistic(const std::string& column, double value);
+  // Adds the physics warnings (World::physics_warnings) of a worker's world since its last
+  // call to the next metrics row.
+  void count_physics_warnings(int64_t n) { physics_warnings_ += n; }
   // True once workers should end (failure, stop request, budget spent).
   bool stopping() const { return stop_.load(); }
   // Records the first failure and stops every worker; train() rethrows it.
@@ -92,7 +95,7 @@ class TrainingSession {
   const TrainRun& run_;
   SnapshotFn snapshot_;
   TrainingProgress start_;
-  std::atomic<int64_t> updates_{0}, env_steps_{0};
+  std::atomic<int64_t> updates_{0}, env_steps_{0}, physics_warnings_{0};
   Clock::time_point started_;
   std::atomic<bool> stop_{false};
   std::mutex fail_mutex_;

@@ -56,6 +56,10 @@ class World : public WorldView {
   virtual std::string map_kind() const = 0;
   // The scene seen from above, for pictures.
   virtual TopDown top_down() const = 0;
+  // Steps since construction on which the physics engine could not solve its constraints
+  // exactly (the 3D world: ODE's LCP messages); a health figure for metrics.csv, 0 for
+  // worlds without an engine.
+  virtual int64_t physics_warnings() const { return 0; }
 };
 
 }  // namespace advat
