@@ -1,6 +1,7 @@
-// Throughput of the 3D world: ODE physics steps/s, 80x80 OSMesa frames/s, env steps/s with
-// both agents' views, per scene; and env steps/s of one process versus two at once (Mesa
-// serialises rendering inside a process, so 3D workers scale by processes).
+// Throughput of the 3D world: ODE physics steps/s (also with held actions, counting ODE's LCP
+// messages), 80x80 OSMesa frames/s, env steps/s with both agents' views, per scene; and env
+// steps/s of one process versus two at once (Mesa serialises rendering inside a process, so
+// 3D workers scale by processes).
 //
 //   build/bench/ode_bench                      # everything
 //   build/bench/ode_bench --benchmark_filter=EnvStep
@@ -36,6 +37,28 @@ void BM_Physics(benchmark::State& state) {
   }
   state.SetLabel(scene_kind_name(w.config().scene.kind));
   state.SetItemsProcessed(state.iterations());  // physics env steps
+}
+
+// Physics with actions held for many steps, as learned policies hold them: agents end up
+// resting in corners and against each other, where ODE's LCP solver used to fail
+// ("LCP internal error, s <= 0"); the counter shows how often it still does.
+void BM_PhysicsHeldActions(benchmark::State& state) {
+  OdeWorld w(config(int(state.range(0))));
+  Rng rng(7), pick(3);
+  w.reset(rng);
+  JointAction a{kNoop, kNoop};
+  int64_t t = 0;
+  for (auto _ : state) {
+    if (t % 500 == 0) w.reset(rng);
+    if (t % 23 == 0) a.tracker = int(pick.uniform_int(kNumActions));
+    if (t % 37 == 0) a.target = int(pick.uniform_int(kNumActions));
+    w.step(a);
+    ++t;
+    benchmark::DoNotOptimize(w.relation());
+  }
+  state.SetLabel(scene_kind_name(w.config().scene.kind));
+  state.SetItemsProcessed(state.iterations());  // physics env steps
+  state.counters["lcp_messages_per_1M_steps"] = 1e6 * double(w.lcp_messages()) / double(t);
 }
 
 void BM_RenderFrame(benchmark::State& state) {
@@ -131,6 +154,7 @@ void BM_TwoProcesses(benchmark::State& state) {
 
 BENCHMARK(BM_TwoProcesses)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(BM_Physics)->DenseRange(0, 3);
+BENCHMARK(BM_PhysicsHeldActions)->DenseRange(0, 3);
 BENCHMARK(BM_RenderFrame)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EnvStep)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
