@@ -56,6 +56,15 @@ void Conv2d<S>::declare(ParamLayout& layout, const std::string& prefix) {
 }
 
 template <typename S>
+std::vector<GemmShape> Conv2d<S>::gemms(int n, bool backward, bool with_dx) const {
+  const long cols = long(positions_) * n;
+  if (!backward) return {{out_ch_, cols, patch_}};
+  std::vector<GemmShape> g{{out_ch_, patch_, cols}};  // dW = dY col^T
+  if (with_dx) g.push_back({patch_, cols, out_ch_});  // d_col = W^T dY
+  return g;
+}
+
+template <typename S>
 void Conv2d<S>::im2col(const S* x, S* col) const {
   const int c = in_.c, wo = this->out_shape_.w, ho = this->out_shape_.h;
   const int run = k_ * c;  // one kernel row of a patch is contiguous in HWC
@@ -314,6 +323,15 @@ void Linear<S>::declare(ParamLayout& layout, const std::string& prefix) {
 }
 
 template <typename S>
+std::vector<GemmShape> Linear<S>::gemms(int n, bool backward, bool with_dx) const {
+  const int in = this->in_size_, out = this->out_size_;
+  if (!backward) return {{out, n, in}};
+  std::vector<GemmShape> g{{out, in, n}};
+  if (with_dx) g.push_back({in, n, out});
+  return g;
+}
+
+template <typename S>
 void Linear<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
   const int in = this->in_size_, out = this->out_size_;
   CMatMap<S> w(params + w_, out, in);
@@ -349,6 +367,17 @@ void LstmCell<S>::declare(ParamLayout& layout, const std::string& prefix) {
   w_ = layout.add_weight(prefix + ".weight", size_t(4) * hidden_ * (in_ + hidden_), in_ + hidden_,
                          4 * hidden_);
   b_ = layout.add_bias(prefix + ".bias", size_t(4) * hidden_);
+}
+
+template <typename S>
+std::vector<GemmShape> LstmCell<S>::gemms(int T, bool backward, bool with_dx) const {
+  const int H = hidden_, I = in_;
+  if (!backward) return {{4 * H, T, I + H}};
+  // T - 1 recurrent products dh = W_hh^T dz, then the weight and input gradients.
+  std::vector<GemmShape> g(size_t(std::max(T - 1, 0)), GemmShape{H, 1, 4 * H});
+  g.push_back({4 * H, I + H, T});
+  if (with_dx) g.push_back({I, T, 4 * H});
+  return g;
 }
 
 template <typename S>

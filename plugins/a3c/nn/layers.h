@@ -44,6 +44,12 @@ using ArrMap = Eigen::Map<Eigen::Array<S, Eigen::Dynamic, 1>>;
 template <typename S>
 using CArrMap = Eigen::Map<const Eigen::Array<S, Eigen::Dynamic, 1>>;
 
+// One matrix product C (m x n) = A (m x k) B (k x n) that a layer's pass amounts to, for
+// nn_bench's per-layer table (2 m n k FLOPs, timed against a plain GEMM of the same shape).
+struct GemmShape {
+  long m = 0, n = 0, k = 0;
+};
+
 // One named slice of the flat parameter array.
 struct ParamBlock {
   std::string name;   // "encoder.0.conv.weight", "lstm.bias", ...
@@ -88,6 +94,9 @@ class Layer {
   virtual int scratch_size() const { return 0; }
   // Records this layer's parameter blocks (prefix names them) and their offsets.
   virtual void declare(ParamLayout& layout, const std::string& prefix) {}
+  // The products of forward (backward = false) or backward over n columns; none for
+  // layers without weights. with_dx: backward also computes dL/dx.
+  virtual std::vector<GemmShape> gemms(int n, bool backward, bool with_dx) const { return {}; }
 
   virtual void forward(const S* params, const S* x, S* y, S* cache, int n) const = 0;
   // Adds dL/dparams into grads; writes (overwrites) dL/dx into dx unless dx is null.
@@ -111,6 +120,7 @@ class Conv2d : public Layer<S> {
   int cache_size() const override { return patch_ * positions_; }
   int scratch_size() const override { return patch_ * positions_; }
   void declare(ParamLayout& layout, const std::string& prefix) override;
+  std::vector<GemmShape> gemms(int n, bool backward, bool with_dx) const override;
   void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
   void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
                 S* grads, S* scratch, int n) const override;
@@ -161,6 +171,7 @@ class Linear : public Layer<S> {
   Linear(int in, int out);
   const char* kind() const override { return "fc"; }
   void declare(ParamLayout& layout, const std::string& prefix) override;
+  std::vector<GemmShape> gemms(int n, bool backward, bool with_dx) const override;
   void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
   void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
                 S* grads, S* scratch, int n) const override;
@@ -180,6 +191,8 @@ class LstmCell {
   int input_size() const { return in_; }
   int hidden() const { return hidden_; }
   void declare(ParamLayout& layout, const std::string& prefix);
+  // The products of one forward step, or of backward over T steps (see Layer::gemms).
+  std::vector<GemmShape> gemms(int T, bool backward, bool with_dx) const;
   // xh: [x; h_prev] (I + H); c_prev: H. Writes gates (4H, after the nonlinearities), c,
   // tanh(c) and h.
   void forward(const S* params, const S* xh, const S* c_prev, S* gates, S* c, S* tanh_c,

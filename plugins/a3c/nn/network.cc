@@ -1,6 +1,7 @@
 #include "a3c/nn/network.h"
 
 #include <fmt/format.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cstring>
@@ -22,7 +23,33 @@ size_t block_params(const ParamLayout& layout, size_t first_block) {
   return n;
 }
 
+double thread_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Runs f, adding its thread CPU time to row `row` of *p (forward or backward) if p is set.
+template <typename F>
+void timed(LayerTimes* p, bool backward, int row, F&& f) {
+  if (p == nullptr) {
+    f();
+    return;
+  }
+  const double t0 = thread_seconds();
+  f();
+  (backward ? p->backward : p->forward)[row] += thread_seconds() - t0;
+}
+
 }  // namespace
+
+template <typename S>
+void Rollout<S>::set_profile(LayerTimes* times) {
+  profile_ = times;
+  if (times == nullptr) return;
+  times->forward.assign(profile_rows_, 0.0);
+  times->backward.assign(profile_rows_, 0.0);
+}
 
 template <typename S>
 Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
@@ -154,6 +181,33 @@ std::string Network<S>::summary() const {
 }
 
 template <typename S>
+std::vector<LayerCost> Network<S>::layer_costs(int T) const {
+  std::vector<LayerCost> rows;
+  for (size_t i = 0; i < encoder_.size(); ++i) {
+    const Layer<S>& l = *encoder_[i];
+    rows.push_back({fmt::format("encoder.{}.{}", i, l.kind()), l.gemms(n_in_, false, false),
+                    l.gemms(n_in_ * T, true, i > 0)});
+  }
+  for (size_t i = 0; i < body_.size(); ++i) {
+    const Layer<S>& l = *body_[i];
+    rows.push_back({fmt::format("body.{}.{}", i, l.kind()), l.gemms(1, false, false),
+                    l.gemms(T, true, i > 0 || !encoder_.empty())});
+  }
+  if (tracker_aware_)
+    rows.push_back(
+        {"tracker_action.fc", embed_->gemms(1, false, false), embed_->gemms(T, true, false)});
+  if (lstm_) rows.push_back({"lstm", lstm_->gemms(1, false, false), lstm_->gemms(T, true, true)});
+  LayerCost heads{"heads", {}, {}};
+  for (const Linear<S>* h : {policy_.get(), value_.get(), trp_.get()}) {
+    if (h == nullptr) continue;
+    for (const GemmShape& g : h->gemms(1, false, false)) heads.forward.push_back(g);
+    for (const GemmShape& g : h->gemms(T, true, true)) heads.backward.push_back(g);
+  }
+  rows.push_back(heads);
+  return rows;
+}
+
+template <typename S>
 LstmState<S> Network<S>::make_state() const {
   LstmState<S> st;
   const int h = lstm_ ? lstm_->hidden() : 0;
@@ -198,6 +252,7 @@ Rollout<S> Network<S>::make_rollout(int max_steps) const {
   ro.grad_a_.assign(per_step_max_ * cap, S(0));
   ro.grad_b_.assign(per_step_max_ * cap, S(0));
   ro.scratch_.assign(scratch_per_step_ * cap, S(0));
+  ro.profile_rows_ = int(layer_costs(1).size());
   return ro;
 }
 
@@ -237,54 +292,61 @@ StepOutput<S> Network<S>::forward_at(const S* params, const StepInput<S>& in, Ls
     }
     copy_observation(in.tracker_observation, input + obs);
   }
+  LayerTimes* prof = ro.profile_;
+  int row = 0;
   const S* x = input;
-  for (size_t l = 0; l < encoder_.size(); ++l) {
+  for (size_t l = 0; l < encoder_.size(); ++l, ++row) {
     const Layer<S>& layer = *encoder_[l];
     S* y = ro.enc_out_[l].data() + size_t(t) * n * layer.out_size();
-    layer.forward(params, x, y, ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size(), n);
+    S* cache = ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size();
+    timed(prof, false, row, [&] { layer.forward(params, x, y, cache, n); });
     x = y;
   }
   // The n feature vectors of this step are adjacent columns, so they already are their
   // concatenation [own; tracker].
-  for (size_t l = 0; l < body_.size(); ++l) {
+  for (size_t l = 0; l < body_.size(); ++l, ++row) {
     S* y = ro.body_out_[l].data() + size_t(t) * body_[l]->out_size();
-    body_[l]->forward(params, x, y, nullptr, 1);
+    timed(prof, false, row, [&] { body_[l]->forward(params, x, y, nullptr, 1); });
     x = y;
   }
   if (tracker_aware_) {
-    S* onehot = ro.onehot_.data() + size_t(t) * io_.tracker_num_actions;
-    std::fill(onehot, onehot + io_.tracker_num_actions, S(0));
-    onehot[in.tracker_action] = 1;
-    S* e = ro.embed_.data() + size_t(t) * body_size_;
-    embed_->forward(params, onehot, e, nullptr, 1);
     S* sum = ro.sum_.data() + size_t(t) * body_size_;
-    VecMap<S>(sum, body_size_) = CVecMap<S>(x, body_size_) + CVecMap<S>(e, body_size_);
+    timed(prof, false, row++, [&] {
+      S* onehot = ro.onehot_.data() + size_t(t) * io_.tracker_num_actions;
+      std::fill(onehot, onehot + io_.tracker_num_actions, S(0));
+      onehot[in.tracker_action] = 1;
+      S* e = ro.embed_.data() + size_t(t) * body_size_;
+      embed_->forward(params, onehot, e, nullptr, 1);
+      VecMap<S>(sum, body_size_) = CVecMap<S>(x, body_size_) + CVecMap<S>(e, body_size_);
+    });
     x = sum;
   }
   if (lstm_) {
     const int h = lstm_->hidden();
-    S* xh = ro.xh_.data() + size_t(t) * (body_size_ + h);
-    std::memcpy(xh, x, sizeof(S) * body_size_);
-    std::memcpy(xh + body_size_, state.h.data(), sizeof(S) * h);
-    S* c_prev = ro.cs_.data() + size_t(t) * h;
-    std::memcpy(c_prev, state.c.data(), sizeof(S) * h);
     S* hout = ro.h_.data() + size_t(t) * h;
-    lstm_->forward(params, xh, c_prev, ro.gates_.data() + size_t(t) * 4 * h, c_prev + h,
-                   ro.tanh_c_.data() + size_t(t) * h, hout);
-    std::memcpy(state.h.data(), hout, sizeof(S) * h);
-    std::memcpy(state.c.data(), c_prev + h, sizeof(S) * h);
+    timed(prof, false, row++, [&] {
+      S* xh = ro.xh_.data() + size_t(t) * (body_size_ + h);
+      std::memcpy(xh, x, sizeof(S) * body_size_);
+      std::memcpy(xh + body_size_, state.h.data(), sizeof(S) * h);
+      S* c_prev = ro.cs_.data() + size_t(t) * h;
+      std::memcpy(c_prev, state.c.data(), sizeof(S) * h);
+      lstm_->forward(params, xh, c_prev, ro.gates_.data() + size_t(t) * 4 * h, c_prev + h,
+                     ro.tanh_c_.data() + size_t(t) * h, hout);
+      std::memcpy(state.h.data(), hout, sizeof(S) * h);
+      std::memcpy(state.c.data(), c_prev + h, sizeof(S) * h);
+    });
     x = hout;
   }
   StepOutput<S> out;
   S* logits = ro.logits_.data() + size_t(t) * io_.num_actions;
-  policy_->forward(params, x, logits, nullptr, 1);
-  value_->forward(params, x, ro.values_.data() + t, nullptr, 1);
+  timed(prof, false, row, [&] {
+    policy_->forward(params, x, logits, nullptr, 1);
+    value_->forward(params, x, ro.values_.data() + t, nullptr, 1);
+    if (trp_) trp_->forward(params, x, ro.trp_.data() + t, nullptr, 1);
+  });
   out.logits = logits;
   out.value = ro.values_[t];
-  if (trp_) {
-    trp_->forward(params, x, ro.trp_.data() + t, nullptr, 1);
-    out.trp = ro.trp_[t];
-  }
+  if (trp_) out.trp = ro.trp_[t];
   return out;
 }
 
@@ -318,43 +380,60 @@ void Network<S>::backward(const S* params, Rollout<S>& ro, const S* d_logits, co
   const int top = lstm_ ? lstm_->hidden() : body_size_;
   const S* top_x = lstm_ ? ro.h_.data() : lstm_input(ro);
 
+  LayerTimes* prof = ro.profile_;
+  const int E = int(encoder_.size()), B = int(body_.size());
+  const int lstm_row = E + B + (tracker_aware_ ? 1 : 0);
+  const int heads_row = lstm_row + (lstm_ ? 1 : 0);
+
   // Heads: dL/d(top) is the sum over the heads.
-  policy_->backward(params, top_x, ro.logits_.data(), nullptr, d_logits, ga, grads, nullptr, T);
-  MatMap<S> d_top(ga, top, T);
-  value_->backward(params, top_x, ro.values_.data(), nullptr, d_values, gb, grads, nullptr, T);
-  d_top += CMatMap<S>(gb, top, T);
-  if (trp_) {
-    if (d_trp == nullptr) throw std::invalid_argument("backward: TRP head needs d_trp");
-    trp_->backward(params, top_x, ro.trp_.data(), nullptr, d_trp, gb, grads, nullptr, T);
+  if (trp_ && d_trp == nullptr) throw std::invalid_argument("backward: TRP head needs d_trp");
+  timed(prof, true, heads_row, [&] {
+    policy_->backward(params, top_x, ro.logits_.data(), nullptr, d_logits, ga, grads, nullptr, T);
+    MatMap<S> d_top(ga, top, T);
+    value_->backward(params, top_x, ro.values_.data(), nullptr, d_values, gb, grads, nullptr, T);
     d_top += CMatMap<S>(gb, top, T);
-  }
+    if (trp_) {
+      trp_->backward(params, top_x, ro.trp_.data(), nullptr, d_trp, gb, grads, nullptr, T);
+      d_top += CMatMap<S>(gb, top, T);
+    }
+  });
   if (lstm_) {
-    lstm_->backward(params, T, ro.xh_.data(), ro.cs_.data(), ro.gates_.data(), ro.tanh_c_.data(),
-                    ga, ro.dz_.data(), gb, grads);
+    timed(prof, true, lstm_row, [&] {
+      lstm_->backward(params, T, ro.xh_.data(), ro.cs_.data(), ro.gates_.data(), ro.tanh_c_.data(),
+                      ga, ro.dz_.data(), gb, grads);
+    });
     std::swap(ga, gb);
   }
   // ga: dL/d(LSTM input), body_size_ x T. The addition passes it unchanged to both terms.
   if (tracker_aware_) {
-    embed_->backward(params, ro.onehot_.data(), ro.embed_.data(), nullptr, ga, nullptr, grads,
-                     nullptr, T);
+    timed(prof, true, E + B, [&] {
+      embed_->backward(params, ro.onehot_.data(), ro.embed_.data(), nullptr, ga, nullptr, grads,
+                       nullptr, T);
+    });
   }
   const S* enc_final = encoder_.empty() ? ro.input_.data() : ro.enc_out_.back().data();
-  for (int l = int(body_.size()) - 1; l >= 0; --l) {
+  for (int l = B - 1; l >= 0; --l) {
     const S* x = l == 0 ? enc_final : ro.body_out_[l - 1].data();
     S* dx = (l == 0 && encoder_.empty()) ? nullptr : gb;
-    body_[l]->backward(params, x, ro.body_out_[l].data(), nullptr, ga, dx, grads, scratch, T);
+    timed(prof, true, E + l, [&] {
+      body_[l]->backward(params, x, ro.body_out_[l].data(), nullptr, ga, dx, grads, scratch, T);
+    });
     std::swap(ga, gb);
   }
   const int n = n_in_ * T;  // every observation of every step in one batch
-  for (int l = int(encoder_.size()) - 1; l >= 0; --l) {
+  for (int l = E - 1; l >= 0; --l) {
     const S* x = l == 0 ? ro.input_.data() : ro.enc_out_[l - 1].data();
     S* dx = l == 0 ? nullptr : gb;
-    encoder_[l]->backward(params, x, ro.enc_out_[l].data(), ro.enc_cache_[l].data(), ga, dx, grads,
-                          scratch, n);
+    timed(prof, true, l, [&] {
+      encoder_[l]->backward(params, x, ro.enc_out_[l].data(), ro.enc_cache_[l].data(), ga, dx,
+                            grads, scratch, n);
+    });
     std::swap(ga, gb);
   }
 }
 
+template class Rollout<float>;
+template class Rollout<double>;
 template class Network<float>;
 template class Network<double>;
 

@@ -52,6 +52,19 @@ struct StepOutput {
 template <typename S>
 class Network;
 
+// One row of nn_bench's per-layer table: a layer (or the heads together) and the products
+// of its forward at one acting step and of its backward over a rollout.
+struct LayerCost {
+  std::string name;
+  std::vector<GemmShape> forward, backward;
+};
+
+// Thread CPU seconds spent per layer (indexed as Network::layer_costs()), summed over the
+// calls while a Rollout records into it; for nn_bench, null in training.
+struct LayerTimes {
+  std::vector<double> forward, backward;
+};
+
 // Per-worker activations of up to capacity() steps, kept for backward. Allocated once by
 // Network::make_rollout; clear() starts a new rollout without freeing anything.
 template <typename S>
@@ -60,6 +73,9 @@ class Rollout {
   int size() const { return size_; }
   int capacity() const { return capacity_; }
   void clear() { size_ = 0; }
+  // Times every layer's forward and backward into *times (resized here) until reset to
+  // null. Costs a clock read per layer call.
+  void set_profile(LayerTimes* times);
   // Outputs of the recorded steps, column t = step t: logits num_actions x size() (column
   // major), values and trp size() each.
   const S* logits() const { return logits_.data(); }
@@ -80,6 +96,8 @@ class Rollout {
   AlignedVec<S> logits_, values_, trp_;
   AlignedVec<S> d_logits_, d_values_, d_trp_;
   AlignedVec<S> grad_a_, grad_b_, scratch_;
+  LayerTimes* profile_ = nullptr;
+  int profile_rows_ = 0;
 };
 
 template <typename S>
@@ -103,6 +121,9 @@ class Network {
   int lstm_input_size() const;
   // One line per layer: name, kind, input -> output shape, parameter count.
   std::string summary() const;
+  // Encoder layers, body layers, tracker_action.fc, lstm, then "heads" (policy, value,
+  // trp together), with the products of one step forward and of backward over T steps.
+  std::vector<LayerCost> layer_costs(int T) const;
 
   LstmState<S> make_state() const;  // zeros
   Rollout<S> make_rollout(int max_steps) const;
