@@ -176,8 +176,9 @@ class GemmTimer {
   Operands& operands(const GemmShape& s) {
     auto [it, fresh] = cache_.try_emplace(std::make_tuple(s.m, s.n, s.k));
     if (fresh) {
-      it->second.a = Mat<float>::Random(s.m, s.k);
-      it->second.b = Mat<float>::Random(s.k, s.n);
+      // The values do not matter to the speed (none is denormal).
+      it->second.a = Mat<float>::Constant(s.m, s.k, 0.5f);
+      it->second.b = Mat<float>::Constant(s.k, s.n, 0.25f);
       it->second.c = Mat<float>::Zero(s.m, s.n);
     }
     return it->second;
@@ -207,7 +208,13 @@ void layer_table(const NetCase& c, int rounds, double min_time) {
   GemmTimer gemm;
   std::vector<std::vector<double>> fwd(L), bwd(L), gfwd(L), gbwd(L);
   std::vector<double> learn_times;
-  s.learn(ro, st);  // warm up
+  s.learn(ro, st);                         // warm up; its gradients identify the build's arithmetic
+  uint64_t hash = 1469598103934665603ull;  // FNV-1a over the gradients' bits
+  for (float g : s.grads) {
+    uint32_t bits;
+    std::memcpy(&bits, &g, sizeof bits);
+    hash = (hash ^ bits) * 1099511628211ull;
+  }
   for (int r = 0; r < rounds; ++r) {
     LayerTimes times;
     ro.set_profile(&times);
@@ -227,8 +234,8 @@ void layer_table(const NetCase& c, int rounds, double min_time) {
   }
   fmt::print(
       "\n{}: {} steps per rollout; forward = one acting step, backward = the rollout; "
-      "medians of {} rounds, CPU time\n",
-      c.name, kRollout, rounds);
+      "medians of {} rounds, CPU time; gradient bits hash {:016x}\n",
+      c.name, kRollout, rounds, hash);
   fmt::print("{:<18} {:<4} {:>8} {:>9} {:>7} {:>9} {:>7} {:>6}  {}\n", "layer", "pass", "MFLOP",
              "us", "GFLOPS", "GEMM us", "GFLOPS", "ratio", "GEMMs m x n x k");
   double sum = 0, gsum = 0;

@@ -218,63 +218,86 @@ MaxPool2d<S>::MaxPool2d(Shape in, int kernel, int stride) : in_(in), k_(kernel),
   this->out_size_ = this->out_shape_.size();
 }
 
+namespace {
+
+// One window element v (len channels) against the running maximum: branch-free, so that
+// it vectorises.
+template <typename S>
+void keep_max(const S* __restrict v, S e, int len, S* __restrict best, S* __restrict arg) {
+  for (int i = 0; i < len; ++i) {
+    const bool more = v[i] > best[i];
+    best[i] = more ? v[i] : best[i];
+    arg[i] = more ? e : arg[i];
+  }
+}
+
+// d = (or += unless overwrite) g where the maximum was window element e, else 0.
+template <typename S>
+void route_gradient(const S* __restrict arg, const S* __restrict g, S e, int len, bool overwrite,
+                    S* __restrict d) {
+  if (overwrite) {
+    for (int i = 0; i < len; ++i) d[i] = arg[i] == e ? g[i] : S(0);
+  } else {
+    for (int i = 0; i < len; ++i) d[i] += arg[i] == e ? g[i] : S(0);
+  }
+}
+
+}  // namespace
+
+// Channels are contiguous in HWC, so each window is walked with the channel loop innermost,
+// kChunk channels at a time: branch-free and vectorised. (A search per channel
+// mispredicted on every window.)
 template <typename S>
 void MaxPool2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
   const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
   for (int j = 0; j < n; ++j) {
     const S* xj = x + size_t(j) * this->in_size_;
     S* yj = y + size_t(j) * this->out_size_;
+    S* argj = cache ? cache + size_t(j) * this->out_size_ : nullptr;
     for (int oy = 0; oy < ho; ++oy) {
       for (int ox = 0; ox < wo; ++ox) {
-        S* out = yj + (size_t(oy) * wo + ox) * c;
+        const size_t o = (size_t(oy) * wo + ox) * c;
         const S* first = xj + (size_t(oy * stride_) * in_.w + ox * stride_) * c;
+        S* out = yj + o;
         std::memcpy(out, first, sizeof(S) * c);
-        for (int ky = 0; ky < k_; ++ky) {
-          for (int kx = 0; kx < k_; ++kx) {
-            const S* v = first + (size_t(ky) * in_.w + kx) * c;
-            for (int ci = 0; ci < c; ++ci) out[ci] = v[ci] > out[ci] ? v[ci] : out[ci];
+        for (int c0 = 0; c0 < c; c0 += kChunk) {
+          const int len = std::min(kChunk, c - c0);
+          S arg[kChunk] = {};
+          S* best = out + c0;
+          // Strictly greater: ties keep the first maximum in window order.
+          for (int e = 1; e < k_ * k_; ++e) {
+            keep_max(first + (size_t(e / k_) * in_.w + e % k_) * c + c0, S(e), len, best, arg);
           }
+          if (argj) std::memcpy(argj + o + c0, arg, sizeof(S) * len);
         }
       }
     }
   }
 }
 
+// The gradient goes to the window element forward kept, whose window index the cache
+// holds. Windows that tile the input are written once each (no zero fill, no read of x).
 template <typename S>
 void MaxPool2d<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
                             S* dx, S* grads, S* scratch, int n) const {
   if (dx == nullptr) return;
   const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
-  std::fill(dx, dx + size_t(n) * this->in_size_, S(0));
-  // The gradient goes to the first window element equal to the maximum, the one forward
-  // kept. Channels are contiguous in HWC, so the window is walked in forward's order with
-  // the channel loop innermost and a per-channel 0/1 "still open" mask: branch-free and
-  // vectorised. (A search per channel mispredicted on every window and cost a fifth of a
-  // 3D update.)
-  constexpr int kChunk = 64;
+  const bool disjoint = stride_ >= k_;
+  const bool covers = stride_ == k_ && ho * k_ == in_.h && wo * k_ == in_.w;
+  if (!covers) std::fill(dx, dx + size_t(n) * this->in_size_, S(0));
   for (int j = 0; j < n; ++j) {
-    const S* xj = x + size_t(j) * this->in_size_;
-    const S* yj = y + size_t(j) * this->out_size_;
+    const S* argj = cache + size_t(j) * this->out_size_;
     const S* dyj = dy + size_t(j) * this->out_size_;
     S* dxj = dx + size_t(j) * this->in_size_;
     for (int oy = 0; oy < ho; ++oy) {
       for (int ox = 0; ox < wo; ++ox) {
         const size_t o = (size_t(oy) * wo + ox) * c;
-        const size_t base = (size_t(oy * stride_) * in_.w + ox * stride_) * c;
-        for (int c0 = 0; c0 < c; c0 += kChunk) {
-          const int len = std::min(kChunk, c - c0);
-          const S* ym = yj + o + c0;
-          const S* g = dyj + o + c0;
-          Eigen::Array<S, Eigen::Dynamic, 1, 0, kChunk, 1> open, hit;  // no heap: max kChunk
-          open.setOnes(len);
-          for (int ky = 0; ky < k_; ++ky) {
-            for (int kx = 0; kx < k_; ++kx) {
-              const size_t i = base + (size_t(ky) * in_.w + kx) * c + c0;
-              hit = (CArrMap<S>(xj + i, len) == CArrMap<S>(ym, len)).select(open, S(0));
-              ArrMap<S>(dxj + i, len) += (hit > S(0)).select(CArrMap<S>(g, len), S(0));
-              open -= hit;
-            }
-          }
+        S* first = dxj + (size_t(oy * stride_) * in_.w + ox * stride_) * c;
+        const S* arg = argj + o;
+        const S* g = dyj + o;
+        for (int e = 0; e < k_ * k_; ++e) {
+          S* d = first + (size_t(e / k_) * in_.w + e % k_) * c;
+          route_gradient(arg, g, S(e), c, disjoint, d);
         }
       }
     }

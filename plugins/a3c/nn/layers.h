@@ -139,17 +139,20 @@ class Conv2d : public Layer<S> {
 };
 
 // Max pooling (no padding, floor output size as in PyTorch). Ties go to the first maximum
-// in the window, in forward and in backward alike.
+// in the window, in forward and in backward alike. The cache holds, per output, the index
+// in its window (ky * kernel + kx) of the maximum, so backward needs neither x nor y.
 template <typename S>
 class MaxPool2d : public Layer<S> {
  public:
   MaxPool2d(Shape in, int kernel, int stride);
   const char* kind() const override { return "maxpool"; }
+  int cache_size() const override { return this->out_size_; }
   void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
   void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
                 S* grads, S* scratch, int n) const override;
 
  private:
+  static constexpr int kChunk = 64;  // channels per pass of forward's window walk
   Shape in_;
   int k_, stride_;
 };

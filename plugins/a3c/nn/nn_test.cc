@@ -211,6 +211,13 @@ TEST(NnLayers, MaxPoolGradients) {
   MaxPool2d<double> pool3({2, 7, 7}, 3, 2);
   EXPECT_EQ(pool3.out_shape(), (Shape{2, 3, 3}));
   check_layer(pool3, 2, 5);
+  // Windows that tile the input exactly (backward writes dx without a zero fill) and
+  // windows with gaps between them.
+  MaxPool2d<double> tiles({5, 6, 8}, 2, 2);
+  check_layer(tiles, 3, 15);
+  MaxPool2d<double> gaps({3, 8, 8}, 2, 3);
+  EXPECT_EQ(gaps.out_shape(), (Shape{3, 3, 3}));
+  check_layer(gaps, 2, 16);
 }
 
 TEST(NnLayers, MaxPoolGradientGoesToTheFirstOfTiedMaxima) {
@@ -219,10 +226,11 @@ TEST(NnLayers, MaxPoolGradientGoesToTheFirstOfTiedMaxima) {
   const Shape in{70, 4, 4};
   MaxPool2d<double> pool(in, 2, 2);
   std::vector<double> x(in.size(), 0.5), y(pool.out_size()), dx(in.size(), -1.0);
-  std::vector<double> dy(pool.out_size());
+  std::vector<double> dy(pool.out_size()), cache(pool.cache_size());
   for (size_t i = 0; i < dy.size(); ++i) dy[i] = 1.0 + double(i);
-  pool.forward(nullptr, x.data(), y.data(), nullptr, 1);
-  pool.backward(nullptr, x.data(), y.data(), nullptr, dy.data(), dx.data(), nullptr, nullptr, 1);
+  pool.forward(nullptr, x.data(), y.data(), cache.data(), 1);
+  pool.backward(nullptr, x.data(), y.data(), cache.data(), dy.data(), dx.data(), nullptr, nullptr,
+                1);
   for (int iy = 0; iy < in.h; ++iy)
     for (int ix = 0; ix < in.w; ++ix)
       for (int c = 0; c < in.c; ++c) {
