@@ -65,32 +65,32 @@ std::vector<GemmShape> Conv2d<S>::gemms(int n, bool backward, bool with_dx) cons
 }
 
 template <typename S>
-void Conv2d<S>::im2col(const S* x, S* col) const {
-  const int c = in_.c, wo = this->out_shape_.w, ho = this->out_shape_.h;
-  const int run = k_ * c;  // one kernel row of a patch is contiguous in HWC
-  S* dst = col;
-  for (int oy = 0; oy < ho; ++oy) {
-    for (int ox = 0; ox < wo; ++ox) {
-      const int ix0 = ox * stride_ - pad_;
-      const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
-      for (int ky = 0; ky < k_; ++ky, dst += run) {
-        const int iy = oy * stride_ - pad_ + ky;
-        if (iy < 0 || iy >= in_.h) {
-          std::fill(dst, dst + run, S(0));
-        } else if (cols_in) {
-          const S* src = x + (size_t(iy) * in_.w + ix0) * c;
-          for (int i = 0; i < run; ++i) dst[i] = src[i];
-        } else {
-          for (int kx = 0; kx < k_; ++kx) {
-            const int ix = ix0 + kx;
-            const bool in = ix >= 0 && ix < in_.w;
-            const S* src = x + (size_t(iy) * in_.w + ix) * c;
-            for (int ci = 0; ci < c; ++ci) dst[kx * c + ci] = in ? src[ci] : S(0);
-          }
-        }
+void Conv2d<S>::patch_at(const S* x, int oy, int ox, S* dst) const {
+  const int c = in_.c, run = k_ * c;  // one kernel row of a patch is contiguous in HWC
+  const int ix0 = ox * stride_ - pad_;
+  const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
+  for (int ky = 0; ky < k_; ++ky, dst += run) {
+    const int iy = oy * stride_ - pad_ + ky;
+    if (iy < 0 || iy >= in_.h) {
+      std::fill(dst, dst + run, S(0));
+    } else if (cols_in) {
+      const S* src = x + (size_t(iy) * in_.w + ix0) * c;
+      for (int i = 0; i < run; ++i) dst[i] = src[i];
+    } else {
+      for (int kx = 0; kx < k_; ++kx) {
+        const int ix = ix0 + kx;
+        const bool in = ix >= 0 && ix < in_.w;
+        const S* src = x + (size_t(iy) * in_.w + ix) * c;
+        for (int ci = 0; ci < c; ++ci) dst[kx * c + ci] = in ? src[ci] : S(0);
       }
     }
   }
+}
+
+template <typename S>
+void Conv2d<S>::im2col(const S* x, S* col) const {
+  const int wo = this->out_shape_.w;
+  for (int p = 0; p < positions_; ++p) patch_at(x, p / wo, p % wo, col + size_t(p) * patch_);
 }
 
 template <typename S>
@@ -141,7 +141,7 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
   CMatMap<S> d_out(dy, out_ch_, cols);
   CMatMap<S> col(cache, patch_, cols);
   if (use_sparse_backward(dy, n)) {
-    sparse_backward(params, cache, dy, dx, grads, scratch, n);
+    sparse_backward(params, x, dy, dx, grads, scratch, n);
     return;
   }
   MatMap<S>(grads + w_, out_ch_, patch_).noalias() += d_out * col.transpose();
@@ -157,11 +157,13 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
 // outputs get a gradient. Then the two products of backward are cheaper as one pass over the
 // nonzeros: for each nonzero g at (channel c, position p), dW[c] += g * col[p] and the
 // patch gradient of p += g * W[c], both contiguous runs of patch_ scalars; each position's
-// patch gradient goes straight into dx, so no d_col matrix is written or read. Short
-// patches (the first layer's 5x5x1) stay dense: their runs are too short to pay off.
+// patch gradient goes straight into dx, so no d_col matrix is written or read. The patch
+// is gathered again from x (one image is small enough to stay in cache) rather than read
+// from the im2col cache, whose size (a rollout's patches) makes that read a trip to memory.
+// Short patches (the first layer's 5x5x1) stay dense: their runs are too short to pay off.
 template <typename S>
 bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
-  const size_t need = 2 * size_t(out_ch_) * patch_ + patch_;
+  const size_t need = 2 * size_t(out_ch_) * patch_ + 2 * size_t(patch_);
   if (patch_ < 64 || need > size_t(scratch_size()) * n) return false;
   const size_t total = size_t(out_ch_) * positions_ * n;
   size_t nonzero = 0;
@@ -170,25 +172,29 @@ bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
 }
 
 template <typename S>
-void Conv2d<S>::sparse_backward(const S* params, const S* cache, const S* dy, S* dx, S* grads,
+void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads,
                                 S* scratch, int n) const {
   using RowMat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, and one
-  // patch gradient.
+  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, one
+  // patch gradient and one patch.
   S* w_rows = scratch;
   S* dw_rows = w_rows + size_t(out_ch_) * patch_;
   S* d_patch = dw_rows + size_t(out_ch_) * patch_;
+  S* patch_buf = d_patch + patch_;
   Eigen::Map<RowMat>(w_rows, out_ch_, patch_) = CMatMap<S>(params + w_, out_ch_, patch_);
   std::fill(dw_rows, dw_rows + size_t(out_ch_) * patch_, S(0));
   VecMap<S> db(grads + b_, out_ch_);
   const int wo = this->out_shape_.w;
   for (int j = 0; j < n; ++j) {
+    const S* xj = x + size_t(j) * in_.size();
     S* dxj = dx ? dx + size_t(j) * in_.size() : nullptr;
     if (dxj) std::fill(dxj, dxj + in_.size(), S(0));
     for (int p = 0; p < positions_; ++p) {
       const size_t column = size_t(j) * positions_ + p;
       const S* g = dy + column * out_ch_;
-      CVecMap<S> patch(cache + column * patch_, patch_);
+      if (std::all_of(g, g + out_ch_, [](S v) { return v == S(0); })) continue;
+      patch_at(xj, p / wo, p % wo, patch_buf);
+      CVecMap<S> patch(patch_buf, patch_);
       VecMap<S> dp(d_patch, patch_);
       bool any = false;
       for (int c = 0; c < out_ch_; ++c) {

@@ -126,12 +126,14 @@ class Conv2d : public Layer<S> {
                 S* grads, S* scratch, int n) const override;
 
  private:
+  // The patch of output position (oy, ox), patch_ scalars, into dst.
+  void patch_at(const S* x, int oy, int ox, S* dst) const;
   void im2col(const S* x, S* col) const;
   void col2im(const S* col, S* dx) const;
   // Adds one output position's patch gradient into dx (one column of col2im).
   void add_patch(const S* patch, int oy, int ox, S* dx) const;
   bool use_sparse_backward(const S* dy, int n) const;
-  void sparse_backward(const S* params, const S* cache, const S* dy, S* dx, S* grads, S* scratch,
+  void sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
                        int n) const;
   Shape in_;
   int out_ch_, k_, stride_, pad_, patch_, positions_;
