@@ -620,6 +620,52 @@ TEST(NnNetwork, StepInferAndFloatAgree) {
   EXPECT_NE(v0, v1);
 }
 
+TEST(NnNetwork, LayerCostsNameEveryLayerWithItsProducts) {
+  Network<float> net(spec_file("target_3d.yaml"), {{1, 80, 80}, 7, 7});
+  const std::vector<LayerCost> rows = net.layer_costs(20);
+  ASSERT_EQ(rows.size(), 12u + 2 + 1 + 1 + 1);  // encoder, body, tracker action, lstm, heads
+  EXPECT_EQ(rows[3].name, "encoder.3.conv");
+  // conv2 on 40x40x32: 1444 positions, 5x5x32 patches; both observations per step.
+  ASSERT_EQ(rows[3].forward.size(), 1u);
+  EXPECT_EQ(rows[3].forward[0].m, 32);
+  EXPECT_EQ(rows[3].forward[0].n, 2 * 1444);
+  EXPECT_EQ(rows[3].forward[0].k, 800);
+  ASSERT_EQ(rows[3].backward.size(), 2u);  // dW and d_col over 2 x 20 images
+  EXPECT_EQ(rows[3].backward[0].k, 40 * 1444);
+  EXPECT_EQ(rows[3].backward[1].m, 800);
+  EXPECT_EQ(rows[0].backward.size(), 1u);  // the first layer needs no input gradient
+  EXPECT_TRUE(rows[1].forward.empty());    // maxpool: no product
+  EXPECT_EQ(rows[15].name, "lstm");
+  EXPECT_EQ(rows[15].backward.size(), 19u + 2);  // 19 recurrent products, dW, dx
+  EXPECT_EQ(rows[16].name, "heads");
+  EXPECT_EQ(rows[16].forward.size(), 3u);  // policy, value, trp
+}
+
+TEST(NnNetwork, ProfiledRolloutGivesTheSameBitsAndTimesEveryLayer) {
+  // Timing the layers must not change what they compute.
+  const NetIo io{{1, 13, 13}, 4, 4};
+  Network<double> net(spec_file("target_2d.yaml"), io);
+  NetCase cs(net, 6, 51);
+  Rollout<double> ro = net.make_rollout(6);
+  std::vector<double> plain(net.num_params(), 0.0), timed(net.num_params(), 0.0);
+  cs.run(net, cs.params, ro, plain.data());
+  LayerTimes times;
+  ro.set_profile(&times);
+  cs.run(net, cs.params, ro, timed.data());
+  ro.set_profile(nullptr);
+  EXPECT_EQ(plain, timed);
+  const size_t rows = net.layer_costs(6).size();
+  ASSERT_EQ(times.forward.size(), rows);
+  ASSERT_EQ(times.backward.size(), rows);
+  for (size_t i = 0; i < rows; ++i) {
+    EXPECT_GE(times.forward[i], 0.0) << i;
+    EXPECT_GE(times.backward[i], 0.0) << i;
+  }
+  double total = 0;
+  for (size_t i = 0; i < rows; ++i) total += times.forward[i] + times.backward[i];
+  EXPECT_GT(total, 0.0);
+}
+
 // ---------------------------------------------------------------------------------------
 // A3C loss
 
