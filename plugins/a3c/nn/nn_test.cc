@@ -647,7 +647,8 @@ TEST(NnNetwork, ProfiledRolloutGivesTheSameBitsAndTimesEveryLayer) {
   Network<double> net(spec_file("target_2d.yaml"), io);
   NetCase cs(net, 6, 51);
   Rollout<double> ro = net.make_rollout(6);
-  std::vector<double> plain(net.num_params(), 0.0), timed(net.num_params(), 0.0);
+  // Aligned like the trainer's gradients: Eigen's summation order depends on alignment.
+  AlignedVec<double> plain(net.num_params(), 0.0), timed(net.num_params(), 0.0);
   cs.run(net, cs.params, ro, plain.data());
   LayerTimes times;
   ro.set_profile(&times);
