@@ -230,6 +230,10 @@ namespace {
 // it vectorises.
 template <typename S>
 void keep_max(const S* __restrict v, S e, int len, S* __restrict best, S* __restrict arg) {
+  if (arg == nullptr) {  // evaluation: no backward, so no index to keep
+    for (int i = 0; i < len; ++i) best[i] = v[i] > best[i] ? v[i] : best[i];
+    return;
+  }
   for (int i = 0; i < len; ++i) {
     const bool more = v[i] > best[i];
     best[i] = more ? v[i] : best[i];
@@ -268,13 +272,14 @@ void MaxPool2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) c
         std::memcpy(out, first, sizeof(S) * c);
         for (int c0 = 0; c0 < c; c0 += kChunk) {
           const int len = std::min(kChunk, c - c0);
-          S arg[kChunk] = {};
+          S arg_buf[kChunk] = {};
+          S* arg = argj ? arg_buf : nullptr;
           S* best = out + c0;
           // Strictly greater: ties keep the first maximum in window order.
           for (int e = 1; e < k_ * k_; ++e) {
             keep_max(first + (size_t(e / k_) * in_.w + e % k_) * c + c0, S(e), len, best, arg);
           }
-          if (argj) std::memcpy(argj + o + c0, arg, sizeof(S) * len);
+          if (argj) std::memcpy(argj + o + c0, arg_buf, sizeof(S) * len);
         }
       }
     }

@@ -92,6 +92,8 @@ class Layer {
   Shape out_shape() const { return out_shape_; }
   virtual int cache_size() const { return 0; }
   virtual int scratch_size() const { return 0; }
+  // False if forward only fills the cache for backward and accepts a null cache then.
+  virtual bool forward_uses_cache() const { return cache_size() > 0; }
   // Records this layer's parameter blocks (prefix names them) and their offsets.
   virtual void declare(ParamLayout& layout, const std::string& prefix) {}
   // The products of forward (backward = false) or backward over n columns; none for
@@ -149,6 +151,7 @@ class MaxPool2d : public Layer<S> {
   MaxPool2d(Shape in, int kernel, int stride);
   const char* kind() const override { return "maxpool"; }
   int cache_size() const override { return this->out_size_; }
+  bool forward_uses_cache() const override { return false; }
   void forward(const S* params, const S* x, S* y, S* cache, int n) const override;
   void backward(const S* params, const S* x, const S* y, const S* cache, const S* dy, S* dx,
                 S* grads, S* scratch, int n) const override;

@@ -278,7 +278,7 @@ const S* Network<S>::lstm_input(const Rollout<S>& ro) const {
 
 template <typename S>
 StepOutput<S> Network<S>::forward_at(const S* params, const StepInput<S>& in, LstmState<S>& state,
-                                     Rollout<S>& ro, int t) const {
+                                     Rollout<S>& ro, int t, bool record) const {
   const int n = n_in_;
   const int obs = io_.observation.size();
   S* input = ro.input_.data() + size_t(t) * n * obs;
@@ -298,7 +298,9 @@ StepOutput<S> Network<S>::forward_at(const S* params, const StepInput<S>& in, Ls
   for (size_t l = 0; l < encoder_.size(); ++l, ++row) {
     const Layer<S>& layer = *encoder_[l];
     S* y = ro.enc_out_[l].data() + size_t(t) * n * layer.out_size();
-    S* cache = ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size();
+    S* cache = record || layer.forward_uses_cache()
+                   ? ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size()
+                   : nullptr;
     timed(prof, false, row, [&] { layer.forward(params, x, y, cache, n); });
     x = y;
   }
@@ -357,7 +359,7 @@ StepOutput<S> Network<S>::step(const S* params, const StepInput<S>& in, LstmStat
     throw std::length_error(
         fmt::format("rollout full ({} steps): run backward and clear() it", ro.capacity_));
   }
-  StepOutput<S> out = forward_at(params, in, state, ro, ro.size_);
+  StepOutput<S> out = forward_at(params, in, state, ro, ro.size_, true);
   ++ro.size_;
   return out;
 }
@@ -366,7 +368,7 @@ template <typename S>
 StepOutput<S> Network<S>::infer(const S* params, const StepInput<S>& in, LstmState<S>& state,
                                 Rollout<S>& scratch) const {
   scratch.size_ = 0;
-  return forward_at(params, in, state, scratch, 0);
+  return forward_at(params, in, state, scratch, 0, false);
 }
 
 template <typename S>

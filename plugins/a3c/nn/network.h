@@ -144,8 +144,9 @@ class Network {
                 const S* d_trp, S* grads) const;
 
  private:
+  // record: keep what backward needs (step), not only what forward uses (infer).
   StepOutput<S> forward_at(const S* params, const StepInput<S>& in, LstmState<S>& state,
-                           Rollout<S>& ro, int t) const;
+                           Rollout<S>& ro, int t, bool record) const;
   void copy_observation(const S* chw, S* hwc) const;
   const S* lstm_input(const Rollout<S>& ro) const;  // column 0 of what feeds the LSTM
 

@@ -620,6 +620,27 @@ TEST(NnNetwork, StepInferAndFloatAgree) {
   EXPECT_NE(v0, v1);
 }
 
+TEST(NnNetwork, InferKeepsNoMaxpoolIndicesAndAgreesWithStep) {
+  // infer skips what only backward needs (the maxpool indices); outputs stay bit-equal.
+  const NetIo io{{1, 24, 24}, 7, 7};
+  Network<double> net(spec_file("target_3d.yaml"), io);
+  NetCase cs(net, 3, 52);
+  Rollout<double> ro = net.make_rollout(3), scratch = net.make_rollout(1);
+  LstmState<double> s1 = cs.start, s2 = cs.start;
+  for (int t = 0; t < 3; ++t) {
+    const size_t obs = io.observation.size();
+    StepInput<double> in{cs.own.data() + t * obs, cs.tracker.data() + t * obs,
+                         cs.tracker_actions[t]};
+    const StepOutput<double> a = net.step(cs.params.data(), in, s1, ro);
+    const StepOutput<double> b = net.infer(cs.params.data(), in, s2, scratch);
+    EXPECT_EQ(a.value, b.value);
+    EXPECT_EQ(a.trp, b.trp);
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(a.logits[k], b.logits[k]);
+  }
+  EXPECT_EQ(s1.h, s2.h);
+  EXPECT_EQ(s1.c, s2.c);
+}
+
 TEST(NnNetwork, LayerCostsNameEveryLayerWithItsProducts) {
   Network<float> net(spec_file("target_3d.yaml"), {{1, 80, 80}, 7, 7});
   const std::vector<LayerCost> rows = net.layer_costs(20);
