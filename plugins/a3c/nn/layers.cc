@@ -56,32 +56,41 @@ void Conv2d<S>::declare(ParamLayout& layout, const std::string& prefix) {
 }
 
 template <typename S>
-void Conv2d<S>::im2col(const S* x, S* col) const {
-  const int c = in_.c, wo = this->out_shape_.w, ho = this->out_shape_.h;
-  const int run = k_ * c;  // one kernel row of a patch is contiguous in HWC
-  S* dst = col;
-  for (int oy = 0; oy < ho; ++oy) {
-    for (int ox = 0; ox < wo; ++ox) {
-      const int ix0 = ox * stride_ - pad_;
-      const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
-      for (int ky = 0; ky < k_; ++ky, dst += run) {
-        const int iy = oy * stride_ - pad_ + ky;
-        if (iy < 0 || iy >= in_.h) {
-          std::fill(dst, dst + run, S(0));
-        } else if (cols_in) {
-          const S* src = x + (size_t(iy) * in_.w + ix0) * c;
-          for (int i = 0; i < run; ++i) dst[i] = src[i];
-        } else {
-          for (int kx = 0; kx < k_; ++kx) {
-            const int ix = ix0 + kx;
-            const bool in = ix >= 0 && ix < in_.w;
-            const S* src = x + (size_t(iy) * in_.w + ix) * c;
-            for (int ci = 0; ci < c; ++ci) dst[kx * c + ci] = in ? src[ci] : S(0);
-          }
-        }
+std::vector<GemmShape> Conv2d<S>::gemms(int n, bool backward, bool with_dx) const {
+  const long cols = long(positions_) * n;
+  if (!backward) return {{out_ch_, cols, patch_}};
+  std::vector<GemmShape> g{{out_ch_, patch_, cols}};  // dW = dY col^T
+  if (with_dx) g.push_back({patch_, cols, out_ch_});  // d_col = W^T dY
+  return g;
+}
+
+template <typename S>
+void Conv2d<S>::patch_at(const S* x, int oy, int ox, S* dst) const {
+  const int c = in_.c, run = k_ * c;  // one kernel row of a patch is contiguous in HWC
+  const int ix0 = ox * stride_ - pad_;
+  const bool cols_in = ix0 >= 0 && ix0 + k_ <= in_.w;
+  for (int ky = 0; ky < k_; ++ky, dst += run) {
+    const int iy = oy * stride_ - pad_ + ky;
+    if (iy < 0 || iy >= in_.h) {
+      std::fill(dst, dst + run, S(0));
+    } else if (cols_in) {
+      const S* src = x + (size_t(iy) * in_.w + ix0) * c;
+      for (int i = 0; i < run; ++i) dst[i] = src[i];
+    } else {
+      for (int kx = 0; kx < k_; ++kx) {
+        const int ix = ix0 + kx;
+        const bool in = ix >= 0 && ix < in_.w;
+        const S* src = x + (size_t(iy) * in_.w + ix) * c;
+        for (int ci = 0; ci < c; ++ci) dst[kx * c + ci] = in ? src[ci] : S(0);
       }
     }
   }
+}
+
+template <typename S>
+void Conv2d<S>::im2col(const S* x, S* col) const {
+  const int wo = this->out_shape_.w;
+  for (int p = 0; p < positions_; ++p) patch_at(x, p / wo, p % wo, col + size_t(p) * patch_);
 }
 
 template <typename S>
@@ -132,7 +141,7 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
   CMatMap<S> d_out(dy, out_ch_, cols);
   CMatMap<S> col(cache, patch_, cols);
   if (use_sparse_backward(dy, n)) {
-    sparse_backward(params, cache, dy, dx, grads, scratch, n);
+    sparse_backward(params, x, dy, dx, grads, scratch, n);
     return;
   }
   MatMap<S>(grads + w_, out_ch_, patch_).noalias() += d_out * col.transpose();
@@ -148,11 +157,13 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
 // outputs get a gradient. Then the two products of backward are cheaper as one pass over the
 // nonzeros: for each nonzero g at (channel c, position p), dW[c] += g * col[p] and the
 // patch gradient of p += g * W[c], both contiguous runs of patch_ scalars; each position's
-// patch gradient goes straight into dx, so no d_col matrix is written or read. Short
-// patches (the first layer's 5x5x1) stay dense: their runs are too short to pay off.
+// patch gradient goes straight into dx, so no d_col matrix is written or read. The patch
+// is gathered again from x (one image is small enough to stay in cache) rather than read
+// from the im2col cache, whose size (a rollout's patches) makes that read a trip to memory.
+// Short patches (the first layer's 5x5x1) stay dense: their runs are too short to pay off.
 template <typename S>
 bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
-  const size_t need = 2 * size_t(out_ch_) * patch_ + patch_;
+  const size_t need = 2 * size_t(out_ch_) * patch_ + 2 * size_t(patch_);
   if (patch_ < 64 || need > size_t(scratch_size()) * n) return false;
   const size_t total = size_t(out_ch_) * positions_ * n;
   size_t nonzero = 0;
@@ -161,25 +172,29 @@ bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
 }
 
 template <typename S>
-void Conv2d<S>::sparse_backward(const S* params, const S* cache, const S* dy, S* dx, S* grads,
+void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads,
                                 S* scratch, int n) const {
   using RowMat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, and one
-  // patch gradient.
+  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, one
+  // patch gradient and one patch.
   S* w_rows = scratch;
   S* dw_rows = w_rows + size_t(out_ch_) * patch_;
   S* d_patch = dw_rows + size_t(out_ch_) * patch_;
+  S* patch_buf = d_patch + patch_;
   Eigen::Map<RowMat>(w_rows, out_ch_, patch_) = CMatMap<S>(params + w_, out_ch_, patch_);
   std::fill(dw_rows, dw_rows + size_t(out_ch_) * patch_, S(0));
   VecMap<S> db(grads + b_, out_ch_);
   const int wo = this->out_shape_.w;
   for (int j = 0; j < n; ++j) {
+    const S* xj = x + size_t(j) * in_.size();
     S* dxj = dx ? dx + size_t(j) * in_.size() : nullptr;
     if (dxj) std::fill(dxj, dxj + in_.size(), S(0));
     for (int p = 0; p < positions_; ++p) {
       const size_t column = size_t(j) * positions_ + p;
       const S* g = dy + column * out_ch_;
-      CVecMap<S> patch(cache + column * patch_, patch_);
+      if (std::all_of(g, g + out_ch_, [](S v) { return v == S(0); })) continue;
+      patch_at(xj, p / wo, p % wo, patch_buf);
+      CVecMap<S> patch(patch_buf, patch_);
       VecMap<S> dp(d_patch, patch_);
       bool any = false;
       for (int c = 0; c < out_ch_; ++c) {
@@ -209,63 +224,91 @@ MaxPool2d<S>::MaxPool2d(Shape in, int kernel, int stride) : in_(in), k_(kernel),
   this->out_size_ = this->out_shape_.size();
 }
 
+namespace {
+
+// One window element v (len channels) against the running maximum: branch-free, so that
+// it vectorises.
+template <typename S>
+void keep_max(const S* __restrict v, S e, int len, S* __restrict best, S* __restrict arg) {
+  if (arg == nullptr) {  // evaluation: no backward, so no index to keep
+    for (int i = 0; i < len; ++i) best[i] = v[i] > best[i] ? v[i] : best[i];
+    return;
+  }
+  for (int i = 0; i < len; ++i) {
+    const bool more = v[i] > best[i];
+    best[i] = more ? v[i] : best[i];
+    arg[i] = more ? e : arg[i];
+  }
+}
+
+// d = (or += unless overwrite) g where the maximum was window element e, else 0.
+template <typename S>
+void route_gradient(const S* __restrict arg, const S* __restrict g, S e, int len, bool overwrite,
+                    S* __restrict d) {
+  if (overwrite) {
+    for (int i = 0; i < len; ++i) d[i] = arg[i] == e ? g[i] : S(0);
+  } else {
+    for (int i = 0; i < len; ++i) d[i] += arg[i] == e ? g[i] : S(0);
+  }
+}
+
+}  // namespace
+
+// Channels are contiguous in HWC, so each window is walked with the channel loop innermost,
+// kChunk channels at a time: branch-free and vectorised. (A search per channel
+// mispredicted on every window.)
 template <typename S>
 void MaxPool2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
   const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
   for (int j = 0; j < n; ++j) {
     const S* xj = x + size_t(j) * this->in_size_;
     S* yj = y + size_t(j) * this->out_size_;
+    S* argj = cache ? cache + size_t(j) * this->out_size_ : nullptr;
     for (int oy = 0; oy < ho; ++oy) {
       for (int ox = 0; ox < wo; ++ox) {
-        S* out = yj + (size_t(oy) * wo + ox) * c;
+        const size_t o = (size_t(oy) * wo + ox) * c;
         const S* first = xj + (size_t(oy * stride_) * in_.w + ox * stride_) * c;
+        S* out = yj + o;
         std::memcpy(out, first, sizeof(S) * c);
-        for (int ky = 0; ky < k_; ++ky) {
-          for (int kx = 0; kx < k_; ++kx) {
-            const S* v = first + (size_t(ky) * in_.w + kx) * c;
-            for (int ci = 0; ci < c; ++ci) out[ci] = v[ci] > out[ci] ? v[ci] : out[ci];
+        for (int c0 = 0; c0 < c; c0 += kChunk) {
+          const int len = std::min(kChunk, c - c0);
+          S arg_buf[kChunk] = {};
+          S* arg = argj ? arg_buf : nullptr;
+          S* best = out + c0;
+          // Strictly greater: ties keep the first maximum in window order.
+          for (int e = 1; e < k_ * k_; ++e) {
+            keep_max(first + (size_t(e / k_) * in_.w + e % k_) * c + c0, S(e), len, best, arg);
           }
+          if (argj) std::memcpy(argj + o + c0, arg_buf, sizeof(S) * len);
         }
       }
     }
   }
 }
 
+// The gradient goes to the window element forward kept, whose window index the cache
+// holds. Windows that tile the input are written once each (no zero fill, no read of x).
 template <typename S>
 void MaxPool2d<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
                             S* dx, S* grads, S* scratch, int n) const {
   if (dx == nullptr) return;
   const int c = in_.c, ho = this->out_shape_.h, wo = this->out_shape_.w;
-  std::fill(dx, dx + size_t(n) * this->in_size_, S(0));
-  // The gradient goes to the first window element equal to the maximum, the one forward
-  // kept. Channels are contiguous in HWC, so the window is walked in forward's order with
-  // the channel loop innermost and a per-channel 0/1 "still open" mask: branch-free and
-  // vectorised. (A search per channel mispredicted on every window and cost a fifth of a
-  // 3D update.)
-  constexpr int kChunk = 64;
+  const bool disjoint = stride_ >= k_;
+  const bool covers = stride_ == k_ && ho * k_ == in_.h && wo * k_ == in_.w;
+  if (!covers) std::fill(dx, dx + size_t(n) * this->in_size_, S(0));
   for (int j = 0; j < n; ++j) {
-    const S* xj = x + size_t(j) * this->in_size_;
-    const S* yj = y + size_t(j) * this->out_size_;
+    const S* argj = cache + size_t(j) * this->out_size_;
     const S* dyj = dy + size_t(j) * this->out_size_;
     S* dxj = dx + size_t(j) * this->in_size_;
     for (int oy = 0; oy < ho; ++oy) {
       for (int ox = 0; ox < wo; ++ox) {
         const size_t o = (size_t(oy) * wo + ox) * c;
-        const size_t base = (size_t(oy * stride_) * in_.w + ox * stride_) * c;
-        for (int c0 = 0; c0 < c; c0 += kChunk) {
-          const int len = std::min(kChunk, c - c0);
-          const S* ym = yj + o + c0;
-          const S* g = dyj + o + c0;
-          Eigen::Array<S, Eigen::Dynamic, 1, 0, kChunk, 1> open, hit;  // no heap: max kChunk
-          open.setOnes(len);
-          for (int ky = 0; ky < k_; ++ky) {
-            for (int kx = 0; kx < k_; ++kx) {
-              const size_t i = base + (size_t(ky) * in_.w + kx) * c + c0;
-              hit = (CArrMap<S>(xj + i, len) == CArrMap<S>(ym, len)).select(open, S(0));
-              ArrMap<S>(dxj + i, len) += (hit > S(0)).select(CArrMap<S>(g, len), S(0));
-              open -= hit;
-            }
-          }
+        S* first = dxj + (size_t(oy * stride_) * in_.w + ox * stride_) * c;
+        const S* arg = argj + o;
+        const S* g = dyj + o;
+        for (int e = 0; e < k_ * k_; ++e) {
+          S* d = first + (size_t(e / k_) * in_.w + e % k_) * c;
+          route_gradient(arg, g, S(e), c, disjoint, d);
         }
       }
     }
@@ -314,6 +357,15 @@ void Linear<S>::declare(ParamLayout& layout, const std::string& prefix) {
 }
 
 template <typename S>
+std::vector<GemmShape> Linear<S>::gemms(int n, bool backward, bool with_dx) const {
+  const int in = this->in_size_, out = this->out_size_;
+  if (!backward) return {{out, n, in}};
+  std::vector<GemmShape> g{{out, in, n}};
+  if (with_dx) g.push_back({in, n, out});
+  return g;
+}
+
+template <typename S>
 void Linear<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
   const int in = this->in_size_, out = this->out_size_;
   CMatMap<S> w(params + w_, out, in);
@@ -349,6 +401,17 @@ void LstmCell<S>::declare(ParamLayout& layout, const std::string& prefix) {
   w_ = layout.add_weight(prefix + ".weight", size_t(4) * hidden_ * (in_ + hidden_), in_ + hidden_,
                          4 * hidden_);
   b_ = layout.add_bias(prefix + ".bias", size_t(4) * hidden_);
+}
+
+template <typename S>
+std::vector<GemmShape> LstmCell<S>::gemms(int T, bool backward, bool with_dx) const {
+  const int H = hidden_, I = in_;
+  if (!backward) return {{4 * H, T, I + H}};
+  // T - 1 recurrent products dh = W_hh^T dz, then the weight and input gradients.
+  std::vector<GemmShape> g(size_t(std::max(T - 1, 0)), GemmShape{H, 1, 4 * H});
+  g.push_back({4 * H, I + H, T});
+  if (with_dx) g.push_back({I, T, 4 * H});
+  return g;
 }
 
 template <typename S>

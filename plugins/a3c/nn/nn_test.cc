@@ -211,6 +211,13 @@ TEST(NnLayers, MaxPoolGradients) {
   MaxPool2d<double> pool3({2, 7, 7}, 3, 2);
   EXPECT_EQ(pool3.out_shape(), (Shape{2, 3, 3}));
   check_layer(pool3, 2, 5);
+  // Windows that tile the input exactly (backward writes dx without a zero fill) and
+  // windows with gaps between them.
+  MaxPool2d<double> tiles({5, 6, 8}, 2, 2);
+  check_layer(tiles, 3, 15);
+  MaxPool2d<double> gaps({3, 8, 8}, 2, 3);
+  EXPECT_EQ(gaps.out_shape(), (Shape{3, 3, 3}));
+  check_layer(gaps, 2, 16);
 }
 
 TEST(NnLayers, MaxPoolGradientGoesToTheFirstOfTiedMaxima) {
@@ -219,10 +226,11 @@ TEST(NnLayers, MaxPoolGradientGoesToTheFirstOfTiedMaxima) {
   const Shape in{70, 4, 4};
   MaxPool2d<double> pool(in, 2, 2);
   std::vector<double> x(in.size(), 0.5), y(pool.out_size()), dx(in.size(), -1.0);
-  std::vector<double> dy(pool.out_size());
+  std::vector<double> dy(pool.out_size()), cache(pool.cache_size());
   for (size_t i = 0; i < dy.size(); ++i) dy[i] = 1.0 + double(i);
-  pool.forward(nullptr, x.data(), y.data(), nullptr, 1);
-  pool.backward(nullptr, x.data(), y.data(), nullptr, dy.data(), dx.data(), nullptr, nullptr, 1);
+  pool.forward(nullptr, x.data(), y.data(), cache.data(), 1);
+  pool.backward(nullptr, x.data(), y.data(), cache.data(), dy.data(), dx.data(), nullptr, nullptr,
+                1);
   for (int iy = 0; iy < in.h; ++iy)
     for (int ix = 0; ix < in.w; ++ix)
       for (int c = 0; c < in.c; ++c) {
@@ -610,6 +618,74 @@ TEST(NnNetwork, StepInferAndFloatAgree) {
   const double v1 =
       netd.infer(cs.params.data(), {cs.own.data(), cs.tracker.data(), 1}, s5, scratch).value;
   EXPECT_NE(v0, v1);
+}
+
+TEST(NnNetwork, InferKeepsNoMaxpoolIndicesAndAgreesWithStep) {
+  // infer skips what only backward needs (the maxpool indices); outputs stay bit-equal.
+  const NetIo io{{1, 24, 24}, 7, 7};
+  Network<double> net(spec_file("target_3d.yaml"), io);
+  NetCase cs(net, 3, 52);
+  Rollout<double> ro = net.make_rollout(3), scratch = net.make_rollout(1);
+  LstmState<double> s1 = cs.start, s2 = cs.start;
+  for (int t = 0; t < 3; ++t) {
+    const size_t obs = io.observation.size();
+    StepInput<double> in{cs.own.data() + t * obs, cs.tracker.data() + t * obs,
+                         cs.tracker_actions[t]};
+    const StepOutput<double> a = net.step(cs.params.data(), in, s1, ro);
+    const StepOutput<double> b = net.infer(cs.params.data(), in, s2, scratch);
+    EXPECT_EQ(a.value, b.value);
+    EXPECT_EQ(a.trp, b.trp);
+    for (int k = 0; k < 7; ++k) EXPECT_EQ(a.logits[k], b.logits[k]);
+  }
+  EXPECT_EQ(s1.h, s2.h);
+  EXPECT_EQ(s1.c, s2.c);
+}
+
+TEST(NnNetwork, LayerCostsNameEveryLayerWithItsProducts) {
+  Network<float> net(spec_file("target_3d.yaml"), {{1, 80, 80}, 7, 7});
+  const std::vector<LayerCost> rows = net.layer_costs(20);
+  ASSERT_EQ(rows.size(), 12u + 2 + 1 + 1 + 1);  // encoder, body, tracker action, lstm, heads
+  EXPECT_EQ(rows[3].name, "encoder.3.conv");
+  // conv2 on 40x40x32: 1444 positions, 5x5x32 patches; both observations per step.
+  ASSERT_EQ(rows[3].forward.size(), 1u);
+  EXPECT_EQ(rows[3].forward[0].m, 32);
+  EXPECT_EQ(rows[3].forward[0].n, 2 * 1444);
+  EXPECT_EQ(rows[3].forward[0].k, 800);
+  ASSERT_EQ(rows[3].backward.size(), 2u);  // dW and d_col over 2 x 20 images
+  EXPECT_EQ(rows[3].backward[0].k, 40 * 1444);
+  EXPECT_EQ(rows[3].backward[1].m, 800);
+  EXPECT_EQ(rows[0].backward.size(), 1u);  // the first layer needs no input gradient
+  EXPECT_TRUE(rows[1].forward.empty());    // maxpool: no product
+  EXPECT_EQ(rows[15].name, "lstm");
+  EXPECT_EQ(rows[15].backward.size(), 19u + 2);  // 19 recurrent products, dW, dx
+  EXPECT_EQ(rows[16].name, "heads");
+  EXPECT_EQ(rows[16].forward.size(), 3u);  // policy, value, trp
+}
+
+TEST(NnNetwork, ProfiledRolloutGivesTheSameBitsAndTimesEveryLayer) {
+  // Timing the layers must not change what they compute.
+  const NetIo io{{1, 13, 13}, 4, 4};
+  Network<double> net(spec_file("target_2d.yaml"), io);
+  NetCase cs(net, 6, 51);
+  Rollout<double> ro = net.make_rollout(6);
+  // Aligned like the trainer's gradients: Eigen's summation order depends on alignment.
+  AlignedVec<double> plain(net.num_params(), 0.0), timed(net.num_params(), 0.0);
+  cs.run(net, cs.params, ro, plain.data());
+  LayerTimes times;
+  ro.set_profile(&times);
+  cs.run(net, cs.params, ro, timed.data());
+  ro.set_profile(nullptr);
+  EXPECT_EQ(plain, timed);
+  const size_t rows = net.layer_costs(6).size();
+  ASSERT_EQ(times.forward.size(), rows);
+  ASSERT_EQ(times.backward.size(), rows);
+  for (size_t i = 0; i < rows; ++i) {
+    EXPECT_GE(times.forward[i], 0.0) << i;
+    EXPECT_GE(times.backward[i], 0.0) << i;
+  }
+  double total = 0;
+  for (size_t i = 0; i < rows; ++i) total += times.forward[i] + times.backward[i];
+  EXPECT_GT(total, 0.0);
 }
 
 // ---------------------------------------------------------------------------------------
