@@ -18,10 +18,14 @@
 #include "advat/rng.h"
 #include "analysis/analysis_testing.h"
 #include "csv_docs.h"
+#include "e2e_support.h"
 
 namespace advat::analysis {
 namespace {
 namespace fs = std::filesystem;
+using e2e::Result;
+using e2e::run_advat;
+using e2e::slurp;
 
 class AnalysisCli : public ::testing::Test {
  protected:
@@ -31,22 +35,7 @@ class AnalysisCli : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  struct Result {
-    int code = -1;
-    std::string out, err;
-  };
-  Result advat(const std::string& args) {
-    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-    const std::string cmd =
-        std::string(ADVAT_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
-    const int status = std::system(cmd.c_str());
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-  }
-  static std::string slurp(const fs::path& p) {
-    std::stringstream ss;
-    ss << std::ifstream(p).rdbuf();
-    return ss.str();
-  }
+  Result advat(const std::string& args) { return run_advat(args, dir_); }
   std::string file(const std::string& name, const std::string& text) {
     std::ofstream(dir_ / name) << text;
     return (dir_ / name).string();

@@ -11,54 +11,17 @@
 
 #include "advat/csv.h"
 #include "csv_docs.h"
+#include "e2e_support.h"
 
 namespace {
 namespace fs = std::filesystem;
+using namespace advat::e2e;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-fs::path scratch() {
-  static fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("advat_cli_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-// Runs advat with the given arguments (a shell fragment) from the source root.
-Result advat(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  // A group, so that a shell fragment's background job is captured too.
-  const std::string cmd =
-      "{ " + std::string(ADVAT_BIN) + " " + args + "; } >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
+// Runs advat (a shell fragment of arguments) from the source root.
+Result advat(const std::string& args) { return run_advat(args, scratch()); }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-// Removes the scratch directory when the test program ends.
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(scratch()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 // A user error: exit 2, exactly one line on stderr, containing every fragment.
 void expect_user_error(const Result& r, const std::vector<std::string>& fragments) {

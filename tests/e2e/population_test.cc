@@ -13,47 +13,16 @@
 
 #include "advat/csv.h"
 #include "csv_docs.h"
+#include "e2e_support.h"
 
 namespace {
 namespace fs = std::filesystem;
+using namespace advat::e2e;
+
+// Runs advat (a shell fragment of arguments) from the source root.
+Result advat(const std::string& args) { return run_advat(args, scratch()); }
 using advat::read_csv;
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-fs::path scratch() {
-  static fs::path d = [] {
-    fs::path p =
-        fs::temp_directory_path() / ("advat_population_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-Result advat(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd =
-      std::string(ADVAT_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
-}
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(scratch()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
 
 void expect_user_error(const Result& r, const std::vector<std::string>& fragments) {
   EXPECT_EQ(r.code, 2) << r.err;

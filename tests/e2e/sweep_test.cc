@@ -15,38 +15,17 @@
 
 #include "advat/csv.h"
 #include "csv_docs.h"
+#include "e2e_support.h"
 
 namespace {
 namespace fs = std::filesystem;
+using namespace advat::e2e;
 using Rows = std::vector<std::vector<std::string>>;
 
 const std::string kSweep = "tests/e2e/tiny_sweep.yaml";
 const std::string kArgs = " --budget 100 --workers 1";
 const std::vector<std::string> kTrials = {"zero_sum/seed1", "zero_sum/seed2", "PZR/seed1",
                                           "PZR/seed2"};
-
-fs::path scratch() {
-  static fs::path d = [] {
-    fs::path p = fs::temp_directory_path() / ("advat_sweep_test_" + std::to_string(::getpid()));
-    fs::remove_all(p);
-    fs::create_directories(p);
-    return p;
-  }();
-  return d;
-}
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override { fs::remove_all(scratch()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // Runs a shell command from the source root; returns its exit code, output in `log`.
 int sh(const std::string& cmd, const fs::path& log) {
