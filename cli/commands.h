@@ -15,6 +15,10 @@ class App;
 namespace advat::cli {
 
 // Positional words of a subcommand, split into scenario paths and key.path=value overrides.
+// Installs `handler` for SIGINT and SIGTERM, once: after the first of them the default
+// action is back, so a second Ctrl-C kills the process.
+void on_first_stop_signal(void (*handler)(int));
+
 struct Inputs {
   std::vector<std::string> files, overrides;
   static Inputs split(const std::vector<std::string>& words);
@@ -111,6 +115,7 @@ int run_crossplay(const CrossplayOptions& o);
 
 struct PopulationOptions {
   std::string run_dir, out, scenario;  // out: default RUN/population
+  std::vector<std::string> overrides;  // key.path=value, applied to the scenario
   int episodes = 20, jobs = 1, every = 1;
   uint64_t seed = 1;
   double z = 2;  // cycling threshold in standard errors

@@ -20,6 +20,19 @@
 #include "commands.h"
 #include "render_frames.h"
 
+namespace advat::cli {
+
+void on_first_stop_signal(void (*handler)(int)) {
+  struct sigaction sa = {};
+  sa.sa_handler = handler;
+  sa.sa_flags = SA_RESETHAND;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+}  // namespace advat::cli
+
 namespace {
 
 constexpr int kExitInterrupted = 130, kExitTimeLimit = 4;
@@ -32,14 +45,7 @@ extern "C" void on_stop_signal(int) {
 }
 
 // First Ctrl-C or SIGTERM: a clean stop (checkpoint, then exit); the second: the default.
-void stop_training_on_signals() {
-  struct sigaction sa = {};
-  sa.sa_handler = on_stop_signal;
-  sa.sa_flags = SA_RESETHAND;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
+void stop_training_on_signals() { advat::cli::on_first_stop_signal(on_stop_signal); }
 
 // `advat experiment|tune CONFIG key=value...`: one config file, then overrides.
 void split_config_words(const std::vector<std::string>& words, const char* command,

@@ -19,6 +19,7 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/learner.h"
+#include "commands.h"
 #include "mpi_session.h"
 
 extern char** environ;
@@ -229,14 +230,7 @@ extern "C" void on_pool_signal(int sig) {
 // The pool's own handlers remember which signal came, so that it can pass the other one on:
 // a child that already got a Ctrl-C from the terminal (same process group) must not get a
 // second SIGINT, which would kill it before its checkpoint.
-void install_pool_signals() {
-  struct sigaction sa = {};
-  sa.sa_handler = on_pool_signal;
-  sa.sa_flags = SA_RESETHAND;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, nullptr);
-  sigaction(SIGTERM, &sa, nullptr);
-}
+void install_pool_signals() { on_first_stop_signal(on_pool_signal); }
 
 struct Child {
   const Trial* trial;
@@ -374,9 +368,10 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
   Progress progress(trials.size(), trials.size() - todo.size(), jobs);
   if (todo.empty()) return result;
   if (jobs > 1 && o.workers == 0)
-    fmt::print("note: --jobs {} without --workers: every trial runs its config's learner.workers "
-               "threads\n",
-               jobs);
+    fmt::print(
+        "note: --jobs {} without --workers: every trial runs its config's learner.workers "
+        "threads\n",
+        jobs);
   install_pool_signals();
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(60 * time_limit_minutes));
