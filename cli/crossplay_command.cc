@@ -30,7 +30,10 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kEpisodeHeader = {
-    "tracker", "target", "scenario", "episode", "tracker_return", "target_return", "el", "success"};
+    "tracker",       "target",  "scenario", "episode", "tracker_return",
+    "target_return", "penalty", "el",       "success"};
+// The per-episode numbers averaged into payoff.csv, in its column order.
+constexpr const char* kCellMetrics[] = {"tracker_return", "target_return", "penalty", "el"};
 
 using Agent = CrossplayAgent;
 using Setting = CrossplaySetting;
@@ -76,7 +79,8 @@ std::vector<Agent> read_crossplay_agents(const ConfigDoc& doc, const std::string
         doc, list[i], path,
         {ParamSpec::String("label", "", "name in the tables (required)"),
          ParamSpec::String("policy", "", "policy; default: the one that reads the checkpoint"),
-         ParamSpec::String("checkpoint", "", "a trained agent's checkpoint; may be a file pattern")},
+         ParamSpec::String("checkpoint", "",
+                           "a trained agent's checkpoint; may be a file pattern")},
         path, {"overrides"});
     const std::string label = p.get_string("label");
     if (label.empty()) throw Error(doc.where(list[i], path) + path + ".label is required");
@@ -138,7 +142,7 @@ void play_cell(const Cell& c, const std::vector<std::string>& labels, int episod
     CsvWriter w(cell_rows_path(c), kEpisodeHeader);
     play_episodes(c.scenario, episodes, seed, [&](int ep, const Match&, const EpisodeStats& e) {
       w.row() << labels[0] << labels[1] << labels[2] << ep << e.tracker_return << e.target_return
-              << e.length << e.success;
+              << e.penalty << e.length << e.success;
     });
   }
   write_file_atomic(cell_done_path(c), "done\n");
@@ -292,8 +296,8 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
     std::ifstream in(record);
     const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (old != resolved)
-      throw Error(fmt::format("{}: holds a crossplay of other cells or settings; use another --out",
-                              out));
+      throw Error(
+          fmt::format("{}: holds a crossplay of other cells or settings; use another --out", out));
   }
   make_dirs(out);
   write_file_atomic(record.string(), resolved);
@@ -303,17 +307,17 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
   fmt::print(
       "crossplay: {} trackers x {} targets x {} scenarios = {} cells of {} episodes; {} "
       "done before, {} jobs\n",
-      spec.trackers.size(), spec.targets.size(), spec.settings.size(), cells.size(), episodes,
-      done, jobs);
+      spec.trackers.size(), spec.targets.size(), spec.settings.size(), cells.size(), episodes, done,
+      jobs);
   std::fflush(stdout);
   play_cells(cells, labels, episodes, seed, jobs);
 
   // Gather the cells in config order.
   CsvWriter all((fs::path(out) / "crossplay.csv").string(), kEpisodeHeader);
-  CsvWriter pay(
-      (fs::path(out) / "payoff.csv").string(),
-      {"tracker", "target", "scenario", "n", "ar_mean", "ar_sd", "ar_se", "target_return_mean",
-       "target_return_sd", "target_return_se", "el_mean", "el_sd", "el_se"});
+  CsvWriter pay((fs::path(out) / "payoff.csv").string(),
+                {"tracker", "target", "scenario", "n", "ar_mean", "ar_sd", "ar_se",
+                 "target_return_mean", "target_return_sd", "target_return_se", "penalty_mean",
+                 "penalty_sd", "penalty_se", "el_mean", "el_sd", "el_se"});
   fmt::print("\n{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", "scenario", "tracker", "target",
              "AR ± se", "target ± se", "EL ± se");
   std::vector<CrossplayCell> result;
@@ -322,20 +326,25 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
     if (rows.empty() || rows[0] != kEpisodeHeader || int(rows.size()) != episodes + 1)
       throw Error(cell_rows_path(cells[c]) +
                   ": not a finished cell; delete its directory to replay it");
-    Moments m[3];
+    constexpr size_t kMetrics = std::size(kCellMetrics);
+    size_t column[kMetrics];
+    for (size_t k = 0; k < kMetrics; ++k)
+      column[k] = size_t(std::find(kEpisodeHeader.begin(), kEpisodeHeader.end(), kCellMetrics[k]) -
+                         kEpisodeHeader.begin());
+    Moments m[kMetrics];
     for (size_t r = 1; r < rows.size(); ++r) {
       all.write(rows[r]);
-      for (int k = 0; k < 3; ++k) m[k].s.add(std::stod(rows[r][4 + k]));
+      for (size_t k = 0; k < kMetrics; ++k) m[k].s.add(std::stod(rows[r][column[k]]));
     }
-    result.push_back({labels[c][0], labels[c][1], labels[c][2], episodes, m[0].s.mean(),
-                      m[0].se(), m[1].s.mean(), m[2].s.mean()});
+    result.push_back({labels[c][0], labels[c][1], labels[c][2], episodes, m[0].s.mean(), m[0].se(),
+                      m[1].s.mean(), m[3].s.mean()});
     auto row = pay.row();
     row << labels[c][0] << labels[c][1] << labels[c][2] << episodes;
     for (const auto& x : m) row << x.s.mean() << x.sd() << x.se();
     fmt::print("{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", labels[c][2], labels[c][0],
                labels[c][1], fmt::format("{:.1f} ± {:.1f}", m[0].s.mean(), m[0].se()),
                fmt::format("{:.1f} ± {:.1f}", m[1].s.mean(), m[1].se()),
-               fmt::format("{:.0f} ± {:.0f}", m[2].s.mean(), m[2].se()));
+               fmt::format("{:.0f} ± {:.0f}", m[3].s.mean(), m[3].se()));
   }
   return result;
 }

@@ -182,6 +182,19 @@ TEST_F(AnalysisCli, CrossplayTablesParallelResumeAndNash) {
   EXPECT_NEAR(std::stod(pay[2][4]), mean, 1e-9);
   EXPECT_NEAR(std::stod(pay[2][5]), std::sqrt(sq / 3), 1e-9);
   EXPECT_NEAR(std::stod(pay[2][6]), std::sqrt(sq / 3) / 2, 1e-9);
+  // The reward shape's penalty term is averaged like the returns (columns found by name).
+  const auto col = [](const std::vector<std::string>& header, const std::string& name) {
+    return size_t(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  const size_t pen = col(rows[0], "penalty"), pen_mean = col(pay[0], "penalty_mean");
+  ASSERT_LT(pen, rows[0].size());
+  ASSERT_LT(pen_mean, pay[0].size());
+  double pen_sum = 0;
+  for (int e = 0; e < 4; ++e) pen_sum += std::stod(rows[5 + e][pen]);
+  EXPECT_NEAR(std::stod(pay[2][pen_mean]), pen_sum / 4, 1e-9);
+  double pen_all = 0;  // pzr charges the target when it is far or off-centre: never all 0
+  for (size_t r = 1; r < rows.size(); ++r) pen_all += std::stod(rows[r][pen]);
+  EXPECT_GT(pen_all, 0);
   // One job gives the same files; a resumed crossplay replays only the missing cells.
   ASSERT_EQ(advat("crossplay " + cfg + " --out " + b.string()).code, 0);
   EXPECT_EQ(slurp(a / "crossplay.csv"), slurp(b / "crossplay.csv"));
