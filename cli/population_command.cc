@@ -79,7 +79,9 @@ std::string write_crossplay_config(const PopulationOptions& o, const fs::path& o
   y << YAML::Key << "seed" << YAML::Value << o.seed;
   y << YAML::Key << "scenarios" << YAML::Value << YAML::BeginSeq << YAML::Flow << YAML::BeginMap
     << YAML::Key << "label" << YAML::Value << label << YAML::Key << "scenario" << YAML::Value
-    << fs::absolute(scenario).string() << YAML::EndMap << YAML::EndSeq;
+    << fs::absolute(scenario).string();
+  if (!o.overrides.empty()) y << YAML::Key << "overrides" << YAML::Value << o.overrides;
+  y << YAML::EndMap << YAML::EndSeq;
   for (const char* role : {"trackers", "targets"}) {
     y << YAML::Key << role << YAML::Value << YAML::BeginSeq;
     for (const auto& s : snapshots)
@@ -136,8 +138,11 @@ CLI::App* add_population_command(CLI::App& app, PopulationOptions& o) {
       "population",
       "one AD-VAT run's snapshots against each other: snapshot x snapshot payoffs, the "
       "meta-Nash of the first k snapshots as k grows, and a test of cycling");
-  c->add_option("run", o.run_dir, "training run directory with snapshots/ (learner.snapshot_every)")
+  c->add_option("RUN", o.run_dir, "training run directory with snapshots/ (learner.snapshot_every)")
       ->required();
+  c->add_option("overrides", o.overrides,
+                "key.path=value overrides of the scenario the snapshots meet in "
+                "(e.g. episode.max_steps=300)");
   c->add_option("--out,-o", o.out, "output directory (default RUN/population; resumable)");
   c->add_option("--episodes", o.episodes, "episodes per (tracker, target) cell")
       ->capture_default_str()
@@ -160,6 +165,11 @@ CLI::App* add_population_command(CLI::App& app, PopulationOptions& o) {
 }
 
 int run_population(const PopulationOptions& o) {
+  for (const auto& w : o.overrides)
+    if (w.find('=') == std::string::npos)
+      throw Error(fmt::format("'{}' is not a key.path=value override; advat population takes one "
+                              "run directory (see advat population --help)",
+                              w));
   const fs::path run(o.run_dir);
   const fs::path out = o.out.empty() ? run / "population" : fs::path(o.out);
   const auto snapshots = list_snapshots(run, o.every);

@@ -232,11 +232,17 @@ TEST(Population, SnapshotMatrixNashOverTimeAndVerdict) {
   Result again = advat("population " + run.string() + " --episodes 3 --out " + out.string());
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("16 done before"), std::string::npos) << again.out;
-  Result every = advat("population " + run.string() + " --episodes 2 --every 2 --out " +
-                       (scratch() / "pop2").string());
+  // ... and overrides change the scenario the snapshots meet in.
+  Result every = advat("population " + run.string() + " episode.max_steps=7 --episodes 2 " +
+                       "--every 2 --out " + (scratch() / "pop2").string());
   ASSERT_EQ(every.code, 0) << every.err;
   EXPECT_EQ(read_csv((scratch() / "pop2" / "payoff.csv").string()).size(), 1u + 2 * 2);
   EXPECT_EQ(read_csv((scratch() / "pop2" / "payoff.csv").string())[3][0], "u0000000150");
+  const auto short_eps = read_csv((scratch() / "pop2" / "crossplay.csv").string());
+  const size_t el = size_t(std::find(short_eps[0].begin(), short_eps[0].end(), "el") -
+                           short_eps[0].begin());
+  ASSERT_LT(el, short_eps[0].size());
+  for (size_t i = 1; i < short_eps.size(); ++i) EXPECT_LE(std::stoi(short_eps[i][el]), 7);
 }
 
 TEST(Population, BadInputsAreOneLineErrors) {
@@ -249,6 +255,10 @@ TEST(Population, BadInputsAreOneLineErrors) {
   expect_user_error(advat("population " + one.string()), {"1 snapshot(s)", "at least 2"});
   expect_user_error(advat("population " + advat_run().string() + " --every 4"),
                     {"1 with --every 4", "at least 2"});
+  expect_user_error(advat("population " + advat_run().string() + " " + one.string()),
+                    {one.string(), "not a key.path=value override"});
+  expect_user_error(advat("population " + advat_run().string() + " episode.max_step=7"),
+                    {"max_step"});
 }
 
 }  // namespace
