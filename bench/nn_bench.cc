@@ -83,7 +83,10 @@ struct Setup {
     return terms.total;
   }
   Network<float> net;
-  std::vector<float> params, grads, observations, rewards;
+  // Aligned as the learner's (FloatVec): the gradient's summation order, and so its hash,
+  // depends on the buffer's alignment, not only on the network.
+  AlignedVec<float> params, grads;
+  std::vector<float> observations, rewards;
   std::vector<float> trp_target = std::vector<float>(kRollout, 0.5f);
   std::vector<int> actions;
   A3cLossConfig cfg;

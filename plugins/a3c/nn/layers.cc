@@ -139,17 +139,20 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
                          S* dx, S* grads, S* scratch, int n) const {
   const size_t cols = size_t(positions_) * n;
   CMatMap<S> d_out(dy, out_ch_, cols);
-  CMatMap<S> col(cache, patch_, cols);
   if (use_sparse_backward(dy, n)) {
     sparse_backward(params, x, dy, dx, grads, scratch, n);
     return;
   }
-  MatMap<S>(grads + w_, out_ch_, patch_).noalias() += d_out * col.transpose();
+  // The patches again, into scratch (the cache is not read: backward_uses_cache()); d_col
+  // overwrites them once dW is done.
+  const size_t col_size = size_t(patch_) * positions_;
+  for (int j = 0; j < n; ++j) im2col(x + size_t(j) * in_.size(), scratch + j * col_size);
+  MatMap<S>(grads + w_, out_ch_, patch_).noalias() +=
+      d_out * CMatMap<S>(scratch, patch_, cols).transpose();
   VecMap<S>(grads + b_, out_ch_) += d_out.rowwise().sum();
   if (dx == nullptr) return;
   MatMap<S> d_col(scratch, patch_, cols);
   d_col.noalias() = CMatMap<S>(params + w_, out_ch_, patch_).transpose() * d_out;
-  const size_t col_size = size_t(patch_) * positions_;
   for (int j = 0; j < n; ++j) col2im(scratch + j * col_size, dx + size_t(j) * in_.size());
 }
 

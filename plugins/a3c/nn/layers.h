@@ -94,6 +94,9 @@ class Layer {
   virtual int scratch_size() const { return 0; }
   // False if forward only fills the cache for backward and accepts a null cache then.
   virtual bool forward_uses_cache() const { return cache_size() > 0; }
+  // False if backward never reads the cache (it recomputes what it needs from x): then the
+  // cache is forward's workspace, and a rollout keeps one step of it instead of every step.
+  virtual bool backward_uses_cache() const { return cache_size() > 0; }
   // Records this layer's parameter blocks (prefix names them) and their offsets.
   virtual void declare(ParamLayout& layout, const std::string& prefix) {}
   // The products of forward (backward = false) or backward over n columns; none for
@@ -113,6 +116,8 @@ class Layer {
 
 // 2-D convolution with square kernel, stride and zero padding, via im2col + GEMM; backward
 // walks only the nonzero output gradients when they are sparse (behind maxpool + ReLU).
+// The cache is forward's im2col workspace only: backward gathers the patches again from x,
+// so a rollout does not keep every step's patches (for tracker_3d 6 MB a step).
 // Weight: out_ch x (k*k*in_ch) column-major, patch index (ky, kx, ci); bias: out_ch.
 template <typename S>
 class Conv2d : public Layer<S> {
@@ -121,6 +126,7 @@ class Conv2d : public Layer<S> {
   const char* kind() const override { return "conv"; }
   int cache_size() const override { return patch_ * positions_; }
   int scratch_size() const override { return patch_ * positions_; }
+  bool backward_uses_cache() const override { return false; }
   void declare(ParamLayout& layout, const std::string& prefix) override;
   std::vector<GemmShape> gemms(int n, bool backward, bool with_dx) const override;
   void forward(const S* params, const S* x, S* y, S* cache, int n) const override;

@@ -225,7 +225,8 @@ Rollout<S> Network<S>::make_rollout(int max_steps) const {
   ro.input_.assign(n_in_ * io_.observation.size() * cap, S(0));
   for (const auto& l : encoder_) {
     ro.enc_out_.emplace_back(n_in_ * l->out_size() * cap, S(0));
-    ro.enc_cache_.emplace_back(n_in_ * l->cache_size() * cap, S(0));
+    ro.enc_cache_.emplace_back(n_in_ * l->cache_size() * (l->backward_uses_cache() ? cap : 1),
+                               S(0));
   }
   for (const auto& l : body_) ro.body_out_.emplace_back(l->out_size() * cap, S(0));
   if (tracker_aware_) {
@@ -298,9 +299,14 @@ StepOutput<S> Network<S>::forward_at(const S* params, const StepInput<S>& in, Ls
   for (size_t l = 0; l < encoder_.size(); ++l, ++row) {
     const Layer<S>& layer = *encoder_[l];
     S* y = ro.enc_out_[l].data() + size_t(t) * n * layer.out_size();
-    S* cache = record || layer.forward_uses_cache()
-                   ? ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size()
-                   : nullptr;
+    // Step t's slot when backward will read it; else forward's one-step workspace, if any.
+    S* cache = nullptr;
+    if (layer.backward_uses_cache()) {
+      if (record || layer.forward_uses_cache())
+        cache = ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size();
+    } else if (layer.forward_uses_cache()) {
+      cache = ro.enc_cache_[l].data();
+    }
     timed(prof, false, row, [&] { layer.forward(params, x, y, cache, n); });
     x = y;
   }

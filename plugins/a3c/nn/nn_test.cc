@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,38 @@ TEST(NnLayers, ConvStridePaddingGradients) {
   Conv2d<double> conv2({2, 6, 6}, 3, 4, 1, 0);
   EXPECT_EQ(conv2.out_shape(), (Shape{3, 3, 3}));
   check_layer(conv2, 3, 2);
+}
+
+TEST(NnLayers, ConvBackwardDoesNotReadTheCache) {
+  // A rollout keeps only one step of a conv's cache (backward_uses_cache() is false), so
+  // backward must give the same bits with the cache overwritten, on the dense and the
+  // sparse path alike.
+  Conv2d<float> conv({8, 6, 6}, 4, 3, 1, 1);
+  ASSERT_FALSE(conv.backward_uses_cache());
+  ParamLayout layout;
+  conv.declare(layout, "c");
+  Rng rng(21);
+  const int n = 3;
+  std::vector<float> p(layout.size()), x(size_t(conv.in_size()) * n);
+  for (float& v : p) v = float(rng.uniform(-1, 1));
+  for (float& v : x) v = float(rng.uniform(-1, 1));
+  std::vector<float> y(size_t(conv.out_size()) * n), cache(size_t(conv.cache_size()) * n);
+  std::vector<float> scratch(size_t(conv.scratch_size()) * n);
+  conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
+  for (const int keep_every : {1, 6}) {  // dense dy, then 5 in 6 zero: the sparse path
+    std::vector<float> dy(y.size());
+    for (size_t i = 0; i < dy.size(); ++i)
+      dy[i] = i % keep_every == 0 ? float(rng.uniform(-1, 1)) : 0.f;
+    std::vector<float> g_a(layout.size(), 0.f), g_b(layout.size(), 0.f), dx_a(x.size()),
+        dx_b(x.size());
+    conv.backward(p.data(), x.data(), y.data(), cache.data(), dy.data(), dx_a.data(), g_a.data(),
+                  scratch.data(), n);
+    std::vector<float> garbage(cache.size(), std::numeric_limits<float>::quiet_NaN());
+    conv.backward(p.data(), x.data(), y.data(), garbage.data(), dy.data(), dx_b.data(),
+                  g_b.data(), scratch.data(), n);
+    EXPECT_EQ(g_a, g_b) << "every " << keep_every;
+    EXPECT_EQ(dx_a, dx_b) << "every " << keep_every;
+  }
 }
 
 TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
