@@ -158,8 +158,8 @@ TEST(NnLayers, ConvBackwardDoesNotReadTheCache) {
     conv.backward(p.data(), x.data(), y.data(), cache.data(), dy.data(), dx_a.data(), g_a.data(),
                   scratch.data(), n);
     std::vector<float> garbage(cache.size(), std::numeric_limits<float>::quiet_NaN());
-    conv.backward(p.data(), x.data(), y.data(), garbage.data(), dy.data(), dx_b.data(),
-                  g_b.data(), scratch.data(), n);
+    conv.backward(p.data(), x.data(), y.data(), garbage.data(), dy.data(), dx_b.data(), g_b.data(),
+                  scratch.data(), n);
     EXPECT_EQ(g_a, g_b) << "every " << keep_every;
     EXPECT_EQ(dx_a, dx_b) << "every " << keep_every;
   }
