@@ -123,7 +123,17 @@ void Conv2d<S>::col2im(const S* col, S* dx) const {
 }
 
 template <typename S>
+int Conv2d<S>::scratch_size() const {
+  // Direct: the padded image, its gradient and a dW accumulator (needed once, not per column).
+  return direct() ? 2 * padded_size() + patch_ * out_ch_ : patch_ * positions_;
+}
+
+template <typename S>
 void Conv2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
+  if (direct()) {
+    direct_forward(params, x, y, cache, n);
+    return;
+  }
   const size_t col_size = size_t(patch_) * positions_;
   for (int j = 0; j < n; ++j) im2col(x + size_t(j) * in_.size(), cache + j * col_size);
   CMatMap<S> w(params + w_, out_ch_, patch_);
@@ -137,6 +147,10 @@ void Conv2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) cons
 template <typename S>
 void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
                          S* dx, S* grads, S* scratch, int n) const {
+  if (direct()) {
+    direct_backward(params, x, dy, dx, grads, scratch, n);
+    return;
+  }
   const size_t cols = size_t(positions_) * n;
   CMatMap<S> d_out(dy, out_ch_, cols);
   if (use_sparse_backward(dy, n)) {
@@ -163,11 +177,11 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
 // patch gradient goes straight into dx, so no d_col matrix is written or read. The patch
 // is gathered again from x (one image is small enough to stay in cache) rather than read
 // from the im2col cache, whose size (a rollout's patches) makes that read a trip to memory.
-// Short patches (the first layer's 5x5x1) stay dense: their runs are too short to pay off.
+// (Short patches never get here: they take the direct loops.)
 template <typename S>
 bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
   const size_t need = 2 * size_t(out_ch_) * patch_ + 2 * size_t(patch_);
-  if (patch_ < 64 || need > size_t(scratch_size()) * n) return false;
+  if (need > size_t(scratch_size()) * n) return false;
   const size_t total = size_t(out_ch_) * positions_ * n;
   size_t nonzero = 0;
   for (size_t i = 0; i < total; ++i) nonzero += dy[i] != S(0);
@@ -215,6 +229,196 @@ void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx,
     }
   }
   MatMap<S>(grads + w_, out_ch_, patch_) += Eigen::Map<const RowMat>(dw_rows, out_ch_, patch_);
+}
+
+// The direct loops. With the image zero-padded, output position (oy, ox) reads k rows of
+// run = k * in_ch contiguous scalars, each scaling one contiguous weight column of out_ch
+// scalars (the weight is column-major), and nothing of size k*k*image is written. When
+// out_ch is a multiple of kLanes, the kernels below keep their sums in registers: blocks of
+// kLanes output channels as fixed-size Eigen arrays (one AVX-512 or two AVX2 vectors of
+// floats), several positions (forward) or patch entries (dW) at a time so that the
+// multiply-adds are independent. Other widths take plain loops.
+namespace {
+
+constexpr int kLanes = 16;
+template <typename S>
+using Lanes = Eigen::Array<S, kLanes, 1>;
+template <typename S>
+using LanesMap = Eigen::Map<Lanes<S>>;
+template <typename S>
+using CLanesMap = Eigen::Map<const Lanes<S>>;
+
+template <typename S>
+struct ConvRow {
+  const S* img;    // the padded image, at the top-left of output row oy's patches
+  size_t line;     // scalars per padded image row
+  int step;        // scalars between two horizontally adjacent patches (stride * in_ch)
+  int k, run, oc;  // kernel size, k * in_ch, output channels
+};
+
+// Outputs of P adjacent positions starting at ox, channels [cb, cb + kLanes).
+template <typename S, int P>
+void forward_lanes(const ConvRow<S>& cr, const S* w, const S* b, int ox, int cb, S* y) {
+  Lanes<S> acc[P];
+  for (int p = 0; p < P; ++p) acc[p] = CLanesMap<S>(b + cb);
+  for (int ky = 0; ky < cr.k; ++ky) {
+    const S* row = cr.img + ky * cr.line + size_t(ox) * cr.step;
+    const S* wk = w + size_t(ky) * cr.run * cr.oc + cb;
+    for (int r = 0; r < cr.run; ++r) {
+      const Lanes<S> wv = CLanesMap<S>(wk + size_t(r) * cr.oc);
+      for (int p = 0; p < P; ++p) acc[p] += row[p * cr.step + r] * wv;
+    }
+  }
+  for (int p = 0; p < P; ++p) LanesMap<S>(y + size_t(ox + p) * cr.oc + cb) = acc[p];
+}
+
+// dW for patch entries [r0, r0 + R) of kernel row ky and channels [cb, cb + kLanes), summed
+// over the row's wo positions. g is the row's output gradient (wo x oc).
+template <typename S, int R>
+void weight_grad_lanes(const ConvRow<S>& cr, const S* g, int wo, int ky, int r0, int cb, S* dw) {
+  S* dwk = dw + (size_t(ky) * cr.run + r0) * cr.oc + cb;
+  Lanes<S> acc[R];
+  for (int i = 0; i < R; ++i) acc[i] = LanesMap<S>(dwk + size_t(i) * cr.oc);
+  const S* row = cr.img + ky * cr.line + r0;
+  for (int ox = 0; ox < wo; ++ox) {
+    const Lanes<S> gv = CLanesMap<S>(g + size_t(ox) * cr.oc + cb);
+    const S* v = row + size_t(ox) * cr.step;
+    for (int i = 0; i < R; ++i) acc[i] += v[i] * gv;
+  }
+  for (int i = 0; i < R; ++i) LanesMap<S>(dwk + size_t(i) * cr.oc) = acc[i];
+}
+
+// Up to 6 patch entries at a time: 6 sums and the gradient fit AVX2's 16 vector registers.
+template <typename S>
+void weight_grad_entries(const ConvRow<S>& cr, const S* g, int wo, int ky, int r0, int n, int cb,
+                         S* dw) {
+  switch (n) {
+    case 1:
+      return weight_grad_lanes<S, 1>(cr, g, wo, ky, r0, cb, dw);
+    case 2:
+      return weight_grad_lanes<S, 2>(cr, g, wo, ky, r0, cb, dw);
+    case 3:
+      return weight_grad_lanes<S, 3>(cr, g, wo, ky, r0, cb, dw);
+    case 4:
+      return weight_grad_lanes<S, 4>(cr, g, wo, ky, r0, cb, dw);
+    case 5:
+      return weight_grad_lanes<S, 5>(cr, g, wo, ky, r0, cb, dw);
+    default:
+      return weight_grad_lanes<S, 6>(cr, g, wo, ky, r0, cb, dw);
+  }
+}
+
+}  // namespace
+
+template <typename S>
+void Conv2d<S>::pad_image(const S* x, S* dst) const {
+  const int c = in_.c, wp = padded_w(), run = in_.w * c;
+  std::fill(dst, dst + padded_size(), S(0));
+  for (int iy = 0; iy < in_.h; ++iy)
+    std::copy(x + size_t(iy) * run, x + size_t(iy + 1) * run,
+              dst + (size_t(iy + pad_) * wp + pad_) * c);
+}
+
+template <typename S>
+void Conv2d<S>::direct_forward(const S* params, const S* x, S* y, S* xpad, int n) const {
+  const int ho = this->out_shape_.h, wo = this->out_shape_.w, oc = out_ch_;
+  const S* w = params + w_;
+  const S* b = params + b_;
+  constexpr int kPositions = 6;  // independent sums per weight load
+  for (int j = 0; j < n; ++j) {
+    const S* img = x + size_t(j) * in_.size();
+    if (pad_ > 0) {
+      pad_image(img, xpad);
+      img = xpad;
+    }
+    ConvRow<S> cr{img, size_t(padded_w()) * in_.c, stride_ * in_.c, k_, k_ * in_.c, oc};
+    S* yj = y + size_t(j) * this->out_size_;
+    for (int oy = 0; oy < ho; ++oy) {
+      cr.img = img + size_t(oy) * stride_ * cr.line;
+      S* yrow = yj + size_t(oy) * wo * oc;
+      if (oc % kLanes == 0) {
+        for (int cb = 0; cb < oc; cb += kLanes) {
+          int ox = 0;
+          for (; ox + kPositions <= wo; ox += kPositions)
+            forward_lanes<S, kPositions>(cr, w, b, ox, cb, yrow);
+          for (; ox < wo; ++ox) forward_lanes<S, 1>(cr, w, b, ox, cb, yrow);
+        }
+        continue;
+      }
+      for (int ox = 0; ox < wo; ++ox) {
+        S* out = yrow + size_t(ox) * oc;
+        for (int o = 0; o < oc; ++o) out[o] = b[o];
+        for (int ky = 0; ky < k_; ++ky) {
+          const S* row = cr.img + ky * cr.line + size_t(ox) * cr.step;
+          for (int r = 0; r < cr.run; ++r) {
+            const S* wcol = w + (size_t(ky) * cr.run + r) * oc;
+            for (int o = 0; o < oc; ++o) out[o] += row[r] * wcol[o];
+          }
+        }
+      }
+    }
+  }
+}
+
+template <typename S>
+void Conv2d<S>::direct_backward(const S* params, const S* x, const S* dy, S* dx, S* grads,
+                                S* scratch, int n) const {
+  const int ho = this->out_shape_.h, wo = this->out_shape_.w, oc = out_ch_;
+  const S* w = params + w_;
+  S* xpad = scratch;
+  S* dxpad = xpad + padded_size();
+  S* dw = dxpad + padded_size();  // the same layout as the weight
+  std::fill(dw, dw + size_t(patch_) * oc, S(0));
+  S* db = grads + b_;
+  for (int j = 0; j < n; ++j) {
+    const S* img = x + size_t(j) * in_.size();
+    if (pad_ > 0) {
+      pad_image(img, xpad);
+      img = xpad;
+    }
+    if (dx) std::fill(dxpad, dxpad + padded_size(), S(0));
+    ConvRow<S> cr{img, size_t(padded_w()) * in_.c, stride_ * in_.c, k_, k_ * in_.c, oc};
+    for (int oy = 0; oy < ho; ++oy) {
+      cr.img = img + size_t(oy) * stride_ * cr.line;
+      const S* g = dy + (size_t(j) * positions_ + size_t(oy) * wo) * oc;  // this row's
+      // A plain loop: each bias sums in position order whatever grads' alignment.
+      for (int ox = 0; ox < wo; ++ox)
+        for (int o = 0; o < oc; ++o) db[o] += g[size_t(ox) * oc + o];
+      if (oc % kLanes == 0) {
+        for (int cb = 0; cb < oc; cb += kLanes)
+          for (int ky = 0; ky < k_; ++ky)
+            for (int r0 = 0; r0 < cr.run; r0 += 6)
+              weight_grad_entries(cr, g, wo, ky, r0, std::min(6, cr.run - r0), cb, dw);
+      } else {
+        for (int ox = 0; ox < wo; ++ox)
+          for (int ky = 0; ky < k_; ++ky)
+            for (int r = 0; r < cr.run; ++r) {
+              const S v = cr.img[ky * cr.line + size_t(ox) * cr.step + r];
+              S* dwcol = dw + (size_t(ky) * cr.run + r) * oc;
+              for (int o = 0; o < oc; ++o) dwcol[o] += v * g[size_t(ox) * oc + o];
+            }
+      }
+      if (!dx) continue;
+      // dL/dx: each patch entry gets the dot product of its weight column with g.
+      S* dxrow = dxpad + (cr.img - img);
+      for (int ox = 0; ox < wo; ++ox)
+        for (int ky = 0; ky < k_; ++ky)
+          for (int r = 0; r < cr.run; ++r) {
+            const S* wcol = w + (size_t(ky) * cr.run + r) * oc;
+            S s = 0;
+            for (int o = 0; o < oc; ++o) s += wcol[o] * g[size_t(ox) * oc + o];
+            dxrow[ky * cr.line + size_t(ox) * cr.step + r] += s;
+          }
+    }
+    if (!dx) continue;
+    S* dxj = dx + size_t(j) * in_.size();
+    const size_t line = size_t(in_.w) * in_.c;
+    for (int iy = 0; iy < in_.h; ++iy) {
+      const S* src = dxpad + (size_t(iy + pad_) * padded_w() + pad_) * in_.c;
+      std::copy(src, src + line, dxj + iy * line);
+    }
+  }
+  VecMap<S>(grads + w_, size_t(patch_) * oc) += CVecMap<S>(dw, size_t(patch_) * oc);
 }
 
 // ---------------------------------------------------------------------------------------

@@ -114,18 +114,25 @@ class Layer {
   Shape out_shape_;
 };
 
-// 2-D convolution with square kernel, stride and zero padding, via im2col + GEMM; backward
-// walks only the nonzero output gradients when they are sparse (behind maxpool + ReLU).
-// The cache is forward's im2col workspace only: backward gathers the patches again from x,
-// so a rollout does not keep every step's patches (for tracker_3d 6 MB a step).
+// 2-D convolution with square kernel, stride and zero padding. Patches of 64 or more
+// scalars go through im2col + GEMM, and backward walks only the nonzero output gradients
+// when they are sparse (behind maxpool + ReLU). Shorter patches (a first layer's 5x5x1)
+// make a GEMM with a tiny inner dimension, which Eigen runs far below its peak, and an
+// im2col that copies k*k times the image: they take direct loops over a zero-padded copy
+// of the image instead (direct()).
+// The cache is forward's workspace only (the im2col matrix or the padded image): backward
+// gathers what it needs again from x, so a rollout does not keep every step's patches.
 // Weight: out_ch x (k*k*in_ch) column-major, patch index (ky, kx, ci); bias: out_ch.
 template <typename S>
 class Conv2d : public Layer<S> {
  public:
+  // Patches shorter than this take the direct loops.
+  static constexpr int kMinGemmPatch = 64;
   Conv2d(Shape in, int out_channels, int kernel, int stride, int padding);
   const char* kind() const override { return "conv"; }
-  int cache_size() const override { return patch_ * positions_; }
-  int scratch_size() const override { return patch_ * positions_; }
+  bool direct() const { return patch_ < kMinGemmPatch; }
+  int cache_size() const override { return direct() ? padded_size() : patch_ * positions_; }
+  int scratch_size() const override;
   bool backward_uses_cache() const override { return false; }
   void declare(ParamLayout& layout, const std::string& prefix) override;
   std::vector<GemmShape> gemms(int n, bool backward, bool with_dx) const override;
@@ -142,6 +149,14 @@ class Conv2d : public Layer<S> {
   void add_patch(const S* patch, int oy, int ox, S* dx) const;
   bool use_sparse_backward(const S* dy, int n) const;
   void sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
+                       int n) const;
+  // The direct loops (short patches).
+  int padded_w() const { return in_.w + 2 * pad_; }
+  int padded_size() const { return in_.c * (in_.h + 2 * pad_) * padded_w(); }
+  // x zero-padded by pad_ on every side into dst (padded_size() scalars).
+  void pad_image(const S* x, S* dst) const;
+  void direct_forward(const S* params, const S* x, S* y, S* xpad, int n) const;
+  void direct_backward(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
                        int n) const;
   Shape in_;
   int out_ch_, k_, stride_, pad_, patch_, positions_;

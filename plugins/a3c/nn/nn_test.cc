@@ -133,35 +133,54 @@ TEST(NnLayers, ConvStridePaddingGradients) {
   check_layer(conv2, 3, 2);
 }
 
+TEST(NnLayers, ShortPatchConvGradients) {
+  // Patches under 64 scalars take the direct loops; 16 or 32 output channels their
+  // register-blocked kernels (the 3D encoder's first layer: 5x5x1, 32 channels), other
+  // widths the plain loops (ConvStridePaddingGradients above). The layers are small: the
+  // rounding of a loss summed over thousands of outputs would swamp the difference quotient.
+  Conv2d<double> first({1, 4, 7}, 32, 5, 1, 2);  // rows of 7: one block of 6 positions + 1
+  ASSERT_TRUE(first.direct());
+  check_layer(first, 1, 31);
+  check_layer(first, 2, 32, 0.8);  // behind maxpool + ReLU most output gradients are 0
+  Conv2d<double> strided({3, 7, 7}, 16, 3, 2, 1);  // the 2D encoder's first layer, onehot
+  ASSERT_TRUE(strided.direct());
+  check_layer(strided, 2, 33);
+  Conv2d<double> unpadded({2, 7, 7}, 16, 4, 1, 0);
+  check_layer(unpadded, 1, 34);
+  EXPECT_FALSE(Conv2d<double>({8, 6, 6}, 4, 3, 1, 1).direct());  // 72 scalars: im2col + GEMM
+}
+
 TEST(NnLayers, ConvBackwardDoesNotReadTheCache) {
   // A rollout keeps only one step of a conv's cache (backward_uses_cache() is false), so
-  // backward must give the same bits with the cache overwritten, on the dense and the
-  // sparse path alike.
-  Conv2d<float> conv({8, 6, 6}, 4, 3, 1, 1);
-  ASSERT_FALSE(conv.backward_uses_cache());
-  ParamLayout layout;
-  conv.declare(layout, "c");
-  Rng rng(21);
-  const int n = 3;
-  std::vector<float> p(layout.size()), x(size_t(conv.in_size()) * n);
-  for (float& v : p) v = float(rng.uniform(-1, 1));
-  for (float& v : x) v = float(rng.uniform(-1, 1));
-  std::vector<float> y(size_t(conv.out_size()) * n), cache(size_t(conv.cache_size()) * n);
-  std::vector<float> scratch(size_t(conv.scratch_size()) * n);
-  conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
-  for (const int keep_every : {1, 6}) {  // dense dy, then 5 in 6 zero: the sparse path
-    std::vector<float> dy(y.size());
-    for (size_t i = 0; i < dy.size(); ++i)
-      dy[i] = i % keep_every == 0 ? float(rng.uniform(-1, 1)) : 0.f;
-    std::vector<float> g_a(layout.size(), 0.f), g_b(layout.size(), 0.f), dx_a(x.size()),
-        dx_b(x.size());
-    conv.backward(p.data(), x.data(), y.data(), cache.data(), dy.data(), dx_a.data(), g_a.data(),
-                  scratch.data(), n);
-    std::vector<float> garbage(cache.size(), std::numeric_limits<float>::quiet_NaN());
-    conv.backward(p.data(), x.data(), y.data(), garbage.data(), dy.data(), dx_b.data(), g_b.data(),
-                  scratch.data(), n);
-    EXPECT_EQ(g_a, g_b) << "every " << keep_every;
-    EXPECT_EQ(dx_a, dx_b) << "every " << keep_every;
+  // backward must give the same bits with the cache overwritten, on the dense, the sparse
+  // and the direct path alike.
+  for (Conv2d<float> conv :
+       {Conv2d<float>({8, 6, 6}, 4, 3, 1, 1), Conv2d<float>({1, 8, 8}, 32, 5, 1, 2)}) {
+    ASSERT_FALSE(conv.backward_uses_cache());
+    ParamLayout layout;
+    conv.declare(layout, "c");
+    Rng rng(21);
+    const int n = 3;
+    std::vector<float> p(layout.size()), x(size_t(conv.in_size()) * n);
+    for (float& v : p) v = float(rng.uniform(-1, 1));
+    for (float& v : x) v = float(rng.uniform(-1, 1));
+    std::vector<float> y(size_t(conv.out_size()) * n), cache(size_t(conv.cache_size()) * n);
+    std::vector<float> scratch(size_t(conv.scratch_size()) * n);
+    conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
+    for (const int keep_every : {1, 6}) {  // dense dy, then 5 in 6 zero: the sparse path
+      std::vector<float> dy(y.size());
+      for (size_t i = 0; i < dy.size(); ++i)
+        dy[i] = i % keep_every == 0 ? float(rng.uniform(-1, 1)) : 0.f;
+      std::vector<float> g_a(layout.size(), 0.f), g_b(layout.size(), 0.f), dx_a(x.size()),
+          dx_b(x.size());
+      conv.backward(p.data(), x.data(), y.data(), cache.data(), dy.data(), dx_a.data(), g_a.data(),
+                    scratch.data(), n);
+      std::vector<float> garbage(cache.size(), std::numeric_limits<float>::quiet_NaN());
+      conv.backward(p.data(), x.data(), y.data(), garbage.data(), dy.data(), dx_b.data(),
+                    g_b.data(), scratch.data(), n);
+      EXPECT_EQ(g_a, g_b) << "every " << keep_every;
+      EXPECT_EQ(dx_a, dx_b) << "every " << keep_every;
+    }
   }
 }
 
@@ -204,36 +223,46 @@ TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
     ASSERT_NEAR(dx_sparse[i], dx_dense[i] - dx_tiny[i], 1e-12) << "input " << i;
 }
 
-TEST(NnLayers, ConvMatchesDirectConvolution) {
-  // im2col + GEMM against the textbook sum, input and output HWC.
-  const Shape in{2, 5, 5};
-  Conv2d<double> conv(in, 3, 3, 2, 1);
-  ParamLayout layout;
-  conv.declare(layout, "c");
-  Rng rng(3);
-  std::vector<double> p = random_params(layout, rng), x = uniform(in.size(), rng);
-  std::vector<double> y(conv.out_size()), cache(conv.cache_size());
-  conv.forward(p.data(), x.data(), y.data(), cache.data(), 1);
-  const ParamBlock& wb = layout.blocks()[0];
-  const ParamBlock& bb = layout.blocks()[1];
-  const Shape out = conv.out_shape();
-  for (int co = 0; co < 3; ++co) {
-    for (int oy = 0; oy < out.h; ++oy) {
-      for (int ox = 0; ox < out.w; ++ox) {
-        double s = p[bb.offset + co];
-        for (int ky = 0; ky < 3; ++ky) {
-          for (int kx = 0; kx < 3; ++kx) {
-            const int iy = oy * 2 - 1 + ky, ix = ox * 2 - 1 + kx;
-            if (iy < 0 || iy >= in.h || ix < 0 || ix >= in.w) continue;
-            for (int ci = 0; ci < in.c; ++ci) {
-              const int k = (ky * 3 + kx) * in.c + ci;
-              s += p[wb.offset + size_t(k) * 3 + co] * x[(iy * in.w + ix) * in.c + ci];
+TEST(NnLayers, ConvMatchesTheTextbookSum) {
+  // Every path against the textbook sum, input and output HWC: direct plain loops (3
+  // channels), direct register-blocked kernels (16, 32), im2col + GEMM (patch 8x3x3 = 72).
+  struct Case {
+    Shape in;
+    int out_ch, k, stride, pad;
+  };
+  for (const Case& c : {Case{{2, 5, 5}, 3, 3, 2, 1}, Case{{1, 11, 10}, 32, 5, 1, 2},
+                        Case{{3, 9, 8}, 16, 3, 2, 1}, Case{{8, 6, 7}, 4, 3, 1, 1}}) {
+    Conv2d<double> conv(c.in, c.out_ch, c.k, c.stride, c.pad);
+    ParamLayout layout;
+    conv.declare(layout, "c");
+    Rng rng(3);
+    std::vector<double> p = random_params(layout, rng), x = uniform(c.in.size(), rng);
+    std::vector<double> y(conv.out_size()), cache(conv.cache_size());
+    conv.forward(p.data(), x.data(), y.data(), cache.data(), 1);
+    const ParamBlock& wb = layout.blocks()[0];
+    const ParamBlock& bb = layout.blocks()[1];
+    const Shape out = conv.out_shape();
+    double worst = 0;
+    for (int co = 0; co < c.out_ch; ++co) {
+      for (int oy = 0; oy < out.h; ++oy) {
+        for (int ox = 0; ox < out.w; ++ox) {
+          double s = p[bb.offset + co];
+          for (int ky = 0; ky < c.k; ++ky) {
+            for (int kx = 0; kx < c.k; ++kx) {
+              const int iy = oy * c.stride - c.pad + ky, ix = ox * c.stride - c.pad + kx;
+              if (iy < 0 || iy >= c.in.h || ix < 0 || ix >= c.in.w) continue;
+              for (int ci = 0; ci < c.in.c; ++ci) {
+                const int k = (ky * c.k + kx) * c.in.c + ci;
+                s += p[wb.offset + size_t(k) * c.out_ch + co] * x[(iy * c.in.w + ix) * c.in.c + ci];
+              }
             }
           }
+          worst = std::max(worst, std::abs(y[(oy * out.w + ox) * c.out_ch + co] - s));
         }
-        EXPECT_NEAR(y[(oy * out.w + ox) * 3 + co], s, 1e-12);
       }
     }
+    EXPECT_LT(worst, 1e-12) << "in " << c.in.c << "x" << c.in.h << "x" << c.in.w << ", " << c.out_ch
+                            << " channels, direct " << conv.direct();
   }
 }
 
