@@ -125,13 +125,13 @@ void Conv2d<S>::col2im(const S* col, S* dx) const {
 template <typename S>
 int Conv2d<S>::scratch_size() const {
   // Direct: the padded image, its gradient and a dW accumulator (needed once, not per column).
-  return direct() ? 2 * padded_size() + patch_ * out_ch_ : patch_ * positions_;
+  return direct_backward() ? 2 * padded_size() + patch_ * out_ch_ : patch_ * positions_;
 }
 
 template <typename S>
 void Conv2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) const {
-  if (direct()) {
-    direct_forward(params, x, y, cache, n);
+  if (direct_forward()) {
+    forward_direct(params, x, y, cache, n);
     return;
   }
   const size_t col_size = size_t(patch_) * positions_;
@@ -147,8 +147,8 @@ void Conv2d<S>::forward(const S* params, const S* x, S* y, S* cache, int n) cons
 template <typename S>
 void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache, const S* dy,
                          S* dx, S* grads, S* scratch, int n) const {
-  if (direct()) {
-    direct_backward(params, x, dy, dx, grads, scratch, n);
+  if (direct_backward()) {
+    backward_direct(params, x, dy, dx, grads, scratch, n);
     return;
   }
   const size_t cols = size_t(positions_) * n;
@@ -177,7 +177,7 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
 // patch gradient goes straight into dx, so no d_col matrix is written or read. The patch
 // is gathered again from x (one image is small enough to stay in cache) rather than read
 // from the im2col cache, whose size (a rollout's patches) makes that read a trip to memory.
-// (Short patches never get here: they take the direct loops.)
+// (Short patches never get here: they take the direct backward.)
 template <typename S>
 bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
   const size_t need = 2 * size_t(out_ch_) * patch_ + 2 * size_t(patch_);
@@ -237,10 +237,11 @@ void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx,
 // out_ch is a multiple of kLanes, the kernels below keep their sums in registers: blocks of
 // kLanes output channels as fixed-size Eigen arrays (one AVX-512 or two AVX2 vectors of
 // floats), several positions (forward) or patch entries (dW) at a time so that the
-// multiply-adds are independent. Other widths take plain loops.
+// multiply-adds are independent. Other widths take plain loops (only short patches do:
+// longer ones with such widths take im2col + GEMM).
 namespace {
 
-constexpr int kLanes = 16;
+constexpr int kLanes = kConvLanes;
 template <typename S>
 using Lanes = Eigen::Array<S, kLanes, 1>;
 template <typename S>
@@ -270,6 +271,26 @@ void forward_lanes(const ConvRow<S>& cr, const S* w, const S* b, int ox, int cb,
     }
   }
   for (int p = 0; p < P; ++p) LanesMap<S>(y + size_t(ox + p) * cr.oc + cb) = acc[p];
+}
+
+// The last count < 6 positions of a row, in one block.
+template <typename S>
+void forward_lanes_tail(const ConvRow<S>& cr, const S* w, const S* b, int ox, int count, int cb,
+                        S* y) {
+  switch (count) {
+    case 0:
+      return;
+    case 1:
+      return forward_lanes<S, 1>(cr, w, b, ox, cb, y);
+    case 2:
+      return forward_lanes<S, 2>(cr, w, b, ox, cb, y);
+    case 3:
+      return forward_lanes<S, 3>(cr, w, b, ox, cb, y);
+    case 4:
+      return forward_lanes<S, 4>(cr, w, b, ox, cb, y);
+    default:
+      return forward_lanes<S, 5>(cr, w, b, ox, cb, y);
+  }
 }
 
 // dW for patch entries [r0, r0 + R) of kernel row ky and channels [cb, cb + kLanes), summed
@@ -320,7 +341,7 @@ void Conv2d<S>::pad_image(const S* x, S* dst) const {
 }
 
 template <typename S>
-void Conv2d<S>::direct_forward(const S* params, const S* x, S* y, S* xpad, int n) const {
+void Conv2d<S>::forward_direct(const S* params, const S* x, S* y, S* xpad, int n) const {
   const int ho = this->out_shape_.h, wo = this->out_shape_.w, oc = out_ch_;
   const S* w = params + w_;
   const S* b = params + b_;
@@ -341,7 +362,7 @@ void Conv2d<S>::direct_forward(const S* params, const S* x, S* y, S* xpad, int n
           int ox = 0;
           for (; ox + kPositions <= wo; ox += kPositions)
             forward_lanes<S, kPositions>(cr, w, b, ox, cb, yrow);
-          for (; ox < wo; ++ox) forward_lanes<S, 1>(cr, w, b, ox, cb, yrow);
+          forward_lanes_tail(cr, w, b, ox, wo - ox, cb, yrow);
         }
         continue;
       }
@@ -361,7 +382,7 @@ void Conv2d<S>::direct_forward(const S* params, const S* x, S* y, S* xpad, int n
 }
 
 template <typename S>
-void Conv2d<S>::direct_backward(const S* params, const S* x, const S* dy, S* dx, S* grads,
+void Conv2d<S>::backward_direct(const S* params, const S* x, const S* dy, S* dx, S* grads,
                                 S* scratch, int n) const {
   const int ho = this->out_shape_.h, wo = this->out_shape_.w, oc = out_ch_;
   const S* w = params + w_;

@@ -114,24 +114,30 @@ class Layer {
   Shape out_shape_;
 };
 
-// 2-D convolution with square kernel, stride and zero padding. Patches of 64 or more
-// scalars go through im2col + GEMM, and backward walks only the nonzero output gradients
-// when they are sparse (behind maxpool + ReLU). Shorter patches (a first layer's 5x5x1)
-// make a GEMM with a tiny inner dimension, which Eigen runs far below its peak, and an
-// im2col that copies k*k times the image: they take direct loops over a zero-padded copy
-// of the image instead (direct()).
-// The cache is forward's workspace only (the im2col matrix or the padded image): backward
+// 2-D convolution with square kernel, stride and zero padding.
+// Forward: direct loops over a zero-padded copy of the image, with sums of kConvLanes
+// output channels held in registers, when out_ch is a multiple of kConvLanes (every conv
+// of the shipped nets); else im2col + GEMM. The im2col matrix is k*k times the image, and
+// Eigen packs it once more before multiplying: the direct loops copy neither.
+// Backward: patches of kMinGemmPatch or more scalars take GEMMs, or walk only the nonzero
+// output gradients when they are sparse (behind maxpool + ReLU). Shorter patches (a first
+// layer's 5x5x1) would make GEMMs with a tiny inner dimension, which Eigen runs far below
+// its peak: they take direct loops too.
+// The cache is forward's workspace only (the padded image or the im2col matrix): backward
 // gathers what it needs again from x, so a rollout does not keep every step's patches.
 // Weight: out_ch x (k*k*in_ch) column-major, patch index (ky, kx, ci); bias: out_ch.
+inline constexpr int kConvLanes = 16;
+
 template <typename S>
 class Conv2d : public Layer<S> {
  public:
-  // Patches shorter than this take the direct loops.
+  // Patches shorter than this take the direct backward.
   static constexpr int kMinGemmPatch = 64;
   Conv2d(Shape in, int out_channels, int kernel, int stride, int padding);
   const char* kind() const override { return "conv"; }
-  bool direct() const { return patch_ < kMinGemmPatch; }
-  int cache_size() const override { return direct() ? padded_size() : patch_ * positions_; }
+  bool direct_forward() const { return out_ch_ % kConvLanes == 0 || direct_backward(); }
+  bool direct_backward() const { return patch_ < kMinGemmPatch; }
+  int cache_size() const override { return direct_forward() ? padded_size() : patch_ * positions_; }
   int scratch_size() const override;
   bool backward_uses_cache() const override { return false; }
   void declare(ParamLayout& layout, const std::string& prefix) override;
@@ -150,13 +156,13 @@ class Conv2d : public Layer<S> {
   bool use_sparse_backward(const S* dy, int n) const;
   void sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
                        int n) const;
-  // The direct loops (short patches).
+  // The direct loops.
   int padded_w() const { return in_.w + 2 * pad_; }
   int padded_size() const { return in_.c * (in_.h + 2 * pad_) * padded_w(); }
   // x zero-padded by pad_ on every side into dst (padded_size() scalars).
   void pad_image(const S* x, S* dst) const;
-  void direct_forward(const S* params, const S* x, S* y, S* xpad, int n) const;
-  void direct_backward(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
+  void forward_direct(const S* params, const S* x, S* y, S* xpad, int n) const;
+  void backward_direct(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
                        int n) const;
   Shape in_;
   int out_ch_, k_, stride_, pad_, patch_, positions_;

@@ -133,21 +133,29 @@ TEST(NnLayers, ConvStridePaddingGradients) {
   check_layer(conv2, 3, 2);
 }
 
-TEST(NnLayers, ShortPatchConvGradients) {
-  // Patches under 64 scalars take the direct loops; 16 or 32 output channels their
-  // register-blocked kernels (the 3D encoder's first layer: 5x5x1, 32 channels), other
-  // widths the plain loops (ConvStridePaddingGradients above). The layers are small: the
+TEST(NnLayers, DirectConvGradients) {
+  // Patches under 64 scalars take the direct loops both ways; 16 or 32 output channels
+  // their register-blocked kernels (the 3D encoder's first layer: 5x5x1, 32 channels), other
+  // widths the plain loops (ConvStridePaddingGradients above). Longer patches with 16 or 32
+  // channels take the direct forward and the GEMM backward. The layers are small: the
   // rounding of a loss summed over thousands of outputs would swamp the difference quotient.
   Conv2d<double> first({1, 4, 7}, 32, 5, 1, 2);  // rows of 7: one block of 6 positions + 1
-  ASSERT_TRUE(first.direct());
+  ASSERT_TRUE(first.direct_backward());
   check_layer(first, 1, 31);
   check_layer(first, 2, 32, 0.8);  // behind maxpool + ReLU most output gradients are 0
   Conv2d<double> strided({3, 7, 7}, 16, 3, 2, 1);  // the 2D encoder's first layer, onehot
-  ASSERT_TRUE(strided.direct());
+  ASSERT_TRUE(strided.direct_backward());
   check_layer(strided, 2, 33);
   Conv2d<double> unpadded({2, 7, 7}, 16, 4, 1, 0);
   check_layer(unpadded, 1, 34);
-  EXPECT_FALSE(Conv2d<double>({8, 6, 6}, 4, 3, 1, 1).direct());  // 72 scalars: im2col + GEMM
+  // 72 scalars: backward by GEMMs; forward direct if the channels fill the register blocks.
+  EXPECT_FALSE(Conv2d<double>({8, 6, 6}, 4, 3, 1, 1).direct_backward());
+  EXPECT_FALSE(Conv2d<double>({8, 6, 6}, 4, 3, 1, 1).direct_forward());
+  Conv2d<double> wide({8, 6, 7}, 16, 3, 1, 1);
+  EXPECT_TRUE(wide.direct_forward());
+  EXPECT_FALSE(wide.direct_backward());
+  check_layer(wide, 2, 35, 0.85);  // direct forward, sparse backward
+  check_layer(wide, 1, 36);        // direct forward, dense backward
 }
 
 TEST(NnLayers, ConvBackwardDoesNotReadTheCache) {
@@ -224,14 +232,16 @@ TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
 }
 
 TEST(NnLayers, ConvMatchesTheTextbookSum) {
-  // Every path against the textbook sum, input and output HWC: direct plain loops (3
-  // channels), direct register-blocked kernels (16, 32), im2col + GEMM (patch 8x3x3 = 72).
+  // Every forward path against the textbook sum, input and output HWC: direct plain loops
+  // (3 channels), direct register-blocked kernels (16 and 32 channels, short and long
+  // patches), im2col + GEMM (4 channels, patch 8x3x3 = 72).
   struct Case {
     Shape in;
     int out_ch, k, stride, pad;
   };
-  for (const Case& c : {Case{{2, 5, 5}, 3, 3, 2, 1}, Case{{1, 11, 10}, 32, 5, 1, 2},
-                        Case{{3, 9, 8}, 16, 3, 2, 1}, Case{{8, 6, 7}, 4, 3, 1, 1}}) {
+  for (const Case& c :
+       {Case{{2, 5, 5}, 3, 3, 2, 1}, Case{{1, 11, 10}, 32, 5, 1, 2}, Case{{3, 9, 8}, 16, 3, 2, 1},
+        Case{{8, 6, 7}, 4, 3, 1, 1}, Case{{8, 9, 8}, 32, 4, 1, 1}}) {
     Conv2d<double> conv(c.in, c.out_ch, c.k, c.stride, c.pad);
     ParamLayout layout;
     conv.declare(layout, "c");
@@ -262,7 +272,7 @@ TEST(NnLayers, ConvMatchesTheTextbookSum) {
       }
     }
     EXPECT_LT(worst, 1e-12) << "in " << c.in.c << "x" << c.in.h << "x" << c.in.w << ", " << c.out_ch
-                            << " channels, direct " << conv.direct();
+                            << " channels, direct " << conv.direct_forward();
   }
 }
 
