@@ -1,7 +1,7 @@
 # The paper's 3D experiment (section 4.5, figure 4): trackers trained in the DR Room against
 # Ram, against Nav and with AD-VAT, then tested in the DR Room and the three unseen scenes
-# (urban street, snow village, parking lot), 100 episodes each. The full budget takes ~9 h of
-# training on 2 quiet cores (Ram and Nav ~1.7 h each at ~500 env steps/s, AD-VAT ~5 h at ~160)
+# (urban street, snow village, parking lot), 100 episodes each. The full budget takes ~8 h of
+# training on 2 quiet cores (Ram and Nav ~1.7 h each at ~500 env steps/s, AD-VAT ~5 h at ~175)
 # plus ~1 h of testing; run it in pieces, rerunning the same command continues the
 # interrupted run:
 #   advat experiment configs/paper_3d.yaml --workers 2 --time-limit 170 --out runs/paper_3d
