@@ -27,11 +27,27 @@
 
 namespace advat::a3c {
 namespace {
+
 namespace fs = std::filesystem;
 
 // Seed streams: workers' episodes, network init (the session validates on stream 2).
 constexpr uint64_t kWorkerStream = 1, kInitStream = 3;
 static_assert(kValidationSeedStream != kWorkerStream && kValidationSeedStream != kInitStream);
+
+// The squared L2 norm in double, as 8 interleaved partial sums: the same order whatever the
+// vector width, and vectorisable. (Eigen's cast<double>().squaredNorm() ran one scalar
+// dependency chain: 19% of a 2D AD-VAT training's CPU time in perf.)
+double squared_norm(const float* g, size_t n) {
+  constexpr size_t kParts = 8;
+  double part[kParts] = {};
+  size_t i = 0;
+  for (; i + kParts <= n; i += kParts)
+    for (size_t j = 0; j < kParts; ++j) part[j] += double(g[i + j]) * double(g[i + j]);
+  double sum = 0;
+  for (const double p : part) sum += p;
+  for (; i < n; ++i) sum += double(g[i]) * double(g[i]);
+  return sum;
+}
 
 struct LearnerConfig {
   int rollout_steps = 20;
@@ -106,8 +122,8 @@ class A3cLearner : public Learner {
  private:
   TrainingProgress setup(const TrainRun& run);
   void worker_loop(TrainingSession& session, int w);
-  bool update_agent(TrainingSession& session, WorkerAgent& wa, bool done, const Match& match,
-                    int w, int64_t update);
+  bool update_agent(TrainingSession& session, WorkerAgent& wa, bool done, const Match& match, int w,
+                    int64_t update);
   std::unique_ptr<TrainingSnapshot> snapshot() const;
 
   const TrainRun* run_ = nullptr;
@@ -179,9 +195,9 @@ TrainingProgress A3cLearner::setup(const TrainRun& run) {
   for (auto& a : agents_) {
     const AgentCheckpoint* ac = c.find(role_name(a->setup.role));
     if (!ac || ac->params.size() != a->shared->params.size())
-      throw Error(fmt::format(
-          "{}: does not match this run's {} network; resume needs the same config", path,
-          role_name(a->setup.role)));
+      throw Error(
+          fmt::format("{}: does not match this run's {} network; resume needs the same config",
+                      path, role_name(a->setup.role)));
     a->shared->params = ac->params, a->shared->m = ac->m, a->shared->v = ac->v,
     a->shared->vmax = ac->vmax;
     a->shared->step = ac->adam_step;
@@ -246,10 +262,7 @@ bool A3cLearner::update_agent(TrainingSession& session, WorkerAgent& wa, bool do
   std::fill(wa.grads.begin(), wa.grads.end(), 0.f);
   net.backward(wa.local.data(), ro, ro.d_logits(), ro.d_values(), trp ? ro.d_trp() : nullptr,
                wa.grads.data());
-  const double norm2 =
-      Eigen::Map<const Eigen::VectorXf>(wa.grads.data(), Eigen::Index(wa.grads.size()))
-          .cast<double>()
-          .squaredNorm();
+  const double norm2 = squared_norm(wa.grads.data(), wa.grads.size());
   if (!std::isfinite(terms.total) || !std::isfinite(norm2)) {
     session.fail(fmt::format(
         "the {}'s {} became {} at global update {} (worker {}); stopped. The last "
@@ -343,7 +356,8 @@ void A3cLearner::train(const TrainRun& run) {
                                    target_->setup.spec.tracker_aware, target_->setup.spec.trp)
                      : fmt::format("; target: {} (scripted)", run.train.agent.target.name));
   const Role validated = validated_role(run);
-  TrainingSession session(run, [this] { return snapshot(); }, validated);
+  TrainingSession session(
+      run, [this] { return snapshot(); }, validated);
   session.resume_from(progress);
   session.run_workers([this, &session](int w) { worker_loop(session, w); });
 }
