@@ -15,29 +15,38 @@
 namespace advat {
 namespace fs = std::filesystem;
 
-const std::vector<std::string>& metrics_columns() {
-  static const std::vector<std::string> columns = {
-      "global_updates",  "env_steps",          "wall_seconds",   "train_tracker_return",
-      "train_target_return", "train_episodes", "val_ar_mean",    "val_ar_std",
-      "val_el_mean",     "val_el_std",         "val_success_rate", "target_trp_loss",
-      "tracker_entropy", "tracker_value_loss", "target_entropy", "target_value_loss",
-      "physics_warnings", "best"};
-  return columns;
-}
-
 namespace {
 
-// The columns a learner may fill with add_statistic (the others are the session's own).
-bool is_learner_statistic(const std::string& column) {
+// The columns a learner may fill with add_statistic; the others are the session's own.
+const std::vector<std::string>& learner_statistic_columns() {
   static const std::vector<std::string> names = {"target_trp_loss", "tracker_entropy",
                                                  "tracker_value_loss", "target_entropy",
                                                  "target_value_loss"};
+  return names;
+}
+
+bool is_learner_statistic(const std::string& column) {
+  const std::vector<std::string>& names = learner_statistic_columns();
   return std::find(names.begin(), names.end(), column) != names.end();
 }
 
 double mean_or_nan(const RunningStat& s) { return s.count() ? s.mean() : NAN; }
 
 }  // namespace
+
+const std::vector<std::string>& metrics_columns() {
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> c = {"global_updates",       "env_steps",           "wall_seconds",
+                                  "train_tracker_return", "train_target_return", "train_episodes",
+                                  "val_ar_mean",          "val_ar_std",          "val_el_mean",
+                                  "val_el_std",           "val_success_rate"};
+    const std::vector<std::string>& learner = learner_statistic_columns();
+    c.insert(c.end(), learner.begin(), learner.end());
+    c.insert(c.end(), {"physics_warnings", "best"});
+    return c;
+  }();
+  return columns;
+}
 
 std::unique_ptr<Policy> TrainingSnapshot::target_policy() const {
   throw Error("this learner's snapshots hold no learned target to validate");
@@ -184,9 +193,9 @@ void TrainingSession::progress_line(bool final) {
                                                         last_val_ar_.load(), last_val_el_.load())
                                           : "val AR -   EL -  ";
   const std::string line = fmt::format(
-      "updates {:>8}/{} ({:3.0f}%)  env steps {:>10}  {:>7.0f} steps/s  {}  ETA {:.0f}s", u,
-      budget, 100.0 * double(u) / double(budget), env_steps_.load(),
-      secs > 0 ? double(steps) / secs : 0.0, val, final ? 0.0 : eta);
+      "updates {:>8}/{} ({:3.0f}%)  env steps {:>10}  {:>7.0f} steps/s  {}  ETA {:.0f}s", u, budget,
+      100.0 * double(u) / double(budget), env_steps_.load(), secs > 0 ? double(steps) / secs : 0.0,
+      val, final ? 0.0 : eta);
   if (tty_)
     std::fprintf(stderr, "\r%s%s", line.c_str(), final ? "\n" : "");
   else
