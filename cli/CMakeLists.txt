@@ -4,7 +4,6 @@ add_executable(advat exploit_command.cc main.cc run_commands.cc render_frames.cc
 target_link_libraries(advat PRIVATE advat_core advat_analysis CLI11::CLI11)
 advat_link_all_plugins(advat)
 set_target_properties(advat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-target_compile_definitions(advat PRIVATE ADVAT_VERSION="${PROJECT_VERSION}")
 # MPI is optional: with it, `mpirun -n N advat experiment` splits a sweep over the ranks.
 find_package(MPI COMPONENTS C)
 if(MPI_C_FOUND)

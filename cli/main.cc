@@ -1,12 +1,11 @@
 // advat: command-line front end. Every user error ends as one line on stderr and exit code 2.
 // A training stopped early and cleanly (resumable) exits 130 after Ctrl-C / SIGTERM and 4
 // after --time-limit.
+#include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <signal.h>
 #include <unistd.h>
 #include <yaml-cpp/exceptions.h>
-
-#include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -14,6 +13,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "advat/build.h"
 #include "advat/error.h"
 #include "advat/learner.h"
 #include "advat/plugin.h"
@@ -95,7 +95,9 @@ CLI::Validator positive_number() {
 int main(int argc, char** argv) {
   using namespace advat::cli;
   CLI::App app{"advat: partially observable tracker/target games (AD-VAT, ICLR 2019)"};
-  app.set_version_flag("--version", fmt::format("advat {} ({})", ADVAT_VERSION, ADVAT_ISA_LEVEL));
+  const advat::BuildInfo build = advat::build_info();
+  app.set_version_flag(
+      "--version", fmt::format("advat {} (commit {}, {})", build.version, build.commit, build.isa));
   app.require_subcommand(1);
   // Options the subcommands do not know fall through to here, so that --plugin may stand
   // before or after the subcommand.
@@ -236,7 +238,7 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help
-    const auto parsed = app.get_subcommands();  // point at the help of the command in use
+    const auto parsed = app.get_subcommands();       // point at the help of the command in use
     const std::string help =
         parsed.empty() ? "advat --help" : "advat " + parsed.front()->get_name() + " --help";
     std::fprintf(stderr, "advat: error: %s (see %s)\n", e.what(), help.c_str());

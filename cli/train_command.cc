@@ -43,6 +43,25 @@ void load_command(TrainOptions& o) {
   o.out = o.resume;
 }
 
+// A run continued by another build (commit or instruction-set level) computes differently
+// from there on: say so, naming both, before resolved.yaml records the new one.
+void warn_if_built_differently(const std::string& out, const YAML::Node& resolved) {
+  const fs::path path = fs::path(out) / "resolved.yaml";
+  if (!fs::exists(path)) return;
+  const YAML::Node before = YAML::LoadFile(path.string())["build"];
+  const YAML::Node now = resolved["build"];
+  auto text = [](const YAML::Node& build, const char* key) {
+    return build && build[key] ? build[key].as<std::string>() : std::string("unrecorded");
+  };
+  if (text(before, "commit") == text(now, "commit") && text(before, "isa") == text(now, "isa"))
+    return;
+  fmt::print(stderr,
+             "advat: warning: {} was trained so far by advat commit {} ({}); this is commit {} "
+             "({}): from here on its numbers come from another build\n",
+             out, text(before, "commit"), text(before, "isa"), text(now, "commit"),
+             text(now, "isa"));
+}
+
 }  // namespace
 
 TrainRun run_train_only(TrainOptions o) {
@@ -69,6 +88,7 @@ TrainRun run_train_only(TrainOptions o) {
   }
   make_dirs(o.out);
   if (!run.resume) save_command(o);
+  if (run.resume) warn_if_built_differently(o.out, run.resolved);
   {
     YAML::Emitter e;
     e << run.resolved;

@@ -1,4 +1,5 @@
 add_library(advat_core SHARED
+  src/build.cc
   src/error.cc
   src/rng.cc
   src/params.cc
@@ -23,6 +24,16 @@ target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(advat_core PUBLIC yaml-cpp Threads::Threads
                                         $<BUILD_INTERFACE:fmt::fmt> $<BUILD_INTERFACE:Eigen3::Eigen>
                                  PRIVATE PNG::PNG ${CMAKE_DL_LIBS} PkgConfig::NLOPT)
+# Which build made a run (resolved.yaml's build: block): the version, and the git commit,
+# refreshed at every build rather than at configure time so that it cannot go stale.
+set(advat_build_info_h ${CMAKE_CURRENT_BINARY_DIR}/generated/advat_build_info.h)
+add_custom_target(advat_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${PROJECT_SOURCE_DIR} -DOUT=${advat_build_info_h}
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_build_info.cmake
+  BYPRODUCTS ${advat_build_info_h} VERBATIM)
+add_dependencies(advat_core advat_build_info)
+target_include_directories(advat_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(advat_core PRIVATE ADVAT_VERSION="${PROJECT_VERSION}")
 # A shared library, so that a plugin loaded with dlopen finds every core symbol (and the one
 # registry) whatever the executable itself happens to use.
 set_target_properties(advat_core PROPERTIES OUTPUT_NAME advat)

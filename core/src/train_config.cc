@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 
+#include "advat/build.h"
 #include "advat/error.h"
 #include "advat/learner.h"
 #include "advat/registry.h"
@@ -55,8 +56,8 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   ConfigDoc doc = ConfigDoc::load_file(path);
   std::map<std::string, bool> file_had;
   for (const char* block : {"validation", "test"})
-    file_had[block] = doc.root().IsMap() && doc.root()[block].IsDefined() &&
-                      !doc.root()[block].IsNull();
+    file_had[block] =
+        doc.root().IsMap() && doc.root()[block].IsDefined() && !doc.root()[block].IsNull();
   std::vector<std::string> scenario_overrides;
   for (const auto& o : overrides)
     if (goes_to_config(o))
@@ -72,14 +73,15 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
     if (!file_had[block])
       for (const auto& o : overrides)
         if (o.rfind(std::string(block) + ".", 0) == 0)
-          throw Error(fmt::format("command line '{}': {} has no '{}' block to override; add "
-                                  "one to the config first",
-                                  o, path, block));
+          throw Error(
+              fmt::format("command line '{}': {} has no '{}' block to override; add "
+                          "one to the config first",
+                          o, path, block));
   TrainRun run;
   run.config_path = path;
-  run.train = load_scenario(
-      resolve_relative(path, scalar_string(doc, root["scenario"], "scenario", "a scenario file path")),
-      scenario_overrides);
+  run.train = load_scenario(resolve_relative(path, scalar_string(doc, root["scenario"], "scenario",
+                                                                 "a scenario file path")),
+                            scenario_overrides);
 
   const YAML::Node learner = root["learner"];
   const auto& learners = Registry::global().learners;
@@ -162,9 +164,12 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   r["validation"]["opponent"] = v.get_string("opponent");
   for (const auto& t : run.test) r["test"]["scenarios"].push_back(t.source);
   r["test"]["episodes"] = run.test_episodes;
-  // What the numbers also depend on: one-worker training is bit-reproducible only for the
-  // same instruction-set level.
-  r["build"]["isa"] = ADVAT_ISA_LEVEL;
+  // What the numbers also depend on: training is bit-reproducible only for the same
+  // commit and instruction-set level.
+  const BuildInfo b = build_info();
+  r["build"]["version"] = b.version;
+  r["build"]["commit"] = b.commit;
+  r["build"]["isa"] = b.isa;
   run.resolved = r;
   return run;
 }

@@ -2,6 +2,7 @@
 // on stderr that names the problem; the happy paths write the files the docs promise.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -21,7 +22,6 @@ using namespace advat::e2e;
 Result advat(const std::string& args) { return run_advat(args, scratch()); }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
-
 
 // A user error: exit 2, exactly one line on stderr, containing every fragment.
 void expect_user_error(const Result& r, const std::vector<std::string>& fragments) {
@@ -294,13 +294,52 @@ TEST(Cli, TimeLimitStopsTrainingCleanly) {
                     4, "time limit", run);
 }
 
+TEST(Cli, RunsRecordTheirBuildAndAResumeByAnotherSaysSo) {
+  const Result version = advat("--version");
+  ASSERT_EQ(version.code, 0) << version.err;
+  const std::string tag = "(commit ";
+  const size_t at = version.out.find(tag);
+  ASSERT_NE(at, std::string::npos) << version.out;
+  const std::string commit =
+      version.out.substr(at + tag.size(), version.out.find(',', at) - at - tag.size());
+  ASSERT_FALSE(commit.empty());
+
+  const fs::path run = scratch() / "build_record";
+  const std::string train =
+      "train configs/quick_2d.yaml learner.global_updates=100000000 "
+      "--time-limit 0.02 --out " +
+      run.string();
+  ASSERT_EQ(advat(train + " --overwrite").code, 4);
+  const fs::path resolved = run / "resolved.yaml";
+  YAML::Node r = YAML::LoadFile(resolved.string());
+  EXPECT_EQ(r["build"]["commit"].as<std::string>(), commit);
+  EXPECT_FALSE(r["build"]["isa"].as<std::string>().empty());
+  EXPECT_FALSE(r["build"]["version"].as<std::string>().empty());
+
+  // The same build resumes silently; another one is named.
+  const std::string resume = "train --resume " + run.string() + " --time-limit 0.02";
+  Result same = advat(resume);
+  EXPECT_EQ(same.code, 4) << same.err;
+  EXPECT_EQ(same.err.find("warning"), std::string::npos) << same.err;
+  r["build"]["commit"] = "0123456789ab";
+  {
+    std::ofstream f(resolved);
+    f << r;
+  }
+  Result other = advat(resume);
+  EXPECT_EQ(other.code, 4) << other.err;
+  EXPECT_NE(other.err.find("trained so far by advat commit 0123456789ab"), std::string::npos)
+      << other.err;
+  EXPECT_NE(other.err.find("this is commit " + commit), std::string::npos) << other.err;
+  EXPECT_EQ(YAML::LoadFile(resolved.string())["build"]["commit"].as<std::string>(), commit);
+}
+
 TEST(Cli, InterruptStopsTrainingCleanly) {
   const fs::path run = scratch() / "interrupted";
   expect_clean_stop(advat("train configs/quick_2d.yaml learner.global_updates=100000000 --out " +
                           run.string() + " & pid=$!; sleep 2; kill -INT $pid; wait $pid"),
                     130, "interrupted", run);
 }
-
 
 // A learner registered from a shared library (tests/e2e/bandit_learner.cc), not compiled into
 // advat, goes through everything the built-in one does: train with a test phase, eval of
@@ -330,9 +369,9 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   EXPECT_EQ(test[1][3], "run") << "the trained tracker is labelled with the run's name";
 
   const std::string ckpt = (run / "best.ckpt").string();
-  Result e = advat("--plugin " + std::string(BANDIT_PLUGIN) + " eval " + block_nav +
-                   " tracker.checkpoint=" + ckpt + " --episodes 2 --out " +
-                   (dir / "eval").string());
+  Result e =
+      advat("--plugin " + std::string(BANDIT_PLUGIN) + " eval " + block_nav +
+            " tracker.checkpoint=" + ckpt + " --episodes 2 --out " + (dir / "eval").string());
   ASSERT_EQ(e.code, 0) << e.err;
   EXPECT_EQ(advat::read_csv((dir / "eval" / "eval.csv").string())[1][3], "bandit");
   expect_user_error(advat("eval " + block_nav + " tracker.checkpoint=" + ckpt + " --out " +
@@ -363,8 +402,7 @@ TEST(Cli, CommandLineErrorsAreOneLineAndExitTwo) {
   expect_user_error(advat("frobnicate"), {"frobnicate"});
   expect_user_error(advat(""), {"subcommand"});
   expect_user_error(advat("train configs/quick_2d.yaml --workers 0"), {"--workers", "at least 1"});
-  expect_user_error(advat("train configs/quick_2d.yaml --time-limit -3"),
-                    {"--time-limit", "-3"});
+  expect_user_error(advat("train configs/quick_2d.yaml --time-limit -3"), {"--time-limit", "-3"});
   EXPECT_EQ(advat("eval --help").code, 0);
 }
 
