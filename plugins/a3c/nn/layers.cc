@@ -125,7 +125,9 @@ void Conv2d<S>::col2im(const S* col, S* dx) const {
 template <typename S>
 int Conv2d<S>::scratch_size() const {
   // Direct: the padded image, its gradient and a dW accumulator (needed once, not per column).
-  return direct_backward() ? 2 * padded_size() + patch_ * out_ch_ : patch_ * positions_;
+  // Else the dense backward's patches, or the sparse one's buffers if more (small images).
+  if (direct_backward()) return 2 * padded_size() + patch_ * out_ch_;
+  return int(std::max(size_t(patch_) * positions_, sparse_scratch_size()));
 }
 
 template <typename S>
@@ -170,18 +172,31 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
   for (int j = 0; j < n; ++j) col2im(scratch + j * col_size, dx + size_t(j) * in_.size());
 }
 
+// Sums of kLanes scalars held in registers by the kernels below: fixed-size Eigen arrays,
+// one AVX-512 or two AVX2 vectors of floats.
+namespace {
+
+constexpr int kLanes = kConvLanes;
+template <typename S>
+using Lanes = Eigen::Array<S, kLanes, 1>;
+template <typename S>
+using LanesMap = Eigen::Map<Lanes<S>>;
+template <typename S>
+using CLanesMap = Eigen::Map<const Lanes<S>>;
+
+}  // namespace
+
 // Behind max pooling and a ReLU, at most a quarter (typically an eighth) of the conv
-// outputs get a gradient. Then the two products of backward are cheaper as one pass over the
-// nonzeros: for each nonzero g at (channel c, position p), dW[c] += g * col[p] and the
-// patch gradient of p += g * W[c], both contiguous runs of patch_ scalars; each position's
-// patch gradient goes straight into dx, so no d_col matrix is written or read. The patch
-// is gathered again from x (one image is small enough to stay in cache) rather than read
-// from the im2col cache, whose size (a rollout's patches) makes that read a trip to memory.
+// outputs get a gradient. Then the two products of backward are cheaper as passes over the
+// nonzeros alone: dW row c gets the patches of channel c's nonzeros, each scaled by its g,
+// and each position's patch gradient is its nonzeros' weight rows, scaled likewise.
+// Each pass works on one kernel row at a time (k * in_ch scalars, contiguous in the padded
+// HWC image and in a row-major W) and sums up to 6 x kLanes of it in registers over a whole
+// list of nonzeros. A pass over whole 800-scalar patch rows instead streams W and dW (100 KB
+// each for 32 x 5x5x32) from L2 at every nonzero, and ran at a fifth of this speed.
 // (Short patches never get here: they take the direct backward.)
 template <typename S>
 bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
-  const size_t need = 2 * size_t(out_ch_) * patch_ + 2 * size_t(patch_);
-  if (need > size_t(scratch_size()) * n) return false;
   const size_t total = size_t(out_ch_) * positions_ * n;
   size_t nonzero = 0;
   for (size_t i = 0; i < total; ++i) nonzero += dy[i] != S(0);
@@ -189,43 +204,166 @@ bool Conv2d<S>::use_sparse_backward(const S* dy, int n) const {
 }
 
 template <typename S>
+size_t Conv2d<S>::sparse_scratch_size() const {
+  return 2 * size_t(out_ch_) * patch_ + 2 * size_t(padded_size());
+}
+
+namespace {
+
+// One image's nonzero output gradients, listed by position and, sorted stably by channel,
+// by channel.
+template <typename S>
+struct Nonzeros {
+  // Position p's channels and values: entries [at_position[p], at_position[p + 1]).
+  std::vector<int> at_position, channel;
+  std::vector<S> position_g;
+  // Channel c's positions and values, positions ascending: [at_channel[c], at_channel[c + 1]).
+  std::vector<int> at_channel, position;
+  std::vector<S> channel_g;
+
+  // g: positions x channels, channels fastest.
+  void gather(const S* __restrict g, int positions, int channels) {
+    at_position.resize(positions + 1);
+    const size_t room = size_t(positions) * channels;
+    if (channel.size() < room) channel.resize(room), position_g.resize(room);
+    int* __restrict ch = channel.data();
+    S* __restrict pg = position_g.data();
+    int n = 0;
+    for (int p = 0; p < positions; ++p, g += channels) {
+      at_position[p] = n;
+      for (int c = 0; c < channels; ++c) {  // branch-free: write the slot, keep it if nonzero
+        ch[n] = c;
+        pg[n] = g[c];
+        n += g[c] != S(0);
+      }
+    }
+    at_position[positions] = n;
+    at_channel.assign(channels + 1, 0);
+    for (int e = 0; e < n; ++e) ++at_channel[ch[e] + 1];
+    for (int c = 0; c < channels; ++c) at_channel[c + 1] += at_channel[c];
+    position.resize(n);
+    channel_g.resize(n);
+    std::vector<int>& next = cursor;
+    next.assign(at_channel.begin(), at_channel.end() - 1);
+    for (int p = 0; p < positions; ++p)
+      for (int e = at_position[p]; e < at_position[p + 1]; ++e) {
+        const int slot = next[ch[e]]++;
+        position[slot] = p;
+        channel_g[slot] = pg[e];
+      }
+  }
+
+ private:
+  std::vector<int> cursor;
+};
+
+// dst[0, R * kLanes) += sum over entries e of g[e] * (base + index[e] * scale)[0, R * kLanes),
+// the sum held in registers.
+template <typename S, int R>
+void add_scaled_sum_lanes(const S* base, const int* index, size_t scale, const S* g, int count,
+                          S* dst) {
+  Lanes<S> acc[R];
+  for (int i = 0; i < R; ++i) acc[i].setZero();
+  for (int e = 0; e < count; ++e) {
+    const S* src = base + index[e] * scale;
+    for (int i = 0; i < R; ++i) acc[i] += g[e] * CLanesMap<S>(src + i * kLanes);
+  }
+  for (int i = 0; i < R; ++i) LanesMap<S>(dst + i * kLanes) += acc[i];
+}
+
+// The same over len scalars: 6 x kLanes at a time (their sums and one operand fit AVX2's 16
+// vector registers), then a scalar tail.
+template <typename S>
+void add_scaled_sum(const S* base, const int* index, size_t scale, const S* g, int count, int len,
+                    S* dst) {
+  if (count == 0) return;
+  int r = 0;
+  for (; r + kLanes <= len; r += 6 * kLanes) {
+    const S* b = base + r;
+    switch (std::min(6, (len - r) / kLanes)) {
+      case 1:
+        add_scaled_sum_lanes<S, 1>(b, index, scale, g, count, dst + r);
+        break;
+      case 2:
+        add_scaled_sum_lanes<S, 2>(b, index, scale, g, count, dst + r);
+        break;
+      case 3:
+        add_scaled_sum_lanes<S, 3>(b, index, scale, g, count, dst + r);
+        break;
+      case 4:
+        add_scaled_sum_lanes<S, 4>(b, index, scale, g, count, dst + r);
+        break;
+      case 5:
+        add_scaled_sum_lanes<S, 5>(b, index, scale, g, count, dst + r);
+        break;
+      default:
+        add_scaled_sum_lanes<S, 6>(b, index, scale, g, count, dst + r);
+        break;
+    }
+  }
+  for (r = len / kLanes * kLanes; r < len; ++r) {
+    S s = 0;
+    for (int e = 0; e < count; ++e) s += g[e] * base[index[e] * scale + r];
+    dst[r] += s;
+  }
+}
+
+}  // namespace
+
+template <typename S>
 void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads,
                                 S* scratch, int n) const {
   using RowMat = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, one
-  // patch gradient and one patch.
+  // Scratch: W and dW with one contiguous row of patch_ scalars per output channel, the
+  // padded image and its gradient.
   S* w_rows = scratch;
   S* dw_rows = w_rows + size_t(out_ch_) * patch_;
-  S* d_patch = dw_rows + size_t(out_ch_) * patch_;
-  S* patch_buf = d_patch + patch_;
+  S* xpad = dw_rows + size_t(out_ch_) * patch_;
+  S* dxpad = xpad + padded_size();
   Eigen::Map<RowMat>(w_rows, out_ch_, patch_) = CMatMap<S>(params + w_, out_ch_, patch_);
   std::fill(dw_rows, dw_rows + size_t(out_ch_) * patch_, S(0));
-  VecMap<S> db(grads + b_, out_ch_);
-  const int wo = this->out_shape_.w;
+  S* db = grads + b_;
+  const int wo = this->out_shape_.w, oc = out_ch_, run = k_ * in_.c;
+  const int line = padded_w() * in_.c;  // scalars per padded image row
+  // The top-left of position p's patch in the padded image.
+  auto origin = [&](int p) {
+    return size_t(p / wo) * stride_ * line + size_t(p % wo) * stride_ * in_.c;
+  };
+  thread_local Nonzeros<S> nz;
   for (int j = 0; j < n; ++j) {
-    const S* xj = x + size_t(j) * in_.size();
-    S* dxj = dx ? dx + size_t(j) * in_.size() : nullptr;
-    if (dxj) std::fill(dxj, dxj + in_.size(), S(0));
-    for (int p = 0; p < positions_; ++p) {
-      const size_t column = size_t(j) * positions_ + p;
-      const S* g = dy + column * out_ch_;
-      if (std::all_of(g, g + out_ch_, [](S v) { return v == S(0); })) continue;
-      patch_at(xj, p / wo, p % wo, patch_buf);
-      CVecMap<S> patch(patch_buf, patch_);
-      VecMap<S> dp(d_patch, patch_);
-      bool any = false;
-      for (int c = 0; c < out_ch_; ++c) {
-        if (g[c] == S(0)) continue;
-        db[c] += g[c];
-        VecMap<S>(dw_rows + size_t(c) * patch_, patch_) += g[c] * patch;
-        if (!dxj) continue;
-        if (any)
-          dp += g[c] * CVecMap<S>(w_rows + size_t(c) * patch_, patch_);
-        else
-          dp = g[c] * CVecMap<S>(w_rows + size_t(c) * patch_, patch_);
-        any = true;
+    const S* gj = dy + size_t(j) * positions_ * oc;
+    for (int p = 0; p < positions_; ++p)  // each bias sums in position order
+      for (int c = 0; c < oc; ++c) db[c] += gj[size_t(p) * oc + c];
+    nz.gather(gj, positions_, oc);
+    const S* img = x + size_t(j) * in_.size();
+    if (pad_ > 0) {
+      pad_image(img, xpad);
+      img = xpad;
+    }
+    // The patches' origins, once per image rather than once per kernel row.
+    thread_local std::vector<int> origins;
+    origins.resize(nz.position.size());
+    for (size_t e = 0; e < origins.size(); ++e) origins[e] = int(origin(nz.position[e]));
+    for (int c = 0; c < oc; ++c) {
+      const int b = nz.at_channel[c], count = nz.at_channel[c + 1] - b;
+      for (int ky = 0; ky < k_; ++ky)
+        add_scaled_sum(img + ky * line, &origins[b], 1, &nz.channel_g[b], count, run,
+                       dw_rows + size_t(c) * patch_ + ky * run);
+    }
+    if (!dx) continue;
+    std::fill(dxpad, dxpad + padded_size(), S(0));
+    // Kernel row outermost, so that its slice of W stays in L1 over all positions.
+    for (int ky = 0; ky < k_; ++ky)
+      for (int p = 0; p < positions_; ++p) {
+        const int b = nz.at_position[p], count = nz.at_position[p + 1] - b;
+        add_scaled_sum(w_rows + ky * run, &nz.channel[b], patch_, &nz.position_g[b], count, run,
+                       dxpad + origin(p) + ky * line);
       }
-      if (any) add_patch(d_patch, p / wo, p % wo, dxj);
+    S* dxj = dx + size_t(j) * in_.size();
+    const size_t width = size_t(in_.w) * in_.c;
+    for (int iy = 0; iy < in_.h; ++iy) {
+      const S* src = dxpad + (size_t(iy + pad_) * padded_w() + pad_) * in_.c;
+      std::copy(src, src + width, dxj + iy * width);
     }
   }
   MatMap<S>(grads + w_, out_ch_, patch_) += Eigen::Map<const RowMat>(dw_rows, out_ch_, patch_);
@@ -240,14 +378,6 @@ void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx,
 // multiply-adds are independent. Other widths take plain loops (only short patches do:
 // longer ones with such widths take im2col + GEMM).
 namespace {
-
-constexpr int kLanes = kConvLanes;
-template <typename S>
-using Lanes = Eigen::Array<S, kLanes, 1>;
-template <typename S>
-using LanesMap = Eigen::Map<Lanes<S>>;
-template <typename S>
-using CLanesMap = Eigen::Map<const Lanes<S>>;
 
 template <typename S>
 struct ConvRow {

@@ -154,6 +154,7 @@ class Conv2d : public Layer<S> {
   // Adds one output position's patch gradient into dx (one column of col2im).
   void add_patch(const S* patch, int oy, int ox, S* dx) const;
   bool use_sparse_backward(const S* dy, int n) const;
+  size_t sparse_scratch_size() const;
   void sparse_backward(const S* params, const S* x, const S* dy, S* dx, S* grads, S* scratch,
                        int n) const;
   // The direct loops.

@@ -200,6 +200,10 @@ TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
   check_layer(conv, 2, 12, 0.0);
   Conv2d<double> strided({8, 9, 9}, 5, 4, 2, 1);
   check_layer(strided, 2, 13, 0.9);
+  // Kernel rows of 5x32 = 160 scalars: register blocks of 6 and 4 lanes, as in the 3D
+  // encoder's second conv.
+  Conv2d<double> deep({32, 5, 6}, 16, 5, 1, 1);
+  check_layer(deep, 2, 15, 0.9);
 
   ParamLayout layout;
   conv.declare(layout, "c");
