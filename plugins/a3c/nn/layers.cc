@@ -387,41 +387,58 @@ struct ConvRow {
   int k, run, oc;  // kernel size, k * in_ch, output channels
 };
 
-// Outputs of P adjacent positions starting at ox, channels [cb, cb + kLanes).
-template <typename S, int P>
+// Outputs of P adjacent positions starting at ox, channels [cb, cb + B * kLanes).
+template <typename S, int P, int B>
 void forward_lanes(const ConvRow<S>& cr, const S* w, const S* b, int ox, int cb, S* y) {
-  Lanes<S> acc[P];
-  for (int p = 0; p < P; ++p) acc[p] = CLanesMap<S>(b + cb);
+  Lanes<S> acc[B][P];
+  for (int c = 0; c < B; ++c)
+    for (int p = 0; p < P; ++p) acc[c][p] = CLanesMap<S>(b + cb + c * kLanes);
   for (int ky = 0; ky < cr.k; ++ky) {
     const S* row = cr.img + ky * cr.line + size_t(ox) * cr.step;
     const S* wk = w + size_t(ky) * cr.run * cr.oc + cb;
     for (int r = 0; r < cr.run; ++r) {
-      const Lanes<S> wv = CLanesMap<S>(wk + size_t(r) * cr.oc);
-      for (int p = 0; p < P; ++p) acc[p] += row[p * cr.step + r] * wv;
+      Lanes<S> wv[B];
+      for (int c = 0; c < B; ++c) wv[c] = CLanesMap<S>(wk + size_t(r) * cr.oc + c * kLanes);
+      for (int p = 0; p < P; ++p) {
+        const S v = row[p * cr.step + r];
+        for (int c = 0; c < B; ++c) acc[c][p] += v * wv[c];
+      }
     }
   }
-  for (int p = 0; p < P; ++p) LanesMap<S>(y + size_t(ox + p) * cr.oc + cb) = acc[p];
+  for (int c = 0; c < B; ++c)
+    for (int p = 0; p < P; ++p)
+      LanesMap<S>(y + size_t(ox + p) * cr.oc + cb + c * kLanes) = acc[c][p];
 }
 
-// The last count < 6 positions of a row, in one block.
-template <typename S>
-void forward_lanes_tail(const ConvRow<S>& cr, const S* w, const S* b, int ox, int count, int cb,
-                        S* y) {
-  switch (count) {
+// One output row, channels [cb, cb + B * kLanes): 6 positions at a time, then the rest.
+template <typename S, int B>
+void forward_row_lanes(const ConvRow<S>& cr, const S* w, const S* b, int wo, int cb, S* y) {
+  int ox = 0;
+  for (; ox + 6 <= wo; ox += 6) forward_lanes<S, 6, B>(cr, w, b, ox, cb, y);
+  switch (wo - ox) {
     case 0:
       return;
     case 1:
-      return forward_lanes<S, 1>(cr, w, b, ox, cb, y);
+      return forward_lanes<S, 1, B>(cr, w, b, ox, cb, y);
     case 2:
-      return forward_lanes<S, 2>(cr, w, b, ox, cb, y);
+      return forward_lanes<S, 2, B>(cr, w, b, ox, cb, y);
     case 3:
-      return forward_lanes<S, 3>(cr, w, b, ox, cb, y);
+      return forward_lanes<S, 3, B>(cr, w, b, ox, cb, y);
     case 4:
-      return forward_lanes<S, 4>(cr, w, b, ox, cb, y);
+      return forward_lanes<S, 4, B>(cr, w, b, ox, cb, y);
     default:
-      return forward_lanes<S, 5>(cr, w, b, ox, cb, y);
+      return forward_lanes<S, 5, B>(cr, w, b, ox, cb, y);
   }
 }
+
+// Channel blocks per pass of forward: with AVX-512's 32 vector registers, two blocks of 6
+// positions (12 sums) share each broadcast input, so that loads no longer outnumber the
+// multiply-adds. AVX2's 16 registers hold one block.
+#ifdef __AVX512F__
+constexpr int kForwardBlocks = 2;
+#else
+constexpr int kForwardBlocks = 1;
+#endif
 
 // dW for patch entries [r0, r0 + R) of kernel row ky and channels [cb, cb + kLanes), summed
 // over the row's wo positions. g is the row's output gradient (wo x oc).
@@ -475,7 +492,6 @@ void Conv2d<S>::forward_direct(const S* params, const S* x, S* y, S* xpad, int n
   const int ho = this->out_shape_.h, wo = this->out_shape_.w, oc = out_ch_;
   const S* w = params + w_;
   const S* b = params + b_;
-  constexpr int kPositions = 6;  // independent sums per weight load
   for (int j = 0; j < n; ++j) {
     const S* img = x + size_t(j) * in_.size();
     if (pad_ > 0) {
@@ -487,13 +503,13 @@ void Conv2d<S>::forward_direct(const S* params, const S* x, S* y, S* xpad, int n
     for (int oy = 0; oy < ho; ++oy) {
       cr.img = img + size_t(oy) * stride_ * cr.line;
       S* yrow = yj + size_t(oy) * wo * oc;
+      if (oc % (kForwardBlocks * kLanes) == 0) {
+        for (int cb = 0; cb < oc; cb += kForwardBlocks * kLanes)
+          forward_row_lanes<S, kForwardBlocks>(cr, w, b, wo, cb, yrow);
+        continue;
+      }
       if (oc % kLanes == 0) {
-        for (int cb = 0; cb < oc; cb += kLanes) {
-          int ox = 0;
-          for (; ox + kPositions <= wo; ox += kPositions)
-            forward_lanes<S, kPositions>(cr, w, b, ox, cb, yrow);
-          forward_lanes_tail(cr, w, b, ox, wo - ox, cb, yrow);
-        }
+        for (int cb = 0; cb < oc; cb += kLanes) forward_row_lanes<S, 1>(cr, w, b, wo, cb, yrow);
         continue;
       }
       for (int ox = 0; ox < wo; ++ox) {
