@@ -124,8 +124,8 @@ void Conv2d<S>::col2im(const S* col, S* dx) const {
 
 template <typename S>
 int Conv2d<S>::scratch_size() const {
-  // Direct: the padded image, its gradient and a dW accumulator (needed once, not per column).
-  // Else the dense backward's patches, or the sparse one's buffers if more (small images).
+  // Direct: the padded image, its gradient and a dW accumulator. Else one image's patches
+  // (the dense backward goes image by image), or the sparse one's buffers if more.
   if (direct_backward()) return 2 * padded_size() + patch_ * out_ch_;
   return int(std::max(size_t(patch_) * positions_, sparse_scratch_size()));
 }
@@ -159,17 +159,21 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
     sparse_backward(params, x, dy, dx, grads, scratch, n);
     return;
   }
-  // The patches again, into scratch (the cache is not read: backward_uses_cache()); d_col
-  // overwrites them once dW is done.
-  const size_t col_size = size_t(patch_) * positions_;
-  for (int j = 0; j < n; ++j) im2col(x + size_t(j) * in_.size(), scratch + j * col_size);
-  MatMap<S>(grads + w_, out_ch_, patch_).noalias() +=
-      d_out * CMatMap<S>(scratch, patch_, cols).transpose();
+  // Image by image, so that scratch holds one image's patches, not a rollout's: the patches
+  // again (the cache is not read: backward_uses_cache()), then d_col over them once dW is
+  // done.
   VecMap<S>(grads + b_, out_ch_) += d_out.rowwise().sum();
-  if (dx == nullptr) return;
-  MatMap<S> d_col(scratch, patch_, cols);
-  d_col.noalias() = CMatMap<S>(params + w_, out_ch_, patch_).transpose() * d_out;
-  for (int j = 0; j < n; ++j) col2im(scratch + j * col_size, dx + size_t(j) * in_.size());
+  MatMap<S> dw(grads + w_, out_ch_, patch_);
+  CMatMap<S> w(params + w_, out_ch_, patch_);
+  MatMap<S> col(scratch, patch_, positions_);
+  for (int j = 0; j < n; ++j) {
+    CMatMap<S> d_out_j(dy + size_t(j) * positions_ * out_ch_, out_ch_, positions_);
+    im2col(x + size_t(j) * in_.size(), scratch);
+    dw.noalias() += d_out_j * col.transpose();
+    if (dx == nullptr) continue;
+    col.noalias() = w.transpose() * d_out_j;
+    col2im(scratch, dx + size_t(j) * in_.size());
+  }
 }
 
 // Sums of kLanes scalars held in registers by the kernels below: fixed-size Eigen arrays,

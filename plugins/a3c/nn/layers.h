@@ -80,7 +80,8 @@ class ParamLayout {
 };
 
 // A feed-forward layer over a batch of n columns. x is in_size() x n, y is out_size() x n,
-// cache is cache_size() x n (kept from forward for backward), scratch is scratch_size() x n.
+// cache is cache_size() x n (kept from forward for backward); scratch holds scratch_size()
+// scalars, whatever n (backward works through the batch in pieces that fit).
 template <typename S>
 class Layer {
  public:

@@ -106,7 +106,7 @@ Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
     layer->declare(layout_, name);
     shape = layer->out_shape();
     per_step_max_ = std::max(per_step_max_, n_in_ * layer->out_size());
-    scratch_per_step_ = std::max(scratch_per_step_, n_in_ * layer->scratch_size());
+    scratch_size_ = std::max(scratch_size_, layer->scratch_size());
     encoder_.push_back(std::move(layer));
   }
   feature_size_ = shape.size();
@@ -252,7 +252,7 @@ Rollout<S> Network<S>::make_rollout(int max_steps) const {
   ro.d_trp_.assign(cap, S(0));
   ro.grad_a_.assign(per_step_max_ * cap, S(0));
   ro.grad_b_.assign(per_step_max_ * cap, S(0));
-  ro.scratch_.assign(scratch_per_step_ * cap, S(0));
+  ro.scratch_.assign(scratch_size_, S(0));
   ro.profile_rows_ = int(layer_costs(1).size());
   return ro;
 }

@@ -154,7 +154,7 @@ class Network {
   bool tracker_aware_ = false;
   int n_in_ = 1;                          // observations per step through the encoder
   int feature_size_ = 0, body_size_ = 0;  // per observation / after body
-  int per_step_max_ = 0, scratch_per_step_ = 0;
+  int per_step_max_ = 0, scratch_size_ = 0;
   ParamLayout layout_;
   std::vector<std::unique_ptr<Layer<S>>> encoder_, body_;
   std::unique_ptr<Linear<S>> embed_;  // tracker action one-hot -> body_size_

@@ -101,7 +101,7 @@ void check_layer(Layer<double>& layer, int n, uint64_t seed, double zero_fractio
   };
   loss();
   std::vector<double> grads(layout.size(), 0.0), dx(x.size());
-  std::vector<double> scratch(size_t(layer.scratch_size()) * n + 1);
+  std::vector<double> scratch(size_t(layer.scratch_size()) + 1);
   layer.backward(p.data(), x.data(), y.data(), cache.data(), w.data(), dx.data(), grads.data(),
                  scratch.data(), n);
   double worst = 0;
@@ -173,7 +173,7 @@ TEST(NnLayers, ConvBackwardDoesNotReadTheCache) {
     for (float& v : p) v = float(rng.uniform(-1, 1));
     for (float& v : x) v = float(rng.uniform(-1, 1));
     std::vector<float> y(size_t(conv.out_size()) * n), cache(size_t(conv.cache_size()) * n);
-    std::vector<float> scratch(size_t(conv.scratch_size()) * n);
+    std::vector<float> scratch(conv.scratch_size());
     conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
     for (const int keep_every : {1, 6}) {  // dense dy, then 5 in 6 zero: the sparse path
       std::vector<float> dy(y.size());
@@ -211,7 +211,7 @@ TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
   const int n = 2;
   std::vector<double> p = random_params(layout, rng), x = uniform(size_t(conv.in_size()) * n, rng);
   std::vector<double> y(size_t(conv.out_size()) * n), cache(size_t(conv.cache_size()) * n);
-  std::vector<double> scratch(size_t(conv.scratch_size()) * n);
+  std::vector<double> scratch(conv.scratch_size());
   conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
   std::vector<double> sparse_dy = uniform(y.size(), rng), dense_dy = sparse_dy;
   for (size_t i = 0; i < sparse_dy.size(); ++i)
