@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 namespace advat::a3c::nn {
 
@@ -188,6 +189,15 @@ using LanesMap = Eigen::Map<Lanes<S>>;
 template <typename S>
 using CLanesMap = Eigen::Map<const Lanes<S>>;
 
+// f(std::integral_constant<int, count>{}) for a count in [1, Max] known only at run time:
+// the kernels take their block sizes as template arguments, so that sums stay in registers.
+template <int Max, typename F>
+void with_block(int count, F&& f) {
+  if constexpr (Max > 1)
+    if (count < Max) return with_block<Max - 1>(count, f);
+  f(std::integral_constant<int, Max>{});
+}
+
 }  // namespace
 
 // Behind max pooling and a ReLU, at most a quarter (typically an eighth) of the conv
@@ -284,26 +294,9 @@ void add_scaled_sum(const S* base, const int* index, size_t scale, const S* g, i
   int r = 0;
   for (; r + kLanes <= len; r += 6 * kLanes) {
     const S* b = base + r;
-    switch (std::min(6, (len - r) / kLanes)) {
-      case 1:
-        add_scaled_sum_lanes<S, 1>(b, index, scale, g, count, dst + r);
-        break;
-      case 2:
-        add_scaled_sum_lanes<S, 2>(b, index, scale, g, count, dst + r);
-        break;
-      case 3:
-        add_scaled_sum_lanes<S, 3>(b, index, scale, g, count, dst + r);
-        break;
-      case 4:
-        add_scaled_sum_lanes<S, 4>(b, index, scale, g, count, dst + r);
-        break;
-      case 5:
-        add_scaled_sum_lanes<S, 5>(b, index, scale, g, count, dst + r);
-        break;
-      default:
-        add_scaled_sum_lanes<S, 6>(b, index, scale, g, count, dst + r);
-        break;
-    }
+    with_block<6>((len - r) / kLanes, [&](auto blocks) {
+      add_scaled_sum_lanes<S, blocks()>(b, index, scale, g, count, dst + r);
+    });
   }
   for (r = len / kLanes * kLanes; r < len; ++r) {
     S s = 0;
@@ -419,20 +412,9 @@ template <typename S, int B>
 void forward_row_lanes(const ConvRow<S>& cr, const S* w, const S* b, int wo, int cb, S* y) {
   int ox = 0;
   for (; ox + 6 <= wo; ox += 6) forward_lanes<S, 6, B>(cr, w, b, ox, cb, y);
-  switch (wo - ox) {
-    case 0:
-      return;
-    case 1:
-      return forward_lanes<S, 1, B>(cr, w, b, ox, cb, y);
-    case 2:
-      return forward_lanes<S, 2, B>(cr, w, b, ox, cb, y);
-    case 3:
-      return forward_lanes<S, 3, B>(cr, w, b, ox, cb, y);
-    case 4:
-      return forward_lanes<S, 4, B>(cr, w, b, ox, cb, y);
-    default:
-      return forward_lanes<S, 5, B>(cr, w, b, ox, cb, y);
-  }
+  if (ox < wo)
+    with_block<5>(wo - ox,
+                  [&](auto positions) { forward_lanes<S, positions(), B>(cr, w, b, ox, cb, y); });
 }
 
 // Channel blocks per pass of forward: with AVX-512's 32 vector registers, two blocks of 6
@@ -458,26 +440,6 @@ void weight_grad_lanes(const ConvRow<S>& cr, const S* g, int wo, int ky, int r0,
     for (int i = 0; i < R; ++i) acc[i] += v[i] * gv;
   }
   for (int i = 0; i < R; ++i) LanesMap<S>(dwk + size_t(i) * cr.oc) = acc[i];
-}
-
-// Up to 6 patch entries at a time: 6 sums and the gradient fit AVX2's 16 vector registers.
-template <typename S>
-void weight_grad_entries(const ConvRow<S>& cr, const S* g, int wo, int ky, int r0, int n, int cb,
-                         S* dw) {
-  switch (n) {
-    case 1:
-      return weight_grad_lanes<S, 1>(cr, g, wo, ky, r0, cb, dw);
-    case 2:
-      return weight_grad_lanes<S, 2>(cr, g, wo, ky, r0, cb, dw);
-    case 3:
-      return weight_grad_lanes<S, 3>(cr, g, wo, ky, r0, cb, dw);
-    case 4:
-      return weight_grad_lanes<S, 4>(cr, g, wo, ky, r0, cb, dw);
-    case 5:
-      return weight_grad_lanes<S, 5>(cr, g, wo, ky, r0, cb, dw);
-    default:
-      return weight_grad_lanes<S, 6>(cr, g, wo, ky, r0, cb, dw);
-  }
 }
 
 }  // namespace
@@ -559,7 +521,10 @@ void Conv2d<S>::backward_direct(const S* params, const S* x, const S* dy, S* dx,
         for (int cb = 0; cb < oc; cb += kLanes)
           for (int ky = 0; ky < k_; ++ky)
             for (int r0 = 0; r0 < cr.run; r0 += 6)
-              weight_grad_entries(cr, g, wo, ky, r0, std::min(6, cr.run - r0), cb, dw);
+              // up to 6 entries: 6 sums and the gradient fit AVX2's 16 registers
+              with_block<6>(cr.run - r0, [&](auto entries) {
+                weight_grad_lanes<S, entries()>(cr, g, wo, ky, r0, cb, dw);
+              });
       } else {
         for (int ox = 0; ox < wo; ++ox)
           for (int ky = 0; ky < k_; ++ky)
