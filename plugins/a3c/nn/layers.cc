@@ -125,10 +125,11 @@ void Conv2d<S>::col2im(const S* col, S* dx) const {
 
 template <typename S>
 int Conv2d<S>::scratch_size() const {
-  // Direct: the padded image, its gradient and a dW accumulator. Else one image's patches
-  // (the dense backward goes image by image), or the sparse one's buffers if more.
+  // Direct: the padded image, its gradient and a dW accumulator. Else the patches of one
+  // chunk of images (the dense backward goes chunk by chunk), or the sparse one's buffers
+  // if more.
   if (direct_backward()) return 2 * padded_size() + patch_ * out_ch_;
-  return int(std::max(size_t(patch_) * positions_, sparse_scratch_size()));
+  return int(std::max(size_t(patch_) * positions_ * dense_chunk(), sparse_scratch_size()));
 }
 
 template <typename S>
@@ -160,20 +161,23 @@ void Conv2d<S>::backward(const S* params, const S* x, const S* y, const S* cache
     sparse_backward(params, x, dy, dx, grads, scratch, n);
     return;
   }
-  // Image by image, so that scratch holds one image's patches, not a rollout's: the patches
-  // again (the cache is not read: backward_uses_cache()), then d_col over them once dW is
-  // done.
+  // Chunk by chunk of images, so that scratch holds a chunk's patches, not a rollout's
+  // (185 MB for the 3D target's second conv); the chunks are long enough for GEMMs that run
+  // near their peak. The patches again (the cache is not read: backward_uses_cache()), then
+  // d_col over them once dW is done.
   VecMap<S>(grads + b_, out_ch_) += d_out.rowwise().sum();
   MatMap<S> dw(grads + w_, out_ch_, patch_);
   CMatMap<S> w(params + w_, out_ch_, patch_);
-  MatMap<S> col(scratch, patch_, positions_);
-  for (int j = 0; j < n; ++j) {
-    CMatMap<S> d_out_j(dy + size_t(j) * positions_ * out_ch_, out_ch_, positions_);
-    im2col(x + size_t(j) * in_.size(), scratch);
-    dw.noalias() += d_out_j * col.transpose();
+  const size_t col_size = size_t(patch_) * positions_;
+  for (int j0 = 0; j0 < n; j0 += dense_chunk()) {
+    const int m = std::min(dense_chunk(), n - j0);
+    MatMap<S> col(scratch, patch_, size_t(positions_) * m);
+    CMatMap<S> d_out_chunk(dy + size_t(j0) * positions_ * out_ch_, out_ch_, col.cols());
+    for (int j = 0; j < m; ++j) im2col(x + size_t(j0 + j) * in_.size(), scratch + j * col_size);
+    dw.noalias() += d_out_chunk * col.transpose();
     if (dx == nullptr) continue;
-    col.noalias() = w.transpose() * d_out_j;
-    col2im(scratch, dx + size_t(j) * in_.size());
+    col.noalias() = w.transpose() * d_out_chunk;
+    for (int j = 0; j < m; ++j) col2im(scratch + j * col_size, dx + size_t(j0 + j) * in_.size());
   }
 }
 

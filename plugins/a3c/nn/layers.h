@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/StdVector>
+#include <algorithm>
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -138,6 +139,9 @@ class Conv2d : public Layer<S> {
   const char* kind() const override { return "conv"; }
   bool direct_forward() const { return out_ch_ % kConvLanes == 0 || direct_backward(); }
   bool direct_backward() const { return patch_ < kMinGemmPatch; }
+  // Images per GEMM of the dense backward: about kDenseColumns columns, at least one image.
+  static constexpr int kDenseColumns = 2048;
+  int dense_chunk() const { return std::max(1, kDenseColumns / positions_); }
   int cache_size() const override { return direct_forward() ? padded_size() : patch_ * positions_; }
   int scratch_size() const override;
   bool backward_uses_cache() const override { return false; }

@@ -235,6 +235,35 @@ TEST(NnLayers, ConvGradientsWhenOutputGradientsAreSparse) {
     ASSERT_NEAR(dx_sparse[i], dx_dense[i] - dx_tiny[i], 1e-12) << "input " << i;
 }
 
+TEST(NnLayers, DenseConvBackwardGoesChunkByChunk) {
+  // 32x32 outputs per image: each image is its own chunk of the dense backward, so a batch
+  // of 3 must give what three batches of 1 give (dW summed, dx image by image).
+  Conv2d<double> conv({8, 32, 32}, 4, 3, 1, 1);
+  ASSERT_FALSE(conv.direct_backward());
+  ASSERT_EQ(conv.dense_chunk(), 2);
+  ParamLayout layout;
+  conv.declare(layout, "c");
+  Rng rng(16);
+  const int n = 3, in = conv.in_size(), out = conv.out_size();
+  std::vector<double> p = random_params(layout, rng), x = uniform(size_t(in) * n, rng);
+  std::vector<double> y(size_t(out) * n), cache(size_t(conv.cache_size()) * n);
+  std::vector<double> scratch(conv.scratch_size());
+  conv.forward(p.data(), x.data(), y.data(), cache.data(), n);
+  const std::vector<double> dy = uniform(y.size(), rng);  // dense: the GEMM path
+  std::vector<double> g_batch(layout.size(), 0.0), dx_batch(x.size());
+  conv.backward(p.data(), x.data(), y.data(), cache.data(), dy.data(), dx_batch.data(),
+                g_batch.data(), scratch.data(), n);
+  std::vector<double> g_each(layout.size(), 0.0), dx_each(x.size());
+  for (int j = 0; j < n; ++j)
+    conv.backward(p.data(), x.data() + size_t(j) * in, y.data() + size_t(j) * out, cache.data(),
+                  dy.data() + size_t(j) * out, dx_each.data() + size_t(j) * in, g_each.data(),
+                  scratch.data(), 1);
+  for (size_t i = 0; i < g_batch.size(); ++i)
+    ASSERT_NEAR(g_batch[i], g_each[i], 1e-9) << "param " << i;
+  for (size_t i = 0; i < dx_batch.size(); ++i)
+    ASSERT_NEAR(dx_batch[i], dx_each[i], 1e-12) << "input " << i;
+}
+
 TEST(NnLayers, ConvMatchesTheTextbookSum) {
   // Every forward path against the textbook sum, input and output HWC: direct plain loops
   // (3 channels), direct register-blocked kernels (16 and 32 channels, short and long
