@@ -28,6 +28,7 @@ struct EvalOptions {
   Inputs inputs;
   int episodes = 100;
   uint64_t seed = 1;
+  int jobs = 1;  // scenarios played at once
   std::string out = "runs/eval";
 };
 int run_eval(const EvalOptions& o);

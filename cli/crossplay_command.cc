@@ -8,20 +8,17 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iterator>
 #include <mutex>
-#include <thread>
 
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/metrics.h"
+#include "advat/parallel.h"
 #include "commands.h"
 #include "crossplay.h"
 
@@ -151,33 +148,15 @@ void play_cell(const Cell& c, const std::vector<std::string>& labels, int episod
 // Runs every cell not yet done, `jobs` at a time; rethrows the first failure.
 void play_cells(const std::vector<Cell>& cells, const std::vector<std::vector<std::string>>& labels,
                 int episodes, uint64_t seed, int jobs) {
-  std::atomic<size_t> next{0};
-  std::mutex mu;
-  std::exception_ptr failure;
-  auto work = [&] {
-    for (size_t i; (i = next++) < cells.size();) {
-      {
-        std::lock_guard<std::mutex> lock(mu);
-        if (failure) return;
-      }
-      if (fs::exists(cell_done_path(cells[i]))) continue;
-      try {
-        play_cell(cells[i], labels[i], episodes, seed);
-        std::lock_guard<std::mutex> lock(mu);
-        fmt::print("cell {}/{}: {} vs {} in {} done\n", i + 1, cells.size(), labels[i][0],
-                   labels[i][1], labels[i][2]);
-        std::fflush(stdout);
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (!failure) failure = std::current_exception();
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < jobs; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
+  std::mutex print_mu;
+  for_each_index(cells.size(), jobs, [&](size_t i) {
+    if (fs::exists(cell_done_path(cells[i]))) return;
+    play_cell(cells[i], labels[i], episodes, seed);
+    std::lock_guard<std::mutex> lock(print_mu);
+    fmt::print("cell {}/{}: {} vs {} in {} done\n", i + 1, cells.size(), labels[i][0], labels[i][1],
+               labels[i][2]);
+    std::fflush(stdout);
+  });
 }
 
 struct Moments {
@@ -293,9 +272,7 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
   const std::string resolved = std::string(y.c_str()) + "\n";
   const fs::path record = fs::path(out) / "resolved.yaml";
   if (fs::exists(record)) {
-    std::ifstream in(record);
-    const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (old != resolved)
+    if (read_file(record.string()) != resolved)
       throw Error(
           fmt::format("{}: holds a crossplay of other cells or settings; use another --out", out));
   }

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <thread>
 
 #include "advat/config.h"
 #include "advat/csv.h"
@@ -57,7 +58,7 @@ std::vector<std::string> with_profile(const std::vector<std::string>& profile,
 std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
                                            const std::vector<RunSpec>& runs,
                                            const std::vector<SettingSpec>& settings, int episodes,
-                                           uint64_t seed, const std::string& out) {
+                                           uint64_t seed, const std::string& out, int jobs) {
   std::vector<Scenario> scenarios;
   for (size_t si = 0; si < settings.size(); ++si) {
     const auto& st = settings[si];
@@ -83,9 +84,12 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
       scenarios.push_back(std::move(s));
     }
   }
-  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each ===\n", trials.size(),
-             settings.size(), episodes);
-  auto results = evaluate(scenarios, episodes, seed, out);
+  fmt::print("\n=== evaluation: {} trackers x {} settings, {} episodes each, {} at once ===\n",
+             trials.size(), settings.size(), episodes, jobs);
+  std::fflush(stdout);
+  // Rerunning the same command continues a stopped evaluation, as it continues the training.
+  auto results =
+      evaluate(scenarios, episodes, seed, out, {.jobs = jobs, .resume = true, .progress = true});
   if (results.size() != scenarios.size())
     throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
 
@@ -173,7 +177,11 @@ int run_experiment(const ExperimentOptions& o) {
                    .command = fmt::format("advat experiment {} --out {}", o.config, o.out)});
   if (!write_tables) return 0;
 
-  const auto results = evaluate_trials(trials, runs, settings, episodes, seed, o.out);
+  // As many evaluations at once as the training used cores.
+  const int cores =
+      o.workers > 0 ? o.workers : int(std::max(1u, std::thread::hardware_concurrency()));
+  const auto results =
+      evaluate_trials(trials, runs, settings, episodes, seed, o.out, o.jobs * cores);
   std::vector<SettingLabel> labels;
   std::vector<std::vector<SettingResult>> by_setting(settings.size());
   for (size_t si = 0; si < settings.size(); ++si) {

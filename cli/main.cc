@@ -122,6 +122,8 @@ int main(int argc, char** argv) {
       ->check(integer_at_least(1));
   ev->add_option("--seed", eval.seed, "base seed; episode i uses a seed derived from (seed, i)")
       ->check(integer_at_least(0));
+  ev->add_option("--jobs,-j", eval.jobs, "scenarios played at once (the results do not change)")
+      ->check(integer_at_least(1));
   ev->add_option("--out,-o", eval.out, "output directory");
 
   auto add_episode = [&](CLI::App* sub, std::vector<std::string>& words, EpisodeOptions& o,

@@ -46,7 +46,7 @@ int run_eval(const EvalOptions& o) {
         scenarios.size() == 1 ? "resolved.yaml" : "resolved-" + scenario_label(s) + ".yaml";
     write_resolved(s, (fs::path(o.out) / name).string());
   }
-  auto results = evaluate(scenarios, o.episodes, o.seed, o.out);
+  auto results = evaluate(scenarios, o.episodes, o.seed, o.out, {.jobs = o.jobs});
   print_summary(results);
   fmt::print("\n{} episodes per setting, seed {}; results in {}/eval.csv and {}/summary.csv\n",
              o.episodes, o.seed, o.out, o.out);

@@ -123,7 +123,7 @@ int run_train(TrainOptions o) {
       if (role == Role::kTarget) s.agent.tracker = run.train.agent.tracker;
     }
     const std::string test_dir = (fs::path(out) / "test").string();
-    auto results = evaluate(run.test, run.test_episodes, 1, test_dir);
+    auto results = evaluate(run.test, run.test_episodes, 1, test_dir, {.jobs = run.workers});
     fmt::print("\ntest of the best {}, {} episodes per setting:\n", role_name(role),
                run.test_episodes);
     print_summary(results);

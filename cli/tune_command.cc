@@ -6,8 +6,6 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "advat/config.h"
 #include "advat/csv.h"
@@ -164,8 +162,7 @@ int run_tune(const TuneCommandOptions& o) {
     const std::string id = fmt::format("{}\n", fmt::join(run.overrides, "\n"));
     const std::string id_file = (dir / "point.txt").string();
     if (fs::exists(id_file)) {
-      std::ifstream in(id_file);
-      const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      const std::string old = read_file(id_file);
       if (old != id)
         throw Error(
             fmt::format("{} holds another point ({}); tune into a new --out", dir.string(), old));

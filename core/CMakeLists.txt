@@ -10,6 +10,7 @@ add_library(advat_core SHARED
   src/image.cc
   src/config.cc
   src/evaluate.cc
+  src/parallel.cc
   src/train_config.cc
   src/training_stop.cc
   src/training_session.cc

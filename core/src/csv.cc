@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "advat/error.h"
@@ -159,6 +160,12 @@ void write_file_atomic(const std::string& path, const std::string& content) {
     std::filesystem::remove(tmp);
     throw Error(fmt::format("{}: cannot move into place: {}", path, ec.message()));
   }
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace advat

@@ -1,12 +1,21 @@
 #include "advat/evaluate.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <map>
+#include <mutex>
 
+#include "advat/build.h"
 #include "advat/csv.h"
 #include "advat/error.h"
+#include "advat/learner.h"
+#include "advat/parallel.h"
+#include "advat/rng.h"
 
 namespace advat {
 namespace fs = std::filesystem;
@@ -17,7 +26,12 @@ std::string agent_label(const Component& c) {
   return c.name;
 }
 
-std::string scenario_label(const Scenario& s) { return fs::path(s.source).stem().string(); }
+std::string scenario_label(const Scenario& s) {
+  // A file's name without folder and extension; a name given by a command
+  // ("Block_Nav_PZR/seed1", "lr0.001") stays whole.
+  const fs::path p(s.source);
+  return p.extension() == ".yaml" || p.extension() == ".yml" ? p.stem().string() : s.source;
+}
 
 void make_dirs(const std::string& dir) {
   std::error_code ec;
@@ -25,36 +39,172 @@ void make_dirs(const std::string& dir) {
   if (ec) throw Error(fmt::format("{}: cannot create directory: {}", dir, ec.message()));
 }
 
-void play_episodes(const Scenario& s, int episodes, uint64_t seed,
-                   const EpisodeCallback& on_episode) {
+bool play_episodes(const Scenario& s, int episodes, uint64_t seed,
+                   const EpisodeCallback& on_episode, const std::function<bool()>& stop) {
   auto match = make_match(s);
-  for (int ep = 0; ep < episodes; ++ep)
+  for (int ep = 0; ep < episodes; ++ep) {
+    if (stop && stop()) return false;
     on_episode(ep, *match, match->play_episode(derive_seed(seed, uint64_t(ep))));
+  }
+  return true;
 }
 
+namespace {
+
+const std::vector<std::string> kEvalColumns = {
+    "scenario", "world", "map_kind",   "tracker",   "target",  "seed",          "episode",
+    "ar",       "el",    "terminated", "truncated", "success", "target_return", "penalty"};
+
+size_t eval_column(const char* name) {
+  return size_t(std::find(kEvalColumns.begin(), kEvalColumns.end(), name) - kEvalColumns.begin());
+}
+
+// FNV-1a over the file's bytes, in hex.
+std::string file_digest(const std::string& path) {
+  uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : read_file(path)) h = (h ^ c) * 1099511628211ull;
+  return fmt::format("{:016x}", h);
+}
+
+// Everything a scenario's episodes depend on besides the code, which the build names: a
+// finished scenario is reused only when this text is the same. Files the scenario names
+// (checkpoints, maps) enter by content, so a retrained checkpoint is played again.
+std::string setting_inputs(const Scenario& s, int episodes, uint64_t seed) {
+  const BuildInfo build = build_info();
+  YAML::Node files(YAML::NodeType::Map);
+  for (const Component* c : {&s.world, &s.reward, &s.agent.tracker, &s.agent.target, &s.episode})
+    for (const auto& [name, value] : c->params.values())
+      if (const auto* path = std::get_if<std::string>(&value);
+          path && !path->empty() && fs::is_regular_file(*path))
+        files[*path] = file_digest(*path);
+  YAML::Emitter y;
+  y << YAML::BeginMap << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
+    << YAML::Value << seed << YAML::Key << "build" << YAML::Value
+    << fmt::format("{} {}", build.commit, build.isa) << YAML::Key << "files" << YAML::Value << files
+    << YAML::Key << "scenario" << YAML::Value << to_yaml(s) << YAML::EndMap;
+  return std::string(y.c_str()) + "\n";
+}
+
+struct SettingDir {
+  fs::path dir;
+  std::string rows() const { return (dir / "episodes.csv").string(); }
+  std::string done() const { return (dir / "done").string(); }
+  std::string inputs() const { return (dir / "inputs.yaml").string(); }
+};
+
+// Plays scenario s into d, or returns false at a stop request (only when `stoppable`).
+bool play_setting(const Scenario& s, int episodes, uint64_t seed, const SettingDir& d,
+                  const std::string& inputs, bool stoppable) {
+  std::error_code ec;
+  fs::remove(d.done(), ec);
+  make_dirs(d.dir.string());
+  write_file_atomic(d.inputs(), inputs);
+  const std::string label = scenario_label(s), tracker = agent_label(s.agent.tracker),
+                    target = agent_label(s.agent.target);
+  CsvWriter rows(d.rows(), kEvalColumns);
+  const bool all = play_episodes(
+      s, episodes, seed,
+      [&](int ep, const Match& match, const EpisodeStats& e) {
+        rows.row() << label << s.world.name << match.world().map_kind() << tracker << target
+                   << static_cast<long long>(seed) << ep << e.tracker_return << e.length
+                   << e.terminated << e.truncated << e.success << e.target_return << e.penalty;
+      },
+      [stoppable] { return stoppable && training_stop_requested(); });
+  if (all) write_file_atomic(d.done(), "done\n");
+  return all;
+}
+
+// A finished scenario's rows, checked; throws advat::Error if they are not all there.
+std::vector<std::vector<std::string>> read_setting(const SettingDir& d, int episodes) {
+  auto rows = read_csv(d.rows());
+  if (rows.empty() || rows[0] != kEvalColumns || int(rows.size()) != episodes + 1)
+    throw Error(d.rows() + ": not a finished evaluation; delete its directory to play it again");
+  rows.erase(rows.begin());
+  return rows;
+}
+
+EpisodeStats episode_from_row(const std::vector<std::string>& row) {
+  static const size_t ar = eval_column("ar"), el = eval_column("el"),
+                      terminated = eval_column("terminated"), truncated = eval_column("truncated"),
+                      success = eval_column("success"), target = eval_column("target_return"),
+                      penalty = eval_column("penalty");
+  EpisodeStats e;
+  e.tracker_return = std::stod(row[ar]);
+  e.length = std::stoi(row[el]);
+  e.terminated = row[terminated] == "1";
+  e.truncated = row[truncated] == "1";
+  e.success = row[success] == "1";
+  e.target_return = std::stod(row[target]);
+  e.penalty = std::stod(row[penalty]);
+  return e;
+}
+
+}  // namespace
+
 std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
-                                    uint64_t seed, const std::string& out_dir) {
-  make_dirs(out_dir);
-  CsvWriter eval((fs::path(out_dir) / "eval.csv").string(),
-                 {"scenario", "world", "map_kind", "tracker", "target", "seed", "episode", "ar",
-                  "el", "terminated", "truncated", "success", "target_return", "penalty"});
+                                    uint64_t seed, const std::string& out_dir,
+                                    const EvaluateOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  const fs::path settings = fs::path(out_dir) / "settings";
+  if (!options.resume) fs::remove_all(settings);
+  make_dirs(settings.string());
+  const size_t n = scenarios.size();
+  std::vector<SettingDir> dirs;
+  for (size_t k = 0; k < n; ++k) dirs.push_back({settings / std::to_string(k)});
+
+  std::atomic<size_t> finished{0};
+  std::mutex print_mu;
+  for_each_index(n, options.jobs, [&](size_t k) {
+    const Scenario& s = scenarios[k];
+    const SettingDir& d = dirs[k];
+    const auto start = Clock::now();
+    const std::string inputs = setting_inputs(s, episodes, seed);
+    const bool reuse = options.resume && fs::exists(d.done()) && fs::exists(d.inputs()) &&
+                       read_file(d.inputs()) == inputs;
+    if (!reuse && !play_setting(s, episodes, seed, d, inputs, options.resume)) return;
+    const size_t count = ++finished;
+    if (!options.progress) return;
+    EvalSummary sum;
+    for (const auto& row : read_setting(d, episodes)) sum.add(episode_from_row(row));
+    std::lock_guard<std::mutex> lock(print_mu);
+    const std::string when =
+        reuse
+            ? "done before"
+            : fmt::format("{:.0f} s", std::chrono::duration<double>(Clock::now() - start).count());
+    fmt::print("evaluated {}/{}: {} ({} vs {}): AR {:.0f} ± {:.0f}, EL {:.0f} ± {:.0f}, {}\n",
+               count, n, scenario_label(s), agent_label(s.agent.tracker),
+               agent_label(s.agent.target), sum.ar.mean(), sum.ar.std(), sum.el.mean(),
+               sum.el.std(), when);
+    std::fflush(stdout);
+  });
+  if (finished.load() < n)
+    throw TrainingStopped(
+        fmt::format("evaluation stopped with {} of {} settings done (kept in {}); rerun the same "
+                    "command to continue",
+                    finished.load(), n, settings.string()),
+        0);
+
+  // Every scenario's rows, in scenario order.
+  CsvWriter eval((fs::path(out_dir) / "eval.csv").string(), kEvalColumns);
   std::vector<SettingResult> results;
   std::map<std::pair<size_t, std::string>, size_t> index;
-  for (size_t si = 0; si < scenarios.size(); ++si) {
-    const Scenario& s = scenarios[si];
-    const std::string tracker = agent_label(s.agent.tracker), target = agent_label(s.agent.target);
-    play_episodes(s, episodes, seed, [&](int ep, const Match& match, const EpisodeStats& e) {
-      const std::string kind = match.world().map_kind();
-      auto key = std::make_pair(si, kind);
+  const size_t kind = eval_column("map_kind");
+  for (size_t k = 0; k < n; ++k) {
+    const Scenario& s = scenarios[k];
+    for (const auto& row : read_setting(dirs[k], episodes)) {
+      eval.write(row);
+      auto key = std::make_pair(k, row[kind]);
       if (!index.count(key)) {
         index[key] = results.size();
-        results.push_back({scenario_label(s), s.world.name, kind, tracker, target, {}});
+        results.push_back({scenario_label(s),
+                           s.world.name,
+                           row[kind],
+                           agent_label(s.agent.tracker),
+                           agent_label(s.agent.target),
+                           {}});
       }
-      results[index[key]].stats.add(e);
-      eval.row() << scenario_label(s) << s.world.name << kind << tracker << target
-                 << static_cast<long long>(seed) << ep << e.tracker_return << e.length
-                 << e.terminated << e.truncated << e.success << e.target_return << e.penalty;
-    });
+      results[index[key]].stats.add(episode_from_row(row));
+    }
   }
   CsvWriter summary((fs::path(out_dir) / "summary.csv").string(),
                     {"scenario", "world", "map_kind", "tracker", "target", "episodes", "ar_mean",

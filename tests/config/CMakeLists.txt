@@ -1,5 +1,8 @@
-# Scenario config (strict YAML, overrides, resolved form) and shared-library plugin loading.
+# Scenario config (strict YAML, overrides, resolved form), shared-library plugin loading and
+# the evaluation loop, over test-only fakes.
 advat_test(config_test SOURCES config_test.cc fakes.cc)
+# evaluate(): threads, resuming, stopping (over the fakes).
+advat_test(evaluate_test SOURCES evaluate_test.cc fakes.cc)
 
 advat_test_plugin(advat_sample_plugin SOURCES sample_plugin.cc)
 advat_test_plugin(advat_wrong_api_plugin SOURCES sample_plugin.cc

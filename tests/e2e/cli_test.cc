@@ -118,6 +118,22 @@ TEST(Cli, EvalWritesCsvResolvedConfigAndTable) {
               std::vector<std::string>(eval2[i].begin() + 5, eval2[i].end()));
 }
 
+TEST(Cli, EvalJobsDoNotChangeTheResults) {
+  const std::string scenarios =
+      "eval scenarios/grid_block_nav.yaml scenarios/grid_maze_ram.yaml "
+      "scenarios/grid_block_ram.yaml --episodes 4 --out ";
+  const fs::path one = scratch() / "jobs1", three = scratch() / "jobs3";
+  ASSERT_EQ(advat(scenarios + one.string()).code, 0);
+  const Result r = advat(scenarios + three.string() + " --jobs 3");
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"eval.csv", "summary.csv"}) {
+    SCOPED_TRACE(f);
+    EXPECT_EQ(slurp(one / f), slurp(three / f));
+  }
+  EXPECT_EQ(advat::read_csv((three / "eval.csv").string()).size(), 13u);
+  EXPECT_TRUE(fs::exists(three / "settings" / "2" / "done"));
+}
+
 TEST(Cli, OracleTracksAndRandomDoesNot) {
   auto summary_ar = [](const fs::path& dir) {
     return std::stod(advat::read_csv((dir / "summary.csv").string())[1][6]);

@@ -180,6 +180,45 @@ TEST(Sweep, KilledSweepKeepsFinishedTrialsAndCompletesTheRest) {
     EXPECT_EQ(rerun.find("trial " + t + " done"), std::string::npos) << rerun;
 }
 
+// Counts the lines of `text` that contain `what`.
+size_t lines_with(const std::string& text, const std::string& what) {
+  std::istringstream in(text);
+  size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += line.find(what) != std::string::npos;
+  return n;
+}
+
+TEST(Sweep, RerunEvaluatesOnlyTheSettingsNotDone) {
+  const fs::path ref = reference(), out = scratch() / "reeval", log = scratch() / "reeval.log";
+  fs::remove_all(out);
+  fs::copy(ref, out, fs::copy_options::recursive);
+  // Copied, the trials are done, but every setting names other checkpoint paths: all 8
+  // (2 settings x 4 trials) are played again, with the same results.
+  ASSERT_EQ(sh(experiment(out, " --jobs 2"), log), 0) << slurp(log);
+  EXPECT_EQ(lines_with(slurp(log), "evaluated "), 8u) << slurp(log);
+  EXPECT_EQ(lines_with(slurp(log), "done before"), 0u) << slurp(log);
+  EXPECT_EQ(slurp(log).find("trial "), std::string::npos) << "a done trial was trained again";
+  const std::string eval = slurp(ref / "eval.csv");
+  EXPECT_EQ(slurp(out / "eval.csv"), eval);
+
+  // One setting not done: only it is played; the others are read back (an edit of one of
+  // their rows shows in eval.csv).
+  fs::remove(out / "settings" / "3" / "done");
+  const fs::path rows = out / "settings" / "0" / "episodes.csv";
+  auto csv = advat::read_csv(rows.string());
+  csv[1][7] = "12345";
+  {
+    advat::CsvWriter w(rows.string(), csv[0]);
+    for (size_t r = 1; r < csv.size(); ++r) w.write(csv[r]);
+  }
+  ASSERT_EQ(sh(experiment(out), log), 0) << slurp(log);
+  EXPECT_EQ(lines_with(slurp(log), "done before"), 7u) << slurp(log);
+  EXPECT_EQ(advat::read_csv((out / "eval.csv").string())[1][7], "12345");
+  auto expected = advat::read_csv((ref / "eval.csv").string());
+  expected[1][7] = "12345";
+  EXPECT_EQ(advat::read_csv((out / "eval.csv").string()), expected);
+}
+
 }  // namespace
 
 namespace {

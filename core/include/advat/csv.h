@@ -58,5 +58,7 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path);
 
 // Writes text to path atomically: a temporary file in the same folder, then rename.
 void write_file_atomic(const std::string& path, const std::string& content);
+// The whole file as text. Throws advat::Error naming the path if it cannot be read.
+std::string read_file(const std::string& path);
 
 }  // namespace advat

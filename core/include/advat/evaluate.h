@@ -16,18 +16,35 @@ struct SettingResult {
   EvalSummary stats;
 };
 
+struct EvaluateOptions {
+  // Scenarios played at once, one thread each. A scenario's episodes always play in order on
+  // one thread and the files are gathered in scenario order, so no result depends on it.
+  int jobs = 1;
+  // Continue an earlier evaluation into the same out_dir: a scenario it finished with the
+  // same inputs (resolved scenario, the contents of every file it names, episodes, seed and
+  // build) is read back instead of played. A stop request (training_stop_requested():
+  // Ctrl-C, --time-limit) then ends the evaluation between episodes with TrainingStopped,
+  // every finished scenario kept.
+  bool resume = false;
+  bool progress = false;  // print a line to stdout as each scenario finishes
+};
+
 // Plays `episodes` episodes of every scenario; episode i of every scenario uses the seed
-// derive_seed(seed, i), so all settings meet the same maps and starts. Writes
-// out_dir/eval.csv (each row flushed as its episode ends) and, at the end,
-// out_dir/summary.csv; returns one result per (scenario, map kind).
+// derive_seed(seed, i), so all settings meet the same maps and starts. Scenario k's rows go
+// to out_dir/settings/<k>/episodes.csv (each flushed as its episode ends; a file `done`
+// beside it once all are played, and inputs.yaml, what they depend on). When every scenario
+// is done, writes out_dir/eval.csv (all rows, in scenario order) and out_dir/summary.csv;
+// returns one result per (scenario, map kind).
 std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
-                                    uint64_t seed, const std::string& out_dir);
+                                    uint64_t seed, const std::string& out_dir,
+                                    const EvaluateOptions& options = {});
 // The episode loop of evaluate(), for one scenario: episode i plays the seed
 // derive_seed(seed, i); `on_episode` sees each episode as it ends, with its match (for the
-// world's map kind).
+// world's map kind). If `stop` is given and returns true before an episode, the loop ends
+// there; returns whether every episode was played.
 using EpisodeCallback = std::function<void(int episode, const Match& m, const EpisodeStats& e)>;
-void play_episodes(const Scenario& s, int episodes, uint64_t seed,
-                   const EpisodeCallback& on_episode);
+bool play_episodes(const Scenario& s, int episodes, uint64_t seed,
+                   const EpisodeCallback& on_episode, const std::function<bool()>& stop = {});
 // Prints the results as a Table-1-like text table.
 void print_summary(const std::vector<SettingResult>& results);
 
