@@ -235,12 +235,13 @@ struct Nonzeros {
   // Position p's channels and values: entries [at_position[p], at_position[p + 1]).
   std::vector<int> at_position, channel;
   std::vector<S> position_g;
-  // Channel c's positions and values, positions ascending: [at_channel[c], at_channel[c + 1]).
-  std::vector<int> at_channel, position;
+  // Channel c's values and their positions' origin_of[p], positions ascending: entries
+  // [at_channel[c], at_channel[c + 1]).
+  std::vector<int> at_channel, origin;
   std::vector<S> channel_g;
 
   // g: positions x channels, channels fastest.
-  void gather(const S* __restrict g, int positions, int channels) {
+  void gather(const S* __restrict g, int positions, int channels, const int* origin_of) {
     at_position.resize(positions + 1);
     const size_t room = size_t(positions) * channels;
     if (channel.size() < room) channel.resize(room), position_g.resize(room);
@@ -259,14 +260,13 @@ struct Nonzeros {
     at_channel.assign(channels + 1, 0);
     for (int e = 0; e < n; ++e) ++at_channel[ch[e] + 1];
     for (int c = 0; c < channels; ++c) at_channel[c + 1] += at_channel[c];
-    position.resize(n);
+    origin.resize(n);
     channel_g.resize(n);
-    std::vector<int>& next = cursor;
-    next.assign(at_channel.begin(), at_channel.end() - 1);
+    cursor.assign(at_channel.begin(), at_channel.end() - 1);
     for (int p = 0; p < positions; ++p)
       for (int e = at_position[p]; e < at_position[p + 1]; ++e) {
-        const int slot = next[ch[e]]++;
-        position[slot] = p;
+        const int slot = cursor[ch[e]]++;
+        origin[slot] = origin_of[p];
         channel_g[slot] = pg[e];
       }
   }
@@ -326,29 +326,26 @@ void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx,
   S* db = grads + b_;
   const int wo = this->out_shape_.w, oc = out_ch_, run = k_ * in_.c;
   const int line = padded_w() * in_.c;  // scalars per padded image row
-  // The top-left of position p's patch in the padded image.
-  auto origin = [&](int p) {
-    return size_t(p / wo) * stride_ * line + size_t(p % wo) * stride_ * in_.c;
-  };
+  // The top-left of each position's patch in the padded image.
+  thread_local std::vector<int> origin;
+  origin.resize(positions_);
+  for (int p = 0; p < positions_; ++p)
+    origin[p] = int(size_t(p / wo) * stride_ * line + size_t(p % wo) * stride_ * in_.c);
   thread_local Nonzeros<S> nz;
   for (int j = 0; j < n; ++j) {
     const S* gj = dy + size_t(j) * positions_ * oc;
     for (int p = 0; p < positions_; ++p)  // each bias sums in position order
       for (int c = 0; c < oc; ++c) db[c] += gj[size_t(p) * oc + c];
-    nz.gather(gj, positions_, oc);
+    nz.gather(gj, positions_, oc, origin.data());
     const S* img = x + size_t(j) * in_.size();
     if (pad_ > 0) {
       pad_image(img, xpad);
       img = xpad;
     }
-    // The patches' origins, once per image rather than once per kernel row.
-    thread_local std::vector<int> origins;
-    origins.resize(nz.position.size());
-    for (size_t e = 0; e < origins.size(); ++e) origins[e] = int(origin(nz.position[e]));
     for (int c = 0; c < oc; ++c) {
       const int b = nz.at_channel[c], count = nz.at_channel[c + 1] - b;
       for (int ky = 0; ky < k_; ++ky)
-        add_scaled_sum(img + ky * line, &origins[b], 1, &nz.channel_g[b], count, run,
+        add_scaled_sum(img + ky * line, &nz.origin[b], 1, &nz.channel_g[b], count, run,
                        dw_rows + size_t(c) * patch_ + ky * run);
     }
     if (!dx) continue;
@@ -358,7 +355,7 @@ void Conv2d<S>::sparse_backward(const S* params, const S* x, const S* dy, S* dx,
       for (int p = 0; p < positions_; ++p) {
         const int b = nz.at_position[p], count = nz.at_position[p + 1] - b;
         add_scaled_sum(w_rows + ky * run, &nz.channel[b], patch_, &nz.position_g[b], count, run,
-                       dxpad + origin(p) + ky * line);
+                       dxpad + origin[p] + ky * line);
       }
     S* dxj = dx + size_t(j) * in_.size();
     const size_t width = size_t(in_.w) * in_.c;
