@@ -6,7 +6,8 @@ usage: /usr/bin/python3 notebooks_export/export.py RUN_DIR [--png OUT.png] [--no
 
 By default writes RUN_DIR/<plot>.png and RUN_DIR/<plot>.ipynb, where <plot> is
 learning_curve (train), summary (eval), trace (trace), learning_curves (experiment) or
-population (population), and prints the paths written.
+population (population), and prints the paths written. An experiment also gets
+evaluation.png (Table 1 / figure 4 as bars), next to the first PNG.
 """
 
 import argparse
@@ -89,6 +90,11 @@ def build_notebook(run):
                                  "bootstrap interval of the mean), the validation-curve "
                                  "statistics and Table 1 with their intervals (`arms.csv`)."),
             v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
+            v4.new_markdown_cell("## Evaluation\nAR and EL of each arm's best trackers in every "
+                                 "setting (Table 1, figure 4), with intervals over seeds, or "
+                                 "over the episodes of an arm's one trial."),
+            v4.new_code_cell("import sweep_results\n"
+                             "fig = sweep_results.plot_evaluation(run)\nar.show(fig)"),
         ]
     elif run.kind == "population":
         cells += [
@@ -129,13 +135,19 @@ def export(run_dir, png=None, notebook=None):
     png = png or os.path.join(run_dir, stem + ".png")
     notebook = notebook or os.path.join(run_dir, stem + ".ipynb")
     ar.save(ar.plot(run), png)
+    written = [png]
+    if run.kind == "experiment":
+        import sweep_results
+
+        written.append(ar.save(sweep_results.plot_evaluation(run),
+                               os.path.join(os.path.dirname(png), "evaluation.png")))
     nb = build_notebook(run)
     try:
         with open(notebook, "w", encoding="utf-8") as f:
             nbformat.write(nb, f)
     except OSError as e:
         raise ar.ResultsError(f"cannot write {notebook}: {e.strerror}") from None
-    return [png, notebook]
+    return written + [notebook]
 
 
 def main(argv=None):

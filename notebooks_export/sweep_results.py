@@ -1,6 +1,7 @@
 """The experiment directory of `advat experiment` with seeds: its tables (trials.csv,
 arms.csv, paired.csv, summary.csv) and every trial's metrics.csv; learning curves with one
-band per arm across seeds, the per-arm statistics and Table 1 with intervals.
+band per arm across seeds, the per-arm statistics and Table 1 with intervals; the evaluation
+as bars (Table 1, figure 4).
 
 Bands use the same percentile bootstrap as arms.csv (B and seed from its columns), drawn
 with numpy's generator, so a band's edges are close to but not the bits of advat's own.
@@ -185,6 +186,87 @@ def plot_experiment(run):
     ax.grid(alpha=0.3, axis="y")
     fig.suptitle(f"Experiment {run.name}: {ar.n_rows(run.tables['trials'])} trials, "
                  f"{len(names)} arms", fontsize=13)
+    return fig
+
+
+def evaluation_intervals(run, arm, m, t, metric):
+    """(mean, lower, upper, what) of `metric` ('ar' or 'el') of the arm's best trackers in
+    setting (m, t): with several seeds the arms.csv interval over seeds; with one trial the
+    95% normal interval of the mean over its evaluation episodes (eval.csv)."""
+    import math
+
+    trials = [str(x) for x, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
+              if str(a) == arm]
+    if len(trials) > 1:
+        r = arm_stat(run, arm, f"{metric}[{m}/{t}]")
+        if r is None:
+            return math.nan, math.nan, math.nan, ""
+        return r["mean"], r["ci_lo"], r["ci_hi"], "seeds"
+    label = f"{m}_{t}_{trials[0]}"
+    xs = [r[metric] for r in ar.rows(run.tables.get("eval", {}))
+          if r["scenario"] == label and not ar.isnan(r[metric])]
+    if not xs:
+        return math.nan, math.nan, math.nan, ""
+    mean = sum(xs) / len(xs)
+    sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0
+    half = 1.96 * sd / math.sqrt(len(xs))
+    return mean, mean - half, mean + half, f"{len(xs)} episodes"
+
+
+def plot_evaluation(run):
+    """Table 1 / figure 4 as bars: AR (top) and EL (bottom) of each arm's best trackers in
+    every evaluation setting, one bar per arm, with intervals (over seeds when the arm has
+    several, else over its evaluation episodes)."""
+    from matplotlib import colormaps
+
+    names = arms(run)
+    st = settings(run)
+    if not st:
+        raise ar.ResultsError(f"{run.path}: trials.csv has no evaluation settings")
+    samples, seed, level = bootstrap_options(run)
+    colors = colormaps["tab10"]
+    width = 0.8 / max(1, len(names))
+    fig = ar._new_figure(max(8.0, 1.2 + 0.55 * len(st) * max(2, len(names))), 8.5)
+    axes = fig.subplots(2, 1, sharex=True)
+    kinds = set()
+    for metric, ax, ylabel in (("ar", axes[0], "AR (summed tracker reward)"),
+                               ("el", axes[1], "EL (steps)")):
+        for i, arm in enumerate(names):
+            xs, ms, lo, hi = [], [], [], []
+            for k, (m, t) in enumerate(st):
+                mean, a, b, what = evaluation_intervals(run, arm, m, t, metric)
+                if ar.isnan(mean):
+                    continue
+                kinds.add(what.split()[-1])
+                xs.append(k + (i - (len(names) - 1) / 2) * width)
+                ms.append(mean)
+                lo.append(0 if ar.isnan(a) else mean - a)
+                hi.append(0 if ar.isnan(b) else b - mean)
+            ax.bar(xs, ms, width * 0.9, yerr=[lo, hi], capsize=3, color=colors(i % 10),
+                   edgecolor="black", linewidth=0.5, error_kw={"linewidth": 1},
+                   label=arm)
+            if len(st) * len(names) <= 24:
+                for x, mean, down, up in zip(xs, ms, lo, hi):
+                    above = mean >= 0  # the value beyond the interval's far end
+                    ax.annotate(f"{mean:.0f}", (x, mean + up if above else mean - down),
+                                textcoords="offset points", xytext=(0, 2 if above else -2),
+                                ha="center", va="bottom" if above else "top", fontsize=7)
+        ax.set_ylabel(ylabel)
+        ax.grid(alpha=0.3, axis="y")
+        ax.axhline(0, color="black", linewidth=0.6)
+    axes[1].set_xticks(range(len(st)))
+    axes[1].set_xticklabels([f"{m}\n{t}" for m, t in st], fontsize=9)
+    axes[1].set_xlabel("map / target")
+    axes[0].legend(title="tracker trained by", loc="upper left", bbox_to_anchor=(1.01, 1),
+                   fontsize=8)
+    how = []
+    if "seeds" in kinds:
+        how.append(f"over seeds: {100 * level:.0f}% percentile bootstrap (B = {samples}, "
+                   f"seed {seed})")
+    if "episodes" in kinds:
+        how.append("over one trial's episodes: 95% normal interval of the mean")
+    fig.suptitle(f"Experiment {run.name}: evaluation of each arm's best trackers, mean and "
+                 f"interval\n{'; '.join(how)}", fontsize=11)
     return fig
 
 

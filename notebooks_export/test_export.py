@@ -150,7 +150,8 @@ ARMS = "arm,metric,n,mean,ci_lo,ci_hi,level,bootstrap_samples,bootstrap_seed\n" 
         ("A", "auc_val_ar", 21.6, 19.25, 24), ("A", "best_val_ar", 45, 40, 50),
         ("A", "final_val_ar", 45, 40, 50), ("A", "ar[Block/Nav]", 33, 30, 36),
         ("B", "auc_val_ar", 4.6, 4.25, 5), ("B", "best_val_ar", 11, 10, 12),
-        ("B", "final_val_ar", 11, 10, 12), ("B", "ar[Block/Nav]", -4, -5, -3)])
+        ("B", "final_val_ar", 11, 10, 12), ("B", "ar[Block/Nav]", -4, -5, -3),
+        ("A", "el[Block/Nav]", 82.5, 80, 85), ("B", "el[Block/Nav]", 21, 20, 22)])
 PAIRED = """\
 arm_a,arm_b,metric,n,mean_diff,ci_lo,ci_hi,resolved,level,bootstrap_samples,bootstrap_seed
 A,B,auc_val_ar,2,17,15,19,1,0.95,1000,7
@@ -171,6 +172,29 @@ def make_experiment(dir_):
 200,{3300 + 10 * i},3.1,-15.9,-1.8,91,{-1.5 + lift / 2 + i},14.4,28.3,20.5,0,,1
 400,{6600 - 100 * i},6.7,-10.2,-2.8,60,{10 + lift + i},12.9,90.5,20.2,0.1,,1
 """)
+    return dir_
+
+
+# An experiment without seeds: arms A and B, one trial each, three and two episodes.
+EVAL_ONE_TRIAL = "".join(
+    [EVAL.splitlines()[0] + "\n"] +
+    [f"Block_Nav_{t},gridworld,block,{t},navigator,1,{i},{a},{e},0,1,1\n"
+     for t, eps in (("A", [(10, 100), (20, 300), (30, 500)]), ("B", [(-5, 20), (-5, 20)]))
+     for i, (a, e) in enumerate(eps)])
+
+
+def make_single_trial_experiment(dir_):
+    lines = TRIALS.splitlines()
+    write(dir_, "trials.csv", "\n".join([lines[0], lines[1].replace("A/seed1,A,A,1", "A,A,A,1"),
+                                         lines[3].replace("B/seed1,B,B,1", "B,B,B,1")]) + "\n")
+    write(dir_, "arms.csv", "arm,metric,n,mean,ci_lo,ci_hi,level,bootstrap_samples,"
+          "bootstrap_seed\n" + "".join(f"{a},{m},1,{v},nan,nan,0.95,1000,7\n" for a, m, v in [
+              ("A", "ar[Block/Nav]", 20), ("A", "el[Block/Nav]", 300),
+              ("B", "ar[Block/Nav]", -5), ("B", "el[Block/Nav]", 20)]))
+    write(dir_, "eval.csv", EVAL_ONE_TRIAL)
+    for trial in ("A", "B"):
+        write(dir_, f"{trial}/metrics.csv", METRICS_HEADER + "\n200,3300,3.1,-15.9,-1.8,91,1,"
+              "14.4,28.3,20.5,0,,1\n")
     return dir_
 
 
@@ -447,6 +471,35 @@ class ExperimentTest(TempDirCase):
                          ["Block\nNav"])
         PlotTest.assert_png(self, fig, "exp.png")
 
+    def test_evaluation_bars_carry_the_interval_over_seeds(self):
+        import sweep_results as sr
+        run = ar.load_run(make_experiment(self.sub("exp")))
+        self.assertEqual(sr.evaluation_intervals(run, "A", "Block", "Nav", "el"),
+                         (82.5, 80, 85, "seeds"))
+        fig = sr.plot_evaluation(run)
+        ar_axis, el_axis = fig.axes[:2]
+        self.assertEqual([b.get_height() for b in ar_axis.patches], [33, -4])
+        self.assertEqual([b.get_height() for b in el_axis.patches], [82.5, 21])
+        self.assertEqual([t.get_text() for t in el_axis.get_xticklabels()], ["Block\nNav"])
+        self.assertIn("over seeds: 95% percentile bootstrap (B = 1000, seed 7)",
+                      fig._suptitle.get_text())
+        PlotTest.assert_png(self, fig, "evaluation.png")
+
+    def test_evaluation_of_one_trial_per_arm_takes_the_interval_over_its_episodes(self):
+        import sweep_results as sr
+        run = ar.load_run(make_single_trial_experiment(self.sub("one")))
+        mean, lo, hi, what = sr.evaluation_intervals(run, "A", "Block", "Nav", "ar")
+        half = 1.96 * 10 / math.sqrt(3)  # sample sd of 10, 20, 30 is 10
+        self.assertEqual((mean, what), (20, "3 episodes"))
+        self.assertAlmostEqual(lo, 20 - half)
+        self.assertAlmostEqual(hi, 20 + half)
+        self.assertEqual(sr.evaluation_intervals(run, "B", "Block", "Nav", "el"),
+                         (20, 20, 20, "2 episodes"))
+        fig = sr.plot_evaluation(run)
+        self.assertEqual([b.get_height() for b in fig.axes[0].patches], [20, -5])
+        self.assertIn("95% normal interval of the mean", fig._suptitle.get_text())
+        self.assertNotIn("bootstrap", fig._suptitle.get_text())
+
     def test_summary_text_says_which_differences_are_resolved(self):
         text = ar.summary_text(ar.load_run(make_experiment(self.sub("exp"))))
         self.assertIn("B = 1000, seed 7", text)
@@ -484,10 +537,11 @@ class NotebookTest(TempDirCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         return p.stdout.splitlines()
 
-    def check(self, run_dir, stem, expected_output):
+    def check(self, run_dir, stem, expected_output, extra_plots=()):
         written = self.export_cli(run_dir)
         png, ipynb = os.path.join(run_dir, stem + ".png"), os.path.join(run_dir, stem + ".ipynb")
-        self.assertEqual(written, [png, ipynb])
+        self.assertEqual(written, [png] + [os.path.join(run_dir, e + ".png") for e in extra_plots]
+                         + [ipynb])
         with open(png, "rb") as f:
             self.assertEqual(f.read(8), PNG_SIGNATURE)
         nb = nbformat.read(ipynb, as_version=4)
@@ -530,7 +584,9 @@ class NotebookTest(TempDirCase):
 
     def test_experiment_notebook(self):
         d = make_experiment(self.sub("exp"))
-        nb = self.check(d, "learning_curves", ["experiment run", "paired differences, resolved"])
+        nb = self.check(d, "learning_curves", ["experiment run", "paired differences, resolved"],
+                        extra_plots=["evaluation"])
+        self.assertTrue(any("plot_evaluation(run)" in c.source for c in nb.cells))
         self.assertIn("`trials.csv`: 4 rows", nb.cells[0].source)
 
     def test_build_notebook_in_process(self):
