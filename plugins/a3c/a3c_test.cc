@@ -39,7 +39,10 @@ TEST(SharedAdam, MatchesHandComputedAmsgradStep) {
   s.params = {1.0f, -2.0f};
   AdamConfig c;  // lr 1e-3, betas (0.9, 0.999), eps 1e-3, amsgrad
   const float g[2] = {0.5f, -4.0f};
-  s.adam_update(g, c);
+  float grads[2] = {g[0], g[1]};
+  s.adam_update(grads, c);
+  EXPECT_EQ(grads[0], 0.f);  // zeroed for the next rollout
+  EXPECT_EQ(grads[1], 0.f);
   // t = 1: m = 0.1 g, v = 0.001 g^2, step = lr * sqrt(1 - 0.999) / (1 - 0.9).
   for (int i = 0; i < 2; ++i) {
     double m = 0.1 * g[i], v = 0.001 * g[i] * g[i];
@@ -50,10 +53,26 @@ TEST(SharedAdam, MatchesHandComputedAmsgradStep) {
   }
   EXPECT_EQ(s.step.load(), 1);
   // AMSGrad keeps the largest second moment: a zero gradient leaves vmax where it was.
-  const float zero[2] = {0, 0};
+  float zero[2] = {0, 0};
   const float v_before = s.vmax[1];
   s.adam_update(zero, c);
   EXPECT_EQ(s.vmax[1], v_before);
+}
+
+TEST(SharedAdam, ScaledGradientStepsAsTheGradientScaledBeforehand) {
+  SharedParams a(3), b(3);
+  a.params = b.params = {1.0f, -2.0f, 0.25f};
+  AdamConfig c;
+  float g[3] = {0.5f, -4.0f, 3.0f}, scaled[3];
+  const float scale = 0.37f;
+  for (int i = 0; i < 3; ++i) scaled[i] = g[i] * scale;
+  for (int t = 0; t < 2; ++t) {  // twice, so that m and v carry over
+    float ga[3] = {g[0], g[1], g[2]}, gb[3] = {scaled[0], scaled[1], scaled[2]};
+    a.adam_update(ga, c, scale);
+    b.adam_update(gb, c);
+  }
+  EXPECT_EQ(a.params, b.params);  // bit for bit
+  EXPECT_EQ(a.vmax, b.vmax);
 }
 
 Checkpoint sample_checkpoint() {

@@ -12,7 +12,6 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/Core>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -80,7 +79,8 @@ struct LearningAgent {
 
 struct WorkerAgent {
   LearningAgent* agent = nullptr;
-  FloatVec local, grads, rewards, trp_targets;
+  FloatVec local, rewards, trp_targets;
+  FloatVec grads;  // zero between updates: the backward adds into it, adam_update zeroes it
   LearningPolicy* policy = nullptr;  // owned by the worker's match
 };
 
@@ -259,7 +259,6 @@ bool A3cLearner::update_agent(TrainingSession& session, WorkerAgent& wa, bool do
       lc, T, net.num_actions(), ro.logits(), pol.actions().data(), ro.values(), wa.rewards.data(),
       bootstrap, trp ? ro.trp() : nullptr, trp ? wa.trp_targets.data() : nullptr, ro.d_logits(),
       ro.d_values(), trp ? ro.d_trp() : nullptr);
-  std::fill(wa.grads.begin(), wa.grads.end(), 0.f);
   net.backward(wa.local.data(), ro, ro.d_logits(), ro.d_values(), trp ? ro.d_trp() : nullptr,
                wa.grads.data());
   const double norm2 = squared_norm(wa.grads.data(), wa.grads.size());
@@ -272,11 +271,10 @@ bool A3cLearner::update_agent(TrainingSession& session, WorkerAgent& wa, bool do
         std::isnan(terms.total) || std::isnan(norm2) ? "NaN" : "inf", update, w, run_->out_dir));
     return false;
   }
-  if (cfg_.grad_clip > 0 && norm2 > cfg_.grad_clip * cfg_.grad_clip) {
-    Eigen::Map<Eigen::VectorXf>(wa.grads.data(), Eigen::Index(wa.grads.size())) *=
-        float(cfg_.grad_clip / std::sqrt(norm2));
-  }
-  wa.agent->shared->adam_update(wa.grads.data(), wa.agent->adam);
+  const float clip = cfg_.grad_clip > 0 && norm2 > cfg_.grad_clip * cfg_.grad_clip
+                         ? float(cfg_.grad_clip / std::sqrt(norm2))
+                         : 1.f;
+  wa.agent->shared->adam_update(wa.grads.data(), wa.agent->adam, clip);  // zeroes the grads
   const std::string r = role_name(role);
   if (trp) session.add_statistic("target_trp_loss", terms.trp_loss / T);
   session.add_statistic(r + "_entropy", terms.entropy / T);

@@ -25,8 +25,9 @@ class SharedParams {
   FloatVec params, m, v, vmax;
   std::atomic<int64_t> step{0};  // Adam's t, shared like the reference's state['step']
 
-  // One Adam step with gradient g (size params.size()), in place on the shared block.
-  void adam_update(const float* g, const AdamConfig& c);
+  // One Adam step with gradient scale * g (g of size params.size()), in place on the shared
+  // block; g is left zero, ready for the next rollout's gradient to accumulate into.
+  void adam_update(float* g, const AdamConfig& c, float scale = 1.f);
 };
 
 }  // namespace advat::a3c
