@@ -40,7 +40,8 @@ constexpr int kExitInterrupted = 130, kExitTimeLimit = 4;
 extern "C" void on_stop_signal(int) {
   advat::request_training_stop();
   static const char msg[] =
-      "\nadvat: stopping after the current updates; the run stays resumable (again to kill)\n";
+      "\nadvat: stopping after the current updates or episodes; the run stays resumable (again "
+      "to kill)\n";
   [[maybe_unused]] ssize_t n = ::write(2, msg, sizeof msg - 1);
 }
 
