@@ -274,19 +274,42 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
                                    g.arms[b], m.names[k], iv.mean, iv.lo, iv.hi, iv.n));
       }
 
-  // Table 1, mean and interval over seeds.
+  // Table 1 (figure 4), mean and interval: over seeds, or over the episodes of an arm's one
+  // trial.
   std::vector<std::vector<Interval>> ar(settings.size()), el(settings.size());
+  CsvWriter evaluation_csv((out / "evaluation.csv").string(),
+                           {"map", "target", "arm", "metric", "n", "mean", "ci_lo", "ci_hi", "over",
+                            "level", "bootstrap_samples", "bootstrap_seed"});
   for (size_t s = 0; s < settings.size(); ++s)
-    for (size_t a = 0; a < g.arms.size(); ++a) {
-      ar[s].push_back(
-          bootstrap_mean(pick(m.get(setting_metric("ar", settings[s])), g.members[a]), bo));
-      el[s].push_back(
-          bootstrap_mean(pick(m.get(setting_metric("el", settings[s])), g.members[a]), bo));
-    }
+    for (size_t a = 0; a < g.arms.size(); ++a)
+      for (const bool is_ar : {true, false}) {
+        const char* metric = is_ar ? "ar" : "el";
+        const bool seeds = g.members[a].size() > 1;
+        std::vector<double> values;
+        if (seeds)
+          values = pick(m.get(setting_metric(metric, settings[s])), g.members[a]);
+        else
+          for (const EpisodeStats& e : results[s][g.members[a][0]].episodes)
+            values.push_back(is_ar ? e.tracker_return : double(e.length));
+        const Interval iv = bootstrap_mean(values, bo);
+        (is_ar ? ar : el)[s].push_back(iv);
+        std::vector<std::string> row = {settings[s].map,
+                                        settings[s].target,
+                                        g.arms[a],
+                                        metric,
+                                        std::to_string(iv.n),
+                                        format_number(iv.mean),
+                                        format_number(iv.lo),
+                                        format_number(iv.hi),
+                                        seeds ? "seeds" : "episodes"};
+        row.insert(row.end(), tail.begin(), tail.end());
+        evaluation_csv.write(row);
+      }
   const int level = int(std::lround(100 * bo.level));
   fmt::print(
       "\nTable 1: mean over each arm's trials of their evaluation means [{}% percentile "
-      "bootstrap interval over seeds, B = {}, seed {}]\n",
+      "bootstrap interval over seeds, or over the episodes of an arm's one trial; B = {}, "
+      "seed {}]\n",
       level, bo.samples, bo.seed);
   print_table1(g.arms, settings, ar, el);
 

@@ -1,7 +1,7 @@
 // The tables of a finished sweep: per-trial statistics (trials.csv), per-arm means with
 // bootstrap intervals over seeds (arms.csv), paired differences between arms on the same
-// seeds (paired.csv), Table 1 as mean and interval over seeds, and a printed reading of
-// which differences are resolved.
+// seeds (paired.csv), Table 1 as mean and interval (evaluation.csv: over seeds, or over the
+// episodes of an arm's one trial), and a printed reading of which differences are resolved.
 #pragma once
 
 #include <string>
@@ -26,8 +26,9 @@ struct SettingLabel {
   std::string map, target;
 };
 
-// Writes table.csv (pooled over each arm's trials), trials.csv, arms.csv and paired.csv into
-// out_dir and prints Table 1 and the summary. results[s][t]: setting s, trial t.
+// Writes table.csv (pooled over each arm's trials), trials.csv, arms.csv, paired.csv and
+// evaluation.csv (Table 1 with intervals) into out_dir and prints Table 1 and the summary.
+// results[s][t]: setting s, trial t.
 void write_sweep_report(const std::vector<Trial>& trials, const std::vector<SettingLabel>& settings,
                         const std::vector<std::vector<SettingResult>>& results,
                         const StatsOptions& stats, const std::string& out_dir);

@@ -31,7 +31,7 @@ def _provenance_markdown(run):
         fname = {"metrics": "metrics.csv", "eval": "eval.csv", "summary": "summary.csv",
                  "steps": "steps.csv", "test_eval": "test/eval.csv",
                  "test_summary": "test/summary.csv", "trials": "trials.csv", "arms": "arms.csv",
-                 "paired": "paired.csv", "payoff": "payoff.csv",
+                 "paired": "paired.csv", "evaluation": "evaluation.csv", "payoff": "payoff.csv",
                  "nash_over_time": "nash_over_time.csv", "cycling": "cycling.csv"}[name]
         lines.append(f"- `{fname}`: {ar.n_rows(t)} rows")
     if "summary" in run.tables and not os.path.isfile(os.path.join(run.path, "summary.csv")):

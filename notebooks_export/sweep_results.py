@@ -12,7 +12,8 @@ import re
 
 import advat_results as ar
 
-TABLES = {"trials": "trials.csv", "arms": "arms.csv", "paired": "paired.csv"}
+TABLES = {"trials": "trials.csv", "arms": "arms.csv", "paired": "paired.csv",
+          "evaluation": "evaluation.csv"}
 SCHEMAS = {
     "trials.csv": (["trial", "arm", "run", "seed", "validations", "global_updates", "env_steps",
                     "wall_seconds", "best_val_ar", "best_val_el", "final_val_ar", "final_val_el",
@@ -26,6 +27,10 @@ SCHEMAS = {
                     "level", "bootstrap_samples", "bootstrap_seed"],
                    ["n", "mean_diff", "ci_lo", "ci_hi", "resolved", "level", "bootstrap_samples",
                     "bootstrap_seed"]),
+    "evaluation.csv": (["map", "target", "arm", "metric", "n", "mean", "ci_lo", "ci_hi", "over",
+                        "level", "bootstrap_samples", "bootstrap_seed"],
+                       ["n", "mean", "ci_lo", "ci_hi", "level", "bootstrap_samples",
+                        "bootstrap_seed"]),
 }
 HEADLINE = ["auc_val_ar", "best_val_ar", "final_val_ar"]
 _SETTING = re.compile(r"^(ar|el)\[(.*)/(.*)\]$")
@@ -189,41 +194,26 @@ def plot_experiment(run):
     return fig
 
 
-def evaluation_intervals(run, arm, m, t, metric):
-    """(mean, lower, upper, what) of `metric` ('ar' or 'el') of the arm's best trackers in
-    setting (m, t): with several seeds the arms.csv interval over seeds; with one trial the
-    95% normal interval of the mean over its evaluation episodes (eval.csv)."""
-    import math
-
-    trials = [str(x) for x, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
-              if str(a) == arm]
-    if len(trials) > 1:
-        r = arm_stat(run, arm, f"{metric}[{m}/{t}]")
-        if r is None:
-            return math.nan, math.nan, math.nan, ""
-        return r["mean"], r["ci_lo"], r["ci_hi"], "seeds"
-    label = f"{m}_{t}_{trials[0]}"
-    xs = [r[metric] for r in ar.rows(run.tables.get("eval", {}))
-          if r["scenario"] == label and not ar.isnan(r[metric])]
-    if not xs:
-        return math.nan, math.nan, math.nan, ""
-    mean = sum(xs) / len(xs)
-    sd = math.sqrt(sum((x - mean) ** 2 for x in xs) / (len(xs) - 1)) if len(xs) > 1 else 0.0
-    half = 1.96 * sd / math.sqrt(len(xs))
-    return mean, mean - half, mean + half, f"{len(xs)} episodes"
+def evaluation_row(run, arm, m, t, metric):
+    """The evaluation.csv row of `metric` ('ar' or 'el') of the arm's best trackers in
+    setting (m, t) as a dict, or None."""
+    for r in ar.rows(run.tables.get("evaluation", {})):
+        if (str(r["arm"]), str(r["map"]), str(r["target"]), r["metric"]) == (arm, m, t, metric):
+            return r
+    return None
 
 
 def plot_evaluation(run):
     """Table 1 / figure 4 as bars: AR (top) and EL (bottom) of each arm's best trackers in
-    every evaluation setting, one bar per arm, with intervals (over seeds when the arm has
-    several, else over its evaluation episodes)."""
+    every evaluation setting, one bar per arm, with evaluation.csv's intervals (over seeds
+    when the arm has several trials, else over its one trial's evaluation episodes)."""
     from matplotlib import colormaps
 
+    if "evaluation" not in run.tables:
+        raise ar.ResultsError(f"{run.path} has no evaluation.csv (written by advat experiment)")
+    ar._require_rows(run.tables["evaluation"], os.path.join(run.path, "evaluation.csv"))
     names = arms(run)
     st = settings(run)
-    if not st:
-        raise ar.ResultsError(f"{run.path}: trials.csv has no evaluation settings")
-    samples, seed, level = bootstrap_options(run)
     colors = colormaps["tab10"]
     width = 0.8 / max(1, len(names))
     fig = ar._new_figure(max(8.0, 1.2 + 0.55 * len(st) * max(2, len(names))), 8.5)
@@ -234,10 +224,11 @@ def plot_evaluation(run):
         for i, arm in enumerate(names):
             xs, ms, lo, hi = [], [], [], []
             for k, (m, t) in enumerate(st):
-                mean, a, b, what = evaluation_intervals(run, arm, m, t, metric)
-                if ar.isnan(mean):
+                r = evaluation_row(run, arm, m, t, metric)
+                if r is None or ar.isnan(r["mean"]):
                     continue
-                kinds.add(what.split()[-1])
+                mean, a, b = r["mean"], r["ci_lo"], r["ci_hi"]
+                kinds.add(r["over"])
                 xs.append(k + (i - (len(names) - 1) / 2) * width)
                 ms.append(mean)
                 lo.append(0 if ar.isnan(a) else mean - a)
@@ -259,14 +250,13 @@ def plot_evaluation(run):
     axes[1].set_xlabel("map / target")
     axes[0].legend(title="tracker trained by", loc="upper left", bbox_to_anchor=(1.01, 1),
                    fontsize=8)
-    how = []
-    if "seeds" in kinds:
-        how.append(f"over seeds: {100 * level:.0f}% percentile bootstrap (B = {samples}, "
-                   f"seed {seed})")
-    if "episodes" in kinds:
-        how.append("over one trial's episodes: 95% normal interval of the mean")
-    fig.suptitle(f"Experiment {run.name}: evaluation of each arm's best trackers, mean and "
-                 f"interval\n{'; '.join(how)}", fontsize=11)
+    e = run.tables["evaluation"]
+    over = " and ".join(k if k == "seeds" else "an arm's one trial's episodes"
+                        for k in ("seeds", "episodes") if k in kinds)
+    fig.suptitle(f"Experiment {run.name}: evaluation of each arm's best trackers, mean and\n"
+                 f"{100 * float(e['level'][0]):.0f}% percentile bootstrap interval over {over} "
+                 f"(B = {int(e['bootstrap_samples'][0])}, seed {int(e['bootstrap_seed'][0])})",
+                 fontsize=11)
     return fig
 
 

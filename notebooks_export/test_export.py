@@ -160,10 +160,18 @@ A,B,final_val_ar,2,34,-30,38,0,0.95,1000,7
 A,B,ar[Block/Nav],2,37,35,39,1,0.95,1000,7
 """
 
+EVALUATION_HEADER = ("map,target,arm,metric,n,mean,ci_lo,ci_hi,over,level,bootstrap_samples,"
+                     "bootstrap_seed\n")
+EVALUATION = EVALUATION_HEADER + "".join(
+    f"Block,Nav,{a},{m},2,{v},{lo},{hi},seeds,0.95,1000,7\n" for a, m, v, lo, hi in [
+        ("A", "ar", 33, 30, 36), ("A", "el", 82.5, 80, 85),
+        ("B", "ar", -4, -5, -3), ("B", "el", 21, 20, 22)])
+
 
 def make_experiment(dir_):
     write(dir_, "trials.csv", TRIALS)
     write(dir_, "arms.csv", ARMS)
+    write(dir_, "evaluation.csv", EVALUATION)
     write(dir_, "paired.csv", PAIRED)
     write(dir_, "summary.csv", SUMMARY)
     for i, trial in enumerate(["A/seed1", "A/seed2", "B/seed1", "B/seed2"]):
@@ -175,14 +183,7 @@ def make_experiment(dir_):
     return dir_
 
 
-# An experiment without seeds: arms A and B, one trial each, three and two episodes.
-EVAL_ONE_TRIAL = "".join(
-    [EVAL.splitlines()[0] + "\n"] +
-    [f"Block_Nav_{t},gridworld,block,{t},navigator,1,{i},{a},{e},0,1,1\n"
-     for t, eps in (("A", [(10, 100), (20, 300), (30, 500)]), ("B", [(-5, 20), (-5, 20)]))
-     for i, (a, e) in enumerate(eps)])
-
-
+# An experiment without seeds: arms A and B, one trial each, intervals over episodes.
 def make_single_trial_experiment(dir_):
     lines = TRIALS.splitlines()
     write(dir_, "trials.csv", "\n".join([lines[0], lines[1].replace("A/seed1,A,A,1", "A,A,A,1"),
@@ -191,7 +192,10 @@ def make_single_trial_experiment(dir_):
           "bootstrap_seed\n" + "".join(f"{a},{m},1,{v},nan,nan,0.95,1000,7\n" for a, m, v in [
               ("A", "ar[Block/Nav]", 20), ("A", "el[Block/Nav]", 300),
               ("B", "ar[Block/Nav]", -5), ("B", "el[Block/Nav]", 20)]))
-    write(dir_, "eval.csv", EVAL_ONE_TRIAL)
+    write(dir_, "evaluation.csv", EVALUATION_HEADER + "".join(
+        f"Block,Nav,{a},{m},100,{v},{lo},{hi},episodes,0.95,1000,7\n" for a, m, v, lo, hi in [
+            ("A", "ar", 20, 12, 27), ("A", "el", 300, 250, 350),
+            ("B", "ar", -5, -5, -5), ("B", "el", 20, 20, 20)]))
     for trial in ("A", "B"):
         write(dir_, f"{trial}/metrics.csv", METRICS_HEADER + "\n200,3300,3.1,-15.9,-1.8,91,1,"
               "14.4,28.3,20.5,0,,1\n")
@@ -471,34 +475,41 @@ class ExperimentTest(TempDirCase):
                          ["Block\nNav"])
         PlotTest.assert_png(self, fig, "exp.png")
 
+    @staticmethod
+    def error_bars(ax):
+        """(lower, upper) ends of each error bar of the axis, in bar order."""
+        from matplotlib.container import ErrorbarContainer
+        return [(float(s[0][1]), float(s[1][1])) for c in ax.containers
+                if isinstance(c, ErrorbarContainer) for s in c.lines[2][0].get_segments()]
+
     def test_evaluation_bars_carry_the_interval_over_seeds(self):
         import sweep_results as sr
         run = ar.load_run(make_experiment(self.sub("exp")))
-        self.assertEqual(sr.evaluation_intervals(run, "A", "Block", "Nav", "el"),
-                         (82.5, 80, 85, "seeds"))
+        self.assertEqual(sr.evaluation_row(run, "A", "Block", "Nav", "el")["ci_hi"], 85)
         fig = sr.plot_evaluation(run)
         ar_axis, el_axis = fig.axes[:2]
         self.assertEqual([b.get_height() for b in ar_axis.patches], [33, -4])
         self.assertEqual([b.get_height() for b in el_axis.patches], [82.5, 21])
+        self.assertEqual(self.error_bars(el_axis), [(80, 85), (20, 22)])
         self.assertEqual([t.get_text() for t in el_axis.get_xticklabels()], ["Block\nNav"])
-        self.assertIn("over seeds: 95% percentile bootstrap (B = 1000, seed 7)",
+        self.assertIn("95% percentile bootstrap interval over seeds (B = 1000, seed 7)",
                       fig._suptitle.get_text())
         PlotTest.assert_png(self, fig, "evaluation.png")
 
-    def test_evaluation_of_one_trial_per_arm_takes_the_interval_over_its_episodes(self):
+    def test_evaluation_of_one_trial_per_arm_has_the_interval_over_its_episodes(self):
         import sweep_results as sr
-        run = ar.load_run(make_single_trial_experiment(self.sub("one")))
-        mean, lo, hi, what = sr.evaluation_intervals(run, "A", "Block", "Nav", "ar")
-        half = 1.96 * 10 / math.sqrt(3)  # sample sd of 10, 20, 30 is 10
-        self.assertEqual((mean, what), (20, "3 episodes"))
-        self.assertAlmostEqual(lo, 20 - half)
-        self.assertAlmostEqual(hi, 20 + half)
-        self.assertEqual(sr.evaluation_intervals(run, "B", "Block", "Nav", "el"),
-                         (20, 20, 20, "2 episodes"))
-        fig = sr.plot_evaluation(run)
+        fig = sr.plot_evaluation(ar.load_run(make_single_trial_experiment(self.sub("one"))))
         self.assertEqual([b.get_height() for b in fig.axes[0].patches], [20, -5])
-        self.assertIn("95% normal interval of the mean", fig._suptitle.get_text())
-        self.assertNotIn("bootstrap", fig._suptitle.get_text())
+        self.assertEqual(self.error_bars(fig.axes[0]), [(12, 27), (-5, -5)])
+        self.assertIn("over an arm's one trial's episodes", fig._suptitle.get_text())
+        self.assertNotIn("seeds", fig._suptitle.get_text())
+
+    def test_evaluation_plot_needs_evaluation_csv(self):
+        import sweep_results as sr
+        d = make_experiment(self.sub("exp"))
+        os.remove(os.path.join(d, "evaluation.csv"))
+        with self.assertRaisesRegex(ar.ResultsError, "has no evaluation.csv"):
+            sr.plot_evaluation(ar.load_run(d))
 
     def test_summary_text_says_which_differences_are_resolved(self):
         text = ar.summary_text(ar.load_run(make_experiment(self.sub("exp"))))

@@ -203,7 +203,9 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
                            agent_label(s.agent.target),
                            {}});
       }
-      results[index[key]].stats.add(episode_from_row(row));
+      const EpisodeStats e = episode_from_row(row);
+      results[index[key]].stats.add(e);
+      results[index[key]].episodes.push_back(e);
     }
   }
   CsvWriter summary((fs::path(out_dir) / "summary.csv").string(),

@@ -405,6 +405,17 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   ASSERT_EQ(table.size(), 2u);
   advat::testing::expect_documented_header("table.csv", table[0]);
   EXPECT_EQ(table[0][2], "ar_mean_Bandit");
+  // One trial per arm: evaluation.csv's interval is over that trial's episodes.
+  const auto ev = advat::read_csv((dir / "exp" / "evaluation.csv").string());
+  ASSERT_EQ(ev.size(), 3u);  // header, ar, el
+  advat::testing::expect_documented_header("evaluation.csv", ev[0]);
+  EXPECT_EQ((std::vector<std::string>(ev[1].begin(), ev[1].begin() + 5)),
+            (std::vector<std::string>{"Block", "Nav", "Bandit", "ar", "2"}));
+  EXPECT_EQ(ev[1][8], "episodes");
+  EXPECT_EQ(ev[1][5], table[1][2]) << "the mean of the same episodes as table.csv's";
+  EXPECT_LE(std::stod(ev[1][6]), std::stod(ev[1][5]));
+  EXPECT_GE(std::stod(ev[1][7]), std::stod(ev[1][5]));
+  EXPECT_EQ(ev[2][3], "el");
 }
 
 // The command line's own errors follow the project's rule: one line, exit 2, the option and

@@ -61,8 +61,8 @@ Rows deterministic_part(const fs::path& csv) {
 }
 
 void expect_same_tables(const fs::path& a, const fs::path& b) {
-  for (const char* f :
-       {"table.csv", "trials.csv", "arms.csv", "paired.csv", "summary.csv", "eval.csv"}) {
+  for (const char* f : {"table.csv", "trials.csv", "arms.csv", "paired.csv", "evaluation.csv",
+                        "summary.csv", "eval.csv"}) {
     SCOPED_TRACE(f);
     const Rows ra = deterministic_part(a / f);
     ASSERT_GT(ra.size(), 1u);
@@ -101,7 +101,7 @@ TEST(Sweep, ShardsAndMpiRanksWriteTheTablesOfOneProcess) {
   ASSERT_EQ(sh(experiment(out, " --merge"), log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("paired differences"), std::string::npos);
   expect_same_tables(reference(), out);
-  for (const char* t : {"trials.csv", "arms.csv", "paired.csv", "table.csv"})
+  for (const char* t : {"trials.csv", "arms.csv", "paired.csv", "table.csv", "evaluation.csv"})
     advat::testing::expect_documented_header(t, advat::read_csv((out / t).string())[0]);
 #ifdef ADVAT_TEST_MPI
   // Under mpirun every rank takes its share by itself; rank 0 waits and writes the tables.

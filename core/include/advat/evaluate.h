@@ -14,6 +14,7 @@ namespace advat {
 struct SettingResult {
   std::string scenario, world, map_kind, tracker, target;
   EvalSummary stats;
+  std::vector<EpisodeStats> episodes;  // in the order played
 };
 
 struct EvaluateOptions {
