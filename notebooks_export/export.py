@@ -90,12 +90,15 @@ def build_notebook(run):
                                  "bootstrap interval of the mean), the validation-curve "
                                  "statistics and Table 1 with their intervals (`arms.csv`)."),
             v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
-            v4.new_markdown_cell("## Evaluation\nAR and EL of each arm's best trackers in every "
-                                 "setting (Table 1, figure 4), with intervals over seeds, or "
-                                 "over the episodes of an arm's one trial."),
-            v4.new_code_cell("import sweep_results\n"
-                             "fig = sweep_results.plot_evaluation(run)\nar.show(fig)"),
         ]
+        if "evaluation" in run.tables:
+            cells += [
+                v4.new_markdown_cell("## Evaluation\nAR and EL of each arm's best trackers in "
+                                     "every setting (Table 1, figure 4), with intervals over "
+                                     "seeds, or over the episodes of an arm's one trial."),
+                v4.new_code_cell("import sweep_results\n"
+                                 "fig = sweep_results.plot_evaluation(run)\nar.show(fig)"),
+            ]
     elif run.kind == "population":
         cells += [
             v4.new_markdown_cell("## Snapshots against each other\nLeft: mean AR of every "
@@ -136,7 +139,7 @@ def export(run_dir, png=None, notebook=None):
     notebook = notebook or os.path.join(run_dir, stem + ".ipynb")
     ar.save(ar.plot(run), png)
     written = [png]
-    if run.kind == "experiment":
+    if run.kind == "experiment" and "evaluation" in run.tables:  # older runs have none
         import sweep_results
 
         written.append(ar.save(sweep_results.plot_evaluation(run),

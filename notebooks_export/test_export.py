@@ -598,6 +598,12 @@ class NotebookTest(TempDirCase):
         nb = self.check(d, "learning_curves", ["experiment run", "paired differences, resolved"],
                         extra_plots=["evaluation"])
         self.assertTrue(any("plot_evaluation(run)" in c.source for c in nb.cells))
+
+    def test_experiment_from_before_evaluation_csv_still_exports(self):
+        d = make_experiment(self.sub("old"))
+        os.remove(os.path.join(d, "evaluation.csv"))
+        nb = self.check(d, "learning_curves", ["experiment run"])
+        self.assertFalse(any("plot_evaluation" in c.source for c in nb.cells))
         self.assertIn("`trials.csv`: 4 rows", nb.cells[0].source)
 
     def test_build_notebook_in_process(self):
