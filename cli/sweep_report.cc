@@ -250,6 +250,7 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   std::vector<std::string> headline = {"auc_val_ar", "best_val_ar", "final_val_ar"};
   for (const auto& s : settings) headline.push_back(setting_metric("ar", s));
   std::vector<std::string> resolved, unresolved;
+  int untested = 0;  // headline differences with fewer than 2 paired seeds: no interval
   CsvWriter paired_csv((out / "paired.csv").string(),
                        {"arm_a", "arm_b", "metric", "n", "mean_diff", "ci_lo", "ci_hi", "resolved",
                         "level", "bootstrap_samples", "bootstrap_seed"});
@@ -269,6 +270,10 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
         row.insert(row.end(), tail.begin(), tail.end());
         paired_csv.write(row);
         if (std::find(headline.begin(), headline.end(), m.names[k]) == headline.end()) continue;
+        if (iv.n < 2) {
+          ++untested;
+          continue;
+        }
         (iv.resolved() ? resolved : unresolved)
             .push_back(fmt::format("  {} - {}  {}: {:+.1f} [{:+.1f}, {:+.1f}], {} seeds", g.arms[a],
                                    g.arms[b], m.names[k], iv.mean, iv.lo, iv.hi, iv.n));
@@ -324,9 +329,14 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   fmt::print("\npaired differences (same seeds), resolved: the {}% interval excludes 0\n", level);
   if (resolved.empty()) fmt::print("  none\n");
   for (const auto& l : resolved) fmt::print("{}\n", l);
-  fmt::print("not resolved (the interval contains 0, or fewer than 2 paired seeds):\n");
+  fmt::print("not resolved (the interval contains 0):\n");
   if (unresolved.empty()) fmt::print("  none\n");
   for (const auto& l : unresolved) fmt::print("{}\n", l);
+  if (untested > 0)
+    fmt::print(
+        "not tested: {} differences with fewer than 2 paired seeds (give the config "
+        "`seeds:` to compare arms over seeds; paired.csv has their means)\n",
+        untested);
 }
 
 void draw_exported_plots(const std::string& dir, const std::string& png,

@@ -396,6 +396,7 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
 
   write(dir / "experiment.yaml",
         "runs:\n  Bandit: {config: train.yaml, overrides: [tracker.policy=bandit]}\n"
+        "  Greedy: {config: train.yaml, overrides: [tracker.policy=bandit, learner.explore=0]}\n"
         "evaluate:\n  episodes: 2\n  settings:\n    - {map: Block, target: Nav, scenario: " +
             block_nav + "}\n");
   Result x = advat("experiment " + (dir / "experiment.yaml").string() + " --out " +
@@ -407,7 +408,7 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   EXPECT_EQ(table[0][2], "ar_mean_Bandit");
   // One trial per arm: evaluation.csv's interval is over that trial's episodes.
   const auto ev = advat::read_csv((dir / "exp" / "evaluation.csv").string());
-  ASSERT_EQ(ev.size(), 3u);  // header, ar, el
+  ASSERT_EQ(ev.size(), 5u);  // header, then ar and el of each arm
   advat::testing::expect_documented_header("evaluation.csv", ev[0]);
   EXPECT_EQ((std::vector<std::string>(ev[1].begin(), ev[1].begin() + 5)),
             (std::vector<std::string>{"Block", "Nav", "Bandit", "ar", "2"}));
@@ -416,6 +417,13 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   EXPECT_LE(std::stod(ev[1][6]), std::stod(ev[1][5]));
   EXPECT_GE(std::stod(ev[1][7]), std::stod(ev[1][5]));
   EXPECT_EQ(ev[2][3], "el");
+  EXPECT_EQ(ev[3][2], "Greedy");
+  // One trial per arm has no paired seeds: the summary says so once instead of printing
+  // a difference with an interval of nan for each of auc, best, final and the setting.
+  EXPECT_NE(x.out.find("not tested: 4 differences with fewer than 2 paired seeds"),
+            std::string::npos)
+      << x.out;
+  EXPECT_EQ(x.out.find("nan"), std::string::npos) << x.out;
 }
 
 // The command line's own errors follow the project's rule: one line, exit 2, the option and
