@@ -1,6 +1,6 @@
 # 3D training in the DR Room with the Navigator target (paper 4.5). The paper trains with 4 workers.
-# On a 2-core AVX-512 machine (2 workers) a tracker vs a scripted target trains at ~650 env
-# steps/s (./build/bench/train_bench), so the paper's 150K updates (~3M env steps) take ~1.3 h:
+# On a 2-core AVX-512 machine (2 workers) a tracker vs a scripted target trains at ~900 env
+# steps/s (50K updates in 18 min), so the paper's 150K updates (~3M env steps) take ~55 min:
 #   advat train configs/nav_3d.yaml --workers 2 --time-limit 120 --out runs/nav_3d   # then --resume
 description: 3D DR Room training, the Navigator target
 scenario: ../scenarios/ode_dr_room_train_nav.yaml
