@@ -137,8 +137,10 @@ def _errorbar(ax, xs, rows, color, label):
 
 def plot_experiment(run):
     """Top: validation AR vs env steps, one line and band per arm across its seeds (thin
-    lines: single trials). Bottom: per-arm AUC / best / final validation AR and Table 1's
-    AR per setting, each a mean with its bootstrap interval over seeds."""
+    lines: single trials). Bottom: per-arm AUC / best / final validation AR, each a mean
+    with its bootstrap interval over seeds, and Table 1's AR per setting with evaluation.csv's
+    interval (over seeds, or over an arm's one trial's episodes; arms.csv's in an experiment
+    from before evaluation.csv)."""
     from matplotlib import colormaps
 
     names = arms(run)
@@ -179,8 +181,9 @@ def plot_experiment(run):
     st = settings(run)
     for i, arm in enumerate(names):
         xs = [k + (i - (len(names) - 1) / 2) * width for k in range(len(st))]
-        _errorbar(ax, xs, [arm_stat(run, arm, f"ar[{m}/{t}]") for m, t in st], colors(i % 10),
-                  arm)
+        rows = [evaluation_row(run, arm, m, t, "ar") if "evaluation" in run.tables
+                else arm_stat(run, arm, f"ar[{m}/{t}]") for m, t in st]
+        _errorbar(ax, xs, rows, colors(i % 10), arm)
     ax.set_xticks(range(len(st)))
     # Map and target on two lines; the axis label says they are targets, so long target
     # names (AD-VAT) do not run into their neighbours.

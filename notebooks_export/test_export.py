@@ -504,6 +504,11 @@ class ExperimentTest(TempDirCase):
         self.assertIn("over an arm's one trial's episodes", fig._suptitle.get_text())
         self.assertNotIn("seeds", fig._suptitle.get_text())
 
+    def test_table1_panel_of_one_trial_per_arm_has_the_interval_over_its_episodes(self):
+        # arms.csv has no interval for a one-trial arm; the panel takes evaluation.csv's.
+        fig = ar.plot(ar.load_run(make_single_trial_experiment(self.sub("one"))))
+        self.assertEqual(self.error_bars(fig.axes[2]), [(12, 27), (-5, -5)])
+
     def test_evaluation_plot_needs_evaluation_csv(self):
         import sweep_results as sr
         d = make_experiment(self.sub("exp"))
