@@ -157,7 +157,8 @@ def plot_experiment(run):
             ax.plot(x, y, "-", color=c, alpha=0.5, linewidth=0.7)
         if lo is not None:
             ax.fill_between(x, lo, hi, color=c, alpha=0.2, linewidth=0)
-        ax.plot(x, mean, "-o", color=c, markersize=3, label=f"{arm} ({len(ys)} seeds)")
+        seeds = "1 seed" if len(ys) == 1 else f"{len(ys)} seeds"
+        ax.plot(x, mean, "-o", color=c, markersize=3, label=f"{arm} ({seeds})")
     ax.set_xlabel("env steps")
     ax.set_ylabel("validation AR (greedy tracker)")
     ax.set_title(f"Validation AR per arm: mean over seeds, band {100 * level:.0f}% percentile "

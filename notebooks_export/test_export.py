@@ -508,6 +508,7 @@ class ExperimentTest(TempDirCase):
         # arms.csv has no interval for a one-trial arm; the panel takes evaluation.csv's.
         fig = ar.plot(ar.load_run(make_single_trial_experiment(self.sub("one"))))
         self.assertEqual(self.error_bars(fig.axes[2]), [(12, 27), (-5, -5)])
+        self.assertEqual(PlotTest.legend_texts(self, fig.axes[0]), ["A (1 seed)", "B (1 seed)"])
 
     def test_evaluation_plot_needs_evaluation_csv(self):
         import sweep_results as sr
