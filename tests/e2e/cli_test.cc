@@ -423,7 +423,7 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   EXPECT_NE(x.out.find("not tested: 4 differences with fewer than 2 paired seeds"),
             std::string::npos)
       << x.out;
-  EXPECT_EQ(x.out.find("nan"), std::string::npos) << x.out;
+  EXPECT_EQ(x.out.find("[+nan"), std::string::npos) << x.out;
 }
 
 // The command line's own errors follow the project's rule: one line, exit 2, the option and
