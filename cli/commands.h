@@ -64,6 +64,7 @@ struct ExperimentOptions {
   int jobs = 1;                      // trials trained at once
   std::string shard;                 // "K/N": train only that share of the trials
   bool merge = false;                // train nothing; evaluate and write the tables
+  std::vector<std::string> only;     // run names: train and evaluate only these runs
   std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
   double time_limit_minutes = 0;
 };

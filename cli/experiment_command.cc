@@ -96,6 +96,30 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
   return results;
 }
 
+// The runs `--only` names, in config order. A setting whose target comes from a left-out run
+// cannot be played, so that run must be named too.
+std::vector<RunSpec> only_runs(const std::vector<RunSpec>& runs,
+                               const std::vector<SettingSpec>& settings,
+                               const std::vector<std::string>& only) {
+  std::vector<std::string> names;
+  for (const auto& r : runs) names.push_back(r.name);
+  for (const auto& name : only)
+    if (std::find(names.begin(), names.end(), name) == names.end())
+      throw Error(fmt::format("--only: '{}' is not a run of the config (runs: {}){}", name,
+                              fmt::join(names, ", "), did_you_mean(name, names)));
+  auto named = [&](const std::string& name) {
+    return std::find(only.begin(), only.end(), name) != only.end();
+  };
+  for (const auto& s : settings)
+    if (!s.target_from.empty() && !named(s.target_from))
+      throw Error(fmt::format("--only: setting {}/{} plays the target of run '{}'; name it too",
+                              s.map, s.target, s.target_from));
+  std::vector<RunSpec> kept;
+  for (const auto& r : runs)
+    if (named(r.name)) kept.push_back(r);
+  return kept;
+}
+
 }  // namespace
 
 int run_experiment(const ExperimentOptions& o) {
@@ -160,21 +184,24 @@ int run_experiment(const ExperimentOptions& o) {
     settings.push_back(s);
   }
 
+  if (!o.only.empty()) runs = only_runs(runs, settings, o.only);
   const std::vector<Trial> trials = expand_trials(runs, parse_sweep(doc, root), o.out);
   const StatsOptions stats = parse_statistics(doc, root);
 
   check_trials(trials);
   make_dirs(o.out);
-  const bool write_tables =
-      train_share(trials,
-                  {.jobs = o.jobs,
-                   .workers = o.workers,
-                   .budget = o.budget,
-                   .plugins = o.plugins,
-                   .time_limit_minutes = o.time_limit_minutes},
-                  {.shard = o.shard,
-                   .merge = o.merge,
-                   .command = fmt::format("advat experiment {} --out {}", o.config, o.out)});
+  const std::string only_flag =
+      o.only.empty() ? "" : fmt::format(" --only {}", fmt::join(o.only, ","));
+  const bool write_tables = train_share(
+      trials,
+      {.jobs = o.jobs,
+       .workers = o.workers,
+       .budget = o.budget,
+       .plugins = o.plugins,
+       .time_limit_minutes = o.time_limit_minutes},
+      {.shard = o.shard,
+       .merge = o.merge,
+       .command = fmt::format("advat experiment {}{} --out {}", o.config, only_flag, o.out)});
   if (!write_tables) return 0;
 
   // As many evaluations at once as the training used cores.

@@ -193,6 +193,11 @@ int main(int argc, char** argv) {
       ->type_name("K/N");
   ex->add_flag("--merge", exp.merge,
                "train nothing: evaluate the finished trials and write the tables (after shards)");
+  ex->add_option("--only", exp.only,
+                 "train and evaluate only these runs of the config (a part of an experiment, "
+                 "e.g. one that does not fit one session); their tables cover only them")
+      ->delimiter(',')
+      ->type_name("RUN[,RUN...]");
 
   TuneCommandOptions tune;
   std::vector<std::string> tune_words;

@@ -7,6 +7,10 @@
 # training or the testing):
 #   advat experiment configs/paper_3d.yaml --workers 2 --time-limit 170 --out runs/paper_3d
 #   advat experiment configs/paper_3d.yaml --budget 2000 --workers 2 --out runs/paper_3d_short
+# or in parts on machines that share no disk, then put together (docs/cluster.md):
+#   advat experiment configs/paper_3d.yaml --only Ram,Nav --workers 2 --out runs/fig4_scripted
+#   advat experiment configs/paper_3d.yaml --only AD-VAT --workers 2 --out runs/fig4_advat
+#   /usr/bin/python3 notebooks_export/combine_experiments.py runs/fig4 runs/fig4_scripted runs/fig4_advat
 description: figure 4, 3D
 runs:
   Ram: ram_3d.yaml

@@ -180,6 +180,93 @@ TEST(Sweep, KilledSweepKeepsFinishedTrialsAndCompletesTheRest) {
     EXPECT_EQ(rerun.find("trial " + t + " done"), std::string::npos) << rerun;
 }
 
+// Replaces every `from` in `text` with `to`.
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (size_t p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
+    text.replace(p, from.size(), to);
+  return text;
+}
+
+// Parts of an experiment trained and evaluated on their own (--only), then put together by
+// combine_experiments.py, give the tables of the whole: an experiment too long for one
+// sitting can be run in parts, on machines that share no file system.
+TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
+  const fs::path dir = scratch() / "parts", log = scratch() / "parts.log";
+  fs::create_directories(dir);
+  // The tiny sweep with a Maze/Ram setting in place of its target_from one, so that each arm
+  // can be a part alone.
+  std::string text = replace_all(slurp(kSweep), "../../", fs::absolute(".").string() + "/");
+  const size_t cut = text.find("    - {map: Block, target: PZR");
+  ASSERT_NE(cut, std::string::npos);
+  text.replace(cut, text.find('\n', cut) + 1 - cut,
+               "    - {map: Maze, target: Ram, scenario: " +
+                   fs::absolute("scenarios/grid_maze_ram.yaml").string() + "}\n");
+  const fs::path config = dir / "exp.yaml";
+  std::ofstream(config) << text;
+  auto experiment_of = [&](const fs::path& out, const std::string& extra) {
+    return std::string(ADVAT_BIN) + " experiment " + config.string() + kArgs + " --jobs 2 --out " +
+           out.string() + extra;
+  };
+  ASSERT_EQ(sh(experiment_of(dir / "whole", ""), log), 0) << slurp(log);
+  ASSERT_EQ(sh(experiment_of(dir / "a", " --only zero_sum"), log), 0) << slurp(log);
+  EXPECT_FALSE(fs::exists(dir / "a" / "PZR"));
+  EXPECT_EQ(advat::read_csv((dir / "a" / "trials.csv").string()).size(), 3u);
+  ASSERT_EQ(sh(experiment_of(dir / "b", " --only PZR"), log), 0) << slurp(log);
+
+  const std::string combine = "/usr/bin/python3 notebooks_export/combine_experiments.py ";
+  const std::string parts = " " + (dir / "a").string() + " " + (dir / "b").string();
+  ASSERT_EQ(sh(combine + (dir / "combined").string() + parts, log), 0) << slurp(log);
+  for (const char* f :
+       {"table.csv", "trials.csv", "arms.csv", "evaluation.csv", "summary.csv", "eval.csv"}) {
+    SCOPED_TRACE(f);
+    const Rows whole = deterministic_part(dir / "whole" / f);
+    ASSERT_GT(whole.size(), 1u);
+    EXPECT_EQ(deterministic_part(dir / "combined" / f), whole);
+  }
+  for (const auto& t : kTrials)
+    EXPECT_EQ(deterministic_part(dir / "combined" / t / "metrics.csv"),
+              deterministic_part(dir / "whole" / t / "metrics.csv"))
+        << t;
+  // Arms of different parts are not paired: no part holds both.
+  EXPECT_EQ(advat::read_csv((dir / "combined" / "paired.csv").string()).size(), 1u);
+  EXPECT_GT(advat::read_csv((dir / "whole" / "paired.csv").string()).size(), 1u);
+  EXPECT_GT(fs::file_size(dir / "combined" / "evaluation.png"), 10000u);
+
+  EXPECT_EQ(sh(combine + (dir / "combined").string() + parts, log), 1);
+  EXPECT_NE(slurp(log).find("already holds an experiment"), std::string::npos) << slurp(log);
+  EXPECT_EQ(sh(combine + (dir / "twice").string() + " " + (dir / "a").string() + parts, log), 1);
+  EXPECT_NE(slurp(log).find("arm zero_sum is in both"), std::string::npos) << slurp(log);
+  // A part evaluated with other episode seeds is not a part of the same experiment.
+  fs::copy(dir / "b", dir / "b_other", fs::copy_options::recursive);
+  auto eval = advat::read_csv((dir / "b_other" / "eval.csv").string());
+  const size_t seed = size_t(std::find(eval[0].begin(), eval[0].end(), "seed") - eval[0].begin());
+  ASSERT_LT(seed, eval[0].size());
+  eval[1][seed] = "12345";
+  {
+    advat::CsvWriter w((dir / "b_other" / "eval.csv").string(), eval[0]);
+    for (size_t r = 1; r < eval.size(); ++r) w.write(eval[r]);
+  }
+  EXPECT_EQ(sh(combine + (dir / "other").string() + " " + (dir / "a").string() + " " +
+                   (dir / "b_other").string(),
+               log),
+            1);
+  EXPECT_NE(slurp(log).find("differ in the evaluation episodes and their seeds"),
+            std::string::npos)
+      << slurp(log);
+
+  // A part must name the run whose target a setting plays, and names are checked.
+  EXPECT_EQ(sh(experiment(dir / "bad", " --only zero_sum"), log), 2);
+  EXPECT_NE(slurp(log).find("setting Block/PZR plays the target of run 'PZR'; name it too"),
+            std::string::npos)
+      << slurp(log);
+  EXPECT_EQ(sh(experiment(dir / "bad", " --only PZX"), log), 2);
+  EXPECT_NE(slurp(log).find("--only: 'PZX' is not a run of the config (runs: zero_sum, PZR) "
+                            "(did you mean 'PZR'?)"),
+            std::string::npos)
+      << slurp(log);
+  EXPECT_FALSE(fs::exists(dir / "bad"));
+}
+
 // Counts the lines of `text` that contain `what`.
 size_t lines_with(const std::string& text, const std::string& what) {
   std::istringstream in(text);
