@@ -44,6 +44,13 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
                         "x86-64-v2 or x86-64")
   endif()
   add_compile_options(-march=${advat_isa_level})
+  # GCC 12's avx512fintrin.h initialises a variable with itself, so every inlined use of
+  # Eigen's AVX-512 reductions raises a false -Wmaybe-uninitialized (hundreds per build;
+  # GCC bug 105593, fixed in GCC 13).
+  if(advat_isa_level STREQUAL "x86-64-v4" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 else()
   set(advat_isa_level ${CMAKE_SYSTEM_PROCESSOR})
 endif()

@@ -201,6 +201,7 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
                            row[kind],
                            agent_label(s.agent.tracker),
                            agent_label(s.agent.target),
+                           {},
                            {}});
       }
       const EpisodeStats e = episode_from_row(row);
