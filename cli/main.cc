@@ -194,8 +194,9 @@ int main(int argc, char** argv) {
   ex->add_flag("--merge", exp.merge,
                "train nothing: evaluate the finished trials and write the tables (after shards)");
   ex->add_option("--only", exp.only,
-                 "train and evaluate only these runs of the config (a part of an experiment, "
-                 "e.g. one that does not fit one session); their tables cover only them")
+                 "train and evaluate only these runs of the config, as the whole experiment "
+                 "would: a part of it, for a machine of its own (combine the parts' tables with "
+                 "notebooks_export/combine_experiments.py)")
       ->delimiter(',')
       ->type_name("RUN[,RUN...]");
 
