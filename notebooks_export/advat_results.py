@@ -10,6 +10,7 @@ error reporting stay fast.
 import csv
 import math
 import os
+import sys
 
 
 TRACKER_COLOR = "#1e5adc"  # the colours of `advat render`: tracker blue, target red
@@ -19,6 +20,18 @@ DPI = 100
 
 class ResultsError(Exception):
     """A problem with the user's run directory or its files; the message is one line."""
+
+
+def print_written(prog, write):
+    """The end of a command-line tool: runs write(), prints the paths it returns one per line
+    and gives exit status 0; a ResultsError becomes one line on stderr and exit status 1."""
+    try:
+        for path in write():
+            print(path)
+    except ResultsError as e:
+        print(f"{prog}: error: {e}", file=sys.stderr)
+        return 1
+    return 0
 
 
 # Columns each file must have, and which of them are numbers. Extra columns are accepted

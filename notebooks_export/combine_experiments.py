@@ -193,13 +193,7 @@ def main(argv=None):
     p.add_argument("parts", metavar="PART", nargs="+",
                    help="experiment directories of the parts, in the order their arms are shown")
     a = p.parse_args(argv)
-    try:
-        for path in combine(a.out, a.parts):
-            print(path)
-    except ar.ResultsError as e:
-        print(f"combine_experiments.py: error: {e}", file=sys.stderr)
-        return 1
-    return 0
+    return ar.print_written("combine_experiments.py", lambda: combine(a.out, a.parts))
 
 
 if __name__ == "__main__":

@@ -164,13 +164,7 @@ def main(argv=None):
     p.add_argument("--notebook", metavar="OUT.ipynb",
                    help="notebook path (default RUN_DIR/<plot>.ipynb)")
     a = p.parse_args(argv)
-    try:
-        for path in export(a.run_dir, a.png, a.notebook):
-            print(path)
-    except ar.ResultsError as e:
-        print(f"export.py: error: {e}", file=sys.stderr)
-        return 1
-    return 0
+    return ar.print_written("export.py", lambda: export(a.run_dir, a.png, a.notebook))
 
 
 if __name__ == "__main__":
