@@ -11,6 +11,11 @@ set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter -fno-math-errno)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O3 warns of overlapping copies inside std::string's operator+, falsely (GCC
+  # bug 105329, fixed in GCC 13).
+  add_compile_options(-Wno-restrict)
+endif()
 # The instruction-set level (cmake/isa.cmake): the best one the compiler and this machine's
 # CPU share (x86-64-v4 with AVX-512, else x86-64-v3 with AVX2 + FMA), or the one pinned with
 # -DADVAT_ISA=x86-64-v3. Results are bit-identical for the same build, level and seed.
