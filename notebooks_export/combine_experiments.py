@@ -7,9 +7,9 @@ usage: /usr/bin/python3 notebooks_export/combine_experiments.py OUT PART [PART .
 
 Every part must come from the same experiment config: the same evaluation settings, the same
 evaluation episodes and seeds, the same bootstrap options, and no arm in two parts (an arm's
-interval over seeds needs all its trials in one part). The tables are the parts' rows, in
-the order the parts are given (table.csv side by side, the others one below the other);
-paired.csv compares arms only within a part. Each trial's metrics.csv, command.yaml,
+interval over seeds needs all its trials in one part). The tables hold the parts' rows in the
+whole experiment's order (setting by setting, and within a setting the parts in the order
+given; table.csv's columns side by side); paired.csv compares arms only within a part. Each trial's metrics.csv, command.yaml,
 resolved.yaml and train.log are copied (not the checkpoints), with the top-level
 resolved-*.yaml files. OUT gets parts.csv (which trial came from which part), and, as
 `advat experiment` draws them, learning_curves.png, evaluation.png and experiment.ipynb,
@@ -157,7 +157,7 @@ def _table_side_by_side(parts):
 
 
 def combine(out, part_dirs):
-    """Writes the combined experiment into `out`; returns the paths of its plots."""
+    """Writes the combined experiment into `out`; returns the paths of its plots and notebook."""
     parts = [load_part(d) for d in part_dirs]
     check_parts(parts)
     if os.path.exists(os.path.join(out, "trials.csv")):
