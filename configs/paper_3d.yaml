@@ -1,10 +1,11 @@
 # The paper's 3D experiment (section 4.5, figure 4): trackers trained in the DR Room against
 # Ram, against Nav and with AD-VAT, then tested in the DR Room and the three unseen scenes
 # (urban street, snow village, parking lot), 100 episodes each. The full budget takes ~4 h of
-# training on 2 quiet AVX-512 cores (Ram and Nav ~55 min each at ~900 env steps/s, AD-VAT ~2.2 h
-# at ~390) plus ~6 min of testing (3 trackers x 7 settings x 100 episodes, played --workers at a
-# time); run it in pieces, rerunning the same command continues the interrupted run (the
-# training or the testing):
+# training on 2 quiet AMD EPYC AVX-512 cores (Ram and Nav ~55 min each at ~900 env steps/s,
+# AD-VAT ~2.2 h at ~390; on 2 Intel Xeon Ice Lake cores AD-VAT trains at ~170, ~5 h) plus
+# ~6 min of testing (3 trackers x 7 settings x 100 episodes, played --workers at a time); run it
+# in pieces, rerunning the same command continues the interrupted run (the training or the
+# testing):
 #   advat experiment configs/paper_3d.yaml --workers 2 --time-limit 170 --out runs/paper_3d
 #   advat experiment configs/paper_3d.yaml --budget 2000 --workers 2 --out runs/paper_3d_short
 # or in parts on machines that share no disk, then put together (docs/cluster.md):
