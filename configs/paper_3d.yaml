@@ -2,7 +2,7 @@
 # Ram, against Nav and with AD-VAT, then tested in the DR Room and the three unseen scenes
 # (urban street, snow village, parking lot), 100 episodes each. The full budget takes ~4 h of
 # training on 2 quiet AMD EPYC AVX-512 cores (Ram and Nav ~55 min each at ~900 env steps/s,
-# AD-VAT ~2.2 h at ~390; on 2 Intel Xeon Ice Lake cores AD-VAT trains at ~170, ~5 h) plus
+# AD-VAT ~2.2 h at ~390; on 2 Intel Xeon Ice Lake cores AD-VAT trains at ~165, ~5 h) plus
 # ~6 min of testing (3 trackers x 7 settings x 100 episodes, played --workers at a time); run it
 # in pieces, rerunning the same command continues the interrupted run (the training or the
 # testing):
