@@ -74,7 +74,7 @@ learner:
   adam_eps: 0.001
   amsgrad: true
   gamma: 0.9
-  global_updates: 58967
+  global_updates: 150000
   grad_clip: 0
   progress_seconds: 2
   rollout_steps: 20
