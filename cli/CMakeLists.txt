@@ -1,5 +1,5 @@
 add_executable(advat exploit_command.cc main.cc run_commands.cc render_frames.cc list_command.cc train_command.cc experiment_command.cc
-               sweep.cc sweep_report.cc mpi_session.cc tune_command.cc
+               sweep.cc sweep_report.cc paired_command.cc mpi_session.cc tune_command.cc
                nash_command.cc crossplay_command.cc population_command.cc)
 target_link_libraries(advat PRIVATE advat_core advat_analysis CLI11::CLI11)
 advat_link_all_plugins(advat)

@@ -107,6 +107,10 @@ struct NashOptions {
 CLI::App* add_nash_command(CLI::App& app, NashOptions& o);
 int run_nash(const NashOptions& o);
 
+// `advat paired DIR`: evaluation_paired.csv of an experiment directory from its CSV files
+// (trials.csv, table.csv, evaluation.csv, eval.csv), also of one put together from parts.
+int run_paired(const std::string& dir);
+
 struct CrossplayOptions {
   std::vector<std::string> words;  // the config, then key.path=value overrides
   std::string out = "runs/crossplay";

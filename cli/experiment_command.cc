@@ -220,8 +220,8 @@ int run_experiment(const ExperimentOptions& o) {
   draw_sweep_plots(o.out);
   fmt::print(
       "\nresults: {0}/table.csv (Table 1 shape), {0}/trials.csv, {0}/arms.csv, {0}/paired.csv, "
-      "{0}/learning_curves.png, {0}/evaluation.png, {0}/summary.csv, {0}/eval.csv; "
-      "training curves: {0}/<trial>/metrics.csv\n",
+      "{0}/evaluation_paired.csv, {0}/learning_curves.png, {0}/evaluation.png, {0}/summary.csv, "
+      "{0}/eval.csv; training curves: {0}/<trial>/metrics.csv\n",
       o.out);
   return 0;
 }

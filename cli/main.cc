@@ -200,6 +200,13 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->type_name("RUN[,RUN...]");
 
+  std::string paired_dir;
+  auto* pa = app.add_subcommand(
+      "paired", "compare an experiment's arms on the same test episodes (evaluation_paired.csv)");
+  pa->add_option("DIR", paired_dir,
+                 "experiment directory, also one put together by combine_experiments.py")
+      ->required();
+
   TuneCommandOptions tune;
   std::vector<std::string> tune_words;
   auto* tu = app.add_subcommand(
@@ -297,6 +304,7 @@ int main(int argc, char** argv) {
       exploit.plugins = plugins;
       return run_exploit(exploit);
     }
+    if (pa->parsed()) return run_paired(paired_dir);
     if (na->parsed()) return run_nash(nash);
     if (cp->parsed()) return run_crossplay(crossplay);
     if (po->parsed()) return run_population(population);

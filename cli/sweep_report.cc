@@ -187,6 +187,47 @@ void print_table1(const std::vector<std::string>& arms, const std::vector<Settin
 
 }  // namespace
 
+void write_evaluation_paired(const std::vector<ArmEpisodes>& arms,
+                             const std::vector<SettingLabel>& settings, const BootstrapOptions& bo,
+                             const std::string& path) {
+  CsvWriter csv(path, {"map", "target", "arm_a", "arm_b", "metric", "n", "mean_diff", "ci_lo",
+                       "ci_hi", "resolved", "level", "bootstrap_samples", "bootstrap_seed"});
+  std::vector<std::string> resolved, unresolved;
+  for (size_t s = 0; s < settings.size(); ++s)
+    for (size_t a = 0; a < arms.size(); ++a)
+      for (size_t b = a + 1; b < arms.size(); ++b)
+        for (const bool is_ar : {true, false}) {
+          const auto& x = (is_ar ? arms[a].ar : arms[a].el)[s];
+          const auto& y = (is_ar ? arms[b].ar : arms[b].el)[s];
+          if (x.size() != y.size())
+            throw Error(
+                fmt::format("{}: setting {}/{} has {} episodes of {} and {} of {}; "
+                            "paired episodes need the same episodes",
+                            path, settings[s].map, settings[s].target, x.size(), arms[a].arm,
+                            y.size(), arms[b].arm));
+          const Interval iv = bootstrap_paired_difference(x, y, bo);
+          csv.write({settings[s].map, settings[s].target, arms[a].arm, arms[b].arm,
+                     is_ar ? "ar" : "el", std::to_string(iv.n), format_number(iv.mean),
+                     format_number(iv.lo), format_number(iv.hi), iv.resolved() ? "1" : "0",
+                     format_number(bo.level), std::to_string(bo.samples), std::to_string(bo.seed)});
+          if (is_ar && iv.n >= 2)
+            (iv.resolved() ? resolved : unresolved)
+                .push_back(fmt::format("  {} - {}  {}/{}: {:+.1f} [{:+.1f}, {:+.1f}], {} episodes",
+                                       arms[a].arm, arms[b].arm, settings[s].map,
+                                       settings[s].target, iv.mean, iv.lo, iv.hi, iv.n));
+        }
+  if (arms.size() < 2) return;
+  fmt::print(
+      "\npaired differences of test AR (the same episodes: maps and starts), resolved: the {}% "
+      "interval excludes 0\n",
+      int(std::lround(100 * bo.level)));
+  if (resolved.empty()) fmt::print("  none\n");
+  for (const auto& l : resolved) fmt::print("{}\n", l);
+  fmt::print("not resolved (the interval contains 0):\n");
+  if (unresolved.empty()) fmt::print("  none\n");
+  for (const auto& l : unresolved) fmt::print("{}\n", l);
+}
+
 StatsOptions parse_statistics(const ConfigDoc& doc, const YAML::Node& root) {
   StatsOptions o;
   const YAML::Node n = root["statistics"];
@@ -270,6 +311,10 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
         row.insert(row.end(), tail.begin(), tail.end());
         paired_csv.write(row);
         if (std::find(headline.begin(), headline.end(), m.names[k]) == headline.end()) continue;
+        // Two arms of one trial each: their test AR is compared over episodes below.
+        const bool by_episodes =
+            g.members[a].size() == 1 && g.members[b].size() == 1 && m.names[k].starts_with("ar[");
+        if (iv.n < 2 && by_episodes) continue;
         if (iv.n < 2) {
           ++untested;
           continue;
@@ -337,6 +382,21 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
         "not tested: {} differences with fewer than 2 paired seeds (give the config "
         "`seeds:` to compare arms over seeds; paired.csv has their means)\n",
         untested);
+
+  // Arms of one trial are compared episode by episode (arms with seeds: over seeds, above).
+  std::vector<ArmEpisodes> single;
+  for (size_t a = 0; a < g.arms.size(); ++a) {
+    if (g.members[a].size() != 1) continue;
+    ArmEpisodes e{g.arms[a], std::vector<std::vector<double>>(settings.size()),
+                  std::vector<std::vector<double>>(settings.size())};
+    for (size_t s = 0; s < settings.size(); ++s)
+      for (const EpisodeStats& ep : results[s][g.members[a][0]].episodes) {
+        e.ar[s].push_back(ep.tracker_return);
+        e.el[s].push_back(double(ep.length));
+      }
+    single.push_back(std::move(e));
+  }
+  write_evaluation_paired(single, settings, bo, (out / "evaluation_paired.csv").string());
 }
 
 void draw_exported_plots(const std::string& dir, const std::string& png,

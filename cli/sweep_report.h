@@ -33,6 +33,20 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
                         const std::vector<std::vector<SettingResult>>& results,
                         const StatsOptions& stats, const std::string& out_dir);
 
+// One arm's test episodes, [setting][episode] in episode order: AR and EL.
+struct ArmEpisodes {
+  std::string arm;
+  std::vector<std::vector<double>> ar, el;
+};
+
+// Writes evaluation_paired.csv: for every setting, pair of arms (a before b) and metric, the
+// mean over episodes of a_i - b_i with its bootstrap interval (episodes resampled). Episode i
+// of a setting plays the same seed for every tracker, so the same map and starts: pairing
+// removes that shared luck from the comparison. Prints the AR differences, resolved first.
+void write_evaluation_paired(const std::vector<ArmEpisodes>& arms,
+                             const std::vector<SettingLabel>& settings,
+                             const BootstrapOptions& bootstrap, const std::string& path);
+
 // Draws out_dir/learning_curves.png and out_dir/experiment.ipynb with the Python exporter;
 // says so (and how to retry) when it cannot, since the tables are already written.
 void draw_sweep_plots(const std::string& out_dir);

@@ -13,7 +13,8 @@ given; table.csv's columns side by side); paired.csv compares arms only within a
 resolved.yaml and train.log are copied (not the checkpoints), with the top-level
 resolved-*.yaml files. OUT gets parts.csv (which trial came from which part), and, as
 `advat experiment` draws them, learning_curves.png, evaluation.png and experiment.ipynb,
-whose paths are printed.
+whose paths are printed. `advat paired OUT` then compares the arms of one trial each on
+the same test episodes, across parts too (evaluation_paired.csv).
 """
 
 import argparse

@@ -419,11 +419,45 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   EXPECT_EQ(ev[2][3], "el");
   EXPECT_EQ(ev[3][2], "Greedy");
   // One trial per arm has no paired seeds: the summary says so once instead of printing
-  // a difference with an interval of nan for each of auc, best, final and the setting.
-  EXPECT_NE(x.out.find("not tested: 4 differences with fewer than 2 paired seeds"),
+  // a difference with an interval of nan for each of auc, best and final; the setting's AR
+  // is compared over the same episodes instead.
+  EXPECT_NE(x.out.find("not tested: 3 differences with fewer than 2 paired seeds"),
             std::string::npos)
       << x.out;
   EXPECT_EQ(x.out.find("[+nan"), std::string::npos) << x.out;
+  EXPECT_NE(x.out.find("Bandit - Greedy  Block/Nav: "), std::string::npos) << x.out;
+  const fs::path paired = dir / "exp" / "evaluation_paired.csv";
+  const auto pe = advat::read_csv(paired.string());
+  ASSERT_EQ(pe.size(), 3u);  // header, then ar and el of the one pair in the one setting
+  advat::testing::expect_documented_header("evaluation_paired.csv", pe[0]);
+  EXPECT_EQ((std::vector<std::string>(pe[1].begin(), pe[1].begin() + 6)),
+            (std::vector<std::string>{"Block", "Nav", "Bandit", "Greedy", "ar", "2"}));
+  // The mean of the per-episode differences is the difference of the two arms' means.
+  EXPECT_NEAR(std::stod(pe[1][6]), std::stod(ev[1][5]) - std::stod(ev[3][5]), 1e-9);
+  EXPECT_LE(std::stod(pe[1][7]), std::stod(pe[1][6]));
+  EXPECT_GE(std::stod(pe[1][8]), std::stod(pe[1][6]));
+  EXPECT_EQ(pe[2][4], "el");
+
+  // `advat paired` remakes the file from the directory's CSV files alone, to the byte.
+  const std::string written = slurp(paired);
+  fs::remove(paired);
+  Result pr = advat("paired " + (dir / "exp").string());
+  ASSERT_EQ(pr.code, 0) << pr.err;
+  EXPECT_EQ(slurp(paired), written);
+  // Episodes that are not the same in both arms cannot be paired: said, not guessed.
+  auto eval_rows = advat::read_csv((dir / "exp" / "eval.csv").string());
+  const size_t episode =
+      size_t(std::find(eval_rows[0].begin(), eval_rows[0].end(), "episode") - eval_rows[0].begin());
+  ASSERT_LT(episode, eval_rows[0].size());
+  eval_rows.back()[episode] = "7";
+  {
+    advat::CsvWriter w((dir / "exp" / "eval.csv").string(), eval_rows[0]);
+    for (size_t r = 1; r < eval_rows.size(); ++r) w.write(eval_rows[r]);
+  }
+  expect_user_error(advat("paired " + (dir / "exp").string()),
+                    {"eval.csv", "Block_Nav_Greedy", "other episodes", "Bandit"});
+  expect_user_error(advat("paired " + (dir / "nowhere").string()),
+                    {"nowhere/trials.csv", "no such file"});
 }
 
 // The command line's own errors follow the project's rule: one line, exit 2, the option and

@@ -101,7 +101,8 @@ TEST(Sweep, ShardsAndMpiRanksWriteTheTablesOfOneProcess) {
   ASSERT_EQ(sh(experiment(out, " --merge"), log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("paired differences"), std::string::npos);
   expect_same_tables(reference(), out);
-  for (const char* t : {"trials.csv", "arms.csv", "paired.csv", "table.csv", "evaluation.csv"})
+  for (const char* t : {"trials.csv", "arms.csv", "paired.csv", "table.csv", "evaluation.csv",
+                        "evaluation_paired.csv"})
     advat::testing::expect_documented_header(t, advat::read_csv((out / t).string())[0]);
 #ifdef ADVAT_TEST_MPI
   // Under mpirun every rank takes its share by itself; rank 0 waits and writes the tables.
