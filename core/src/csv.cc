@@ -168,4 +168,51 @@ std::string read_file(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+CsvTable::CsvTable(std::string path) : path_(std::move(path)), rows_(read_csv(path_)) {
+  if (rows_.empty()) throw Error(path_ + ": empty file, expected a CSV header");
+}
+
+size_t CsvTable::column(const std::string& name, const std::string& why) const {
+  const auto& h = rows_[0];
+  const auto it = std::find(h.begin(), h.end(), name);
+  if (it == h.end())
+    throw Error(fmt::format("{}: no column '{}' ({}); the header is {}{}", path_, name, why,
+                            fmt::join(h, ","), did_you_mean(name, h)));
+  return size_t(it - h.begin());
+}
+
+size_t CsvTable::any_column(const std::vector<std::string>& names, const std::string& why) const {
+  for (const auto& n : names)
+    if (std::find(rows_[0].begin(), rows_[0].end(), n) != rows_[0].end()) return column(n, why);
+  return column(names.front(), why);
+}
+
+const std::string& CsvTable::field(size_t r, size_t c) const {
+  if (c >= rows_[r].size())
+    throw Error(fmt::format("{}:{}: row has {} fields, the header {}", path_, r + 1,
+                            rows_[r].size(), rows_[0].size()));
+  return rows_[r][c];
+}
+
+double CsvTable::number(size_t r, size_t c) const {
+  const std::string& s = field(r, c);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
+    throw Error(fmt::format("{}:{}: column '{}' is '{}', expected a finite number", path_, r + 1,
+                            rows_[0][c], s));
+  return v;
+}
+
+long long CsvTable::integer(size_t r, size_t c) const {
+  const double v = number(r, c);
+  if (v != std::floor(v))
+    throw Error(fmt::format("{}:{}: column '{}' is '{}', expected an integer", path_, r + 1,
+                            rows_[0][c], field(r, c)));
+  return static_cast<long long>(v);
+}
+
+std::string CsvTable::where(size_t r) const { return fmt::format("{}:{}", path_, r + 1); }
+
 }  // namespace advat

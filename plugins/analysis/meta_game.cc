@@ -3,9 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -15,73 +12,28 @@
 namespace advat::analysis {
 namespace {
 
-// A CSV file with its columns looked up by name and its rows filtered by a query.
-class Table {
+// A CSV file with its rows filtered by a query.
+class Table : public CsvTable {
  public:
-  Table(const std::string& path, const TableQuery& q) : path_(path), rows_(read_csv(path)) {
-    if (rows_.empty()) throw Error(path + ": empty file, expected a CSV header");
+  Table(const std::string& path, const TableQuery& q) : CsvTable(path) {
     for (const auto& [col, value] : q.where) {
       const size_t c = column(col, "in --where");
-      for (size_t r = 1; r < rows_.size(); ++r)
+      for (size_t r = 1; r < size(); ++r)
         if (field(r, c) != value) excluded_.insert(r);
     }
   }
 
-  // Index of a column; `why` explains what it is needed for.
-  size_t column(const std::string& name, const std::string& why) const {
-    const auto& h = rows_[0];
-    const auto it = std::find(h.begin(), h.end(), name);
-    if (it == h.end())
-      throw Error(fmt::format("{}: no column '{}' ({}); the header is {}{}", path_, name, why,
-                              fmt::join(h, ","), did_you_mean(name, h)));
-    return size_t(it - h.begin());
-  }
-  // The first of `names` that is a column.
-  size_t any_column(const std::vector<std::string>& names, const std::string& why) const {
-    for (const auto& n : names)
-      if (std::find(rows_[0].begin(), rows_[0].end(), n) != rows_[0].end()) return column(n, why);
-    return column(names.front(), why);
-  }
-
-  // Data rows kept by the query, as indices into rows().
+  // Data rows kept by the query, as row indices.
   std::vector<size_t> kept() const {
     std::vector<size_t> out;
-    for (size_t r = 1; r < rows_.size(); ++r)
+    for (size_t r = 1; r < size(); ++r)
       if (!excluded_.count(r)) out.push_back(r);
     if (out.empty())
-      throw Error(path_ + (rows_.size() == 1 ? ": no data rows" : ": no row matches --where"));
+      throw Error(path() + (size() == 1 ? ": no data rows" : ": no row matches --where"));
     return out;
   }
 
-  const std::string& field(size_t r, size_t c) const {
-    if (c >= rows_[r].size())
-      throw Error(fmt::format("{}:{}: row has {} fields, the header {}", path_, r + 1,
-                              rows_[r].size(), rows_[0].size()));
-    return rows_[r][c];
-  }
-  double number(size_t r, size_t c) const {
-    const std::string& s = field(r, c);
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(s.c_str(), &end);
-    if (s.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-      throw Error(fmt::format("{}:{}: column '{}' is '{}', expected a finite number", path_, r + 1,
-                              rows_[0][c], s));
-    return v;
-  }
-  long long integer(size_t r, size_t c) const {
-    const double v = number(r, c);
-    if (v != std::floor(v))
-      throw Error(fmt::format("{}:{}: column '{}' is '{}', expected an integer", path_, r + 1,
-                              rows_[0][c], field(r, c)));
-    return static_cast<long long>(v);
-  }
-  std::string where(size_t r) const { return fmt::format("{}:{}", path_, r + 1); }
-  const std::string& path() const { return path_; }
-
  private:
-  std::string path_;
-  std::vector<std::vector<std::string>> rows_;
   std::set<size_t> excluded_;
 };
 

@@ -90,6 +90,45 @@ TEST(Csv, NumbersRoundTrip) {
   EXPECT_EQ(format_number(500.0), "500");
 }
 
+// The message of the advat::Error `f` throws ("" if none).
+template <class F>
+std::string error_of(F f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CsvTable, FindsColumnsAndSaysWhereAFieldIsWrong) {
+  const std::string path = temp_path("advat_csv_table.csv");
+  std::ofstream(path) << "name,value,count\nx,1.5,3\ny,abc,2.5\nz,2\n";
+  const CsvTable t(path);
+  ASSERT_EQ(t.size(), 4u);  // the header and 3 rows
+  EXPECT_EQ(t.header(), (std::vector<std::string>{"name", "value", "count"}));
+  const size_t value = t.column("value", "the test's value"), count = t.column("count", "");
+  EXPECT_EQ(value, 1u);
+  EXPECT_EQ(t.any_column({"val", "value"}, ""), 1u);
+  EXPECT_EQ(t.number(1, value), 1.5);
+  EXPECT_EQ(t.integer(1, count), 3);
+  EXPECT_EQ(t.where(2), path + ":3");
+  const std::string missing = error_of([&] { t.column("vaule", "the test's value"); });
+  EXPECT_NE(missing.find("no column 'vaule' (the test's value)"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("did you mean 'value'"), std::string::npos) << missing;
+  EXPECT_EQ(error_of([&] { t.number(2, value); }),
+            path + ":3: column 'value' is 'abc', expected a finite number");
+  EXPECT_EQ(error_of([&] { t.integer(2, count); }),
+            path + ":3: column 'count' is '2.5', expected an integer");
+  EXPECT_EQ(error_of([&] { t.field(3, count); }), path + ":4: row has 2 fields, the header 3");
+  std::filesystem::remove(path);
+
+  std::ofstream(path).close();
+  EXPECT_EQ(error_of([&] { CsvTable{path}; }), path + ": empty file, expected a CSV header");
+  std::filesystem::remove(path);
+  EXPECT_EQ(error_of([&] { CsvTable{path}; }), path + ": cannot read");
+}
+
 TEST(WriteFileAtomic, ReplacesWholeFile) {
   const std::string path = temp_path("advat_atomic.txt");
   write_file_atomic(path, "first version, long");

@@ -56,6 +56,29 @@ std::string csv_escape(const std::string& field);
 // Parses a whole CSV file into rows of fields (for tests and for reading results back).
 std::vector<std::vector<std::string>> read_csv(const std::string& path);
 
+// A CSV file read whole, for reading results back: columns found by name, fields checked as
+// numbers, and every error naming the file and line. Row 0 is the header; a row index r is
+// line r + 1 of the file.
+class CsvTable {
+ public:
+  explicit CsvTable(std::string path);  // throws if the file cannot be read or is empty
+  const std::string& path() const { return path_; }
+  const std::vector<std::string>& header() const { return rows_[0]; }
+  size_t size() const { return rows_.size(); }  // the header included
+  // Index of a column; `why` says what it is needed for.
+  size_t column(const std::string& name, const std::string& why) const;
+  // The first of `names` that is a column.
+  size_t any_column(const std::vector<std::string>& names, const std::string& why) const;
+  const std::string& field(size_t r, size_t c) const;
+  double number(size_t r, size_t c) const;  // a finite number
+  long long integer(size_t r, size_t c) const;
+  std::string where(size_t r) const;  // "path:line"
+
+ private:
+  std::string path_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
 // Writes text to path atomically: a temporary file in the same folder, then rename.
 void write_file_atomic(const std::string& path, const std::string& content);
 // The whole file as text. Throws advat::Error naming the path if it cannot be read.
