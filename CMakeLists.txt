@@ -43,6 +43,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
+# SHA-256 of every plugin a scenario loads (resolved.yaml pins the bytes that ran).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # NLopt with its C++ API (Debian libnlopt-cxx-dev: nlopt.hpp and libnlopt_cxx), found once for

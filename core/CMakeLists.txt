@@ -24,7 +24,7 @@ target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 # fmt and Eigen are handed on to in-tree code only, for convenience.
 target_link_libraries(advat_core PUBLIC yaml-cpp Threads::Threads
                                         $<BUILD_INTERFACE:fmt::fmt> $<BUILD_INTERFACE:Eigen3::Eigen>
-                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS} PkgConfig::NLOPT)
+                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS} PkgConfig::NLOPT OpenSSL::Crypto)
 # Which build made a run (resolved.yaml's build: block): the version, and the git commit,
 # refreshed at every build rather than at configure time so that it cannot go stale.
 set(advat_build_info_h ${CMAKE_CURRENT_BINARY_DIR}/generated/advat_build_info.h)

@@ -150,32 +150,75 @@ auto guarded(const ConfigDoc& doc, const YAML::Node& block, const std::string& p
   }
 }
 
-std::vector<std::string> load_plugins(const ConfigDoc& doc, const YAML::Node& list) {
-  std::vector<std::string> paths;
-  if (!list.IsDefined() || list.IsNull()) return paths;
+bool is_sha256(const std::string& s) {
+  return s.size() == 64 && std::all_of(s.begin(), s.end(), [](char c) {
+           return (c >= '0' && c <= '9') || (c >= 'a' && c <= 'f');
+         });
+}
+
+// One `plugins:` entry: a path, or `{path: P, sha256: H}` pinning the file's bytes.
+PluginFile load_plugin_entry(const ConfigDoc& doc, const YAML::Node& item,
+                             const std::string& path) {
+  std::string file, pin;
+  if (item.IsMap()) {
+    check_keys(doc, item, path, "a plugin entry", {"path", "sha256"});
+    const YAML::Node p = item["path"], h = item["sha256"];
+    if (!p.IsDefined() || !p.IsScalar() || p.Scalar().empty())
+      throw Error(doc.where(item, path) + "a plugin entry needs 'path:', a shared library");
+    file = p.Scalar();
+    if (h.IsDefined()) {
+      if (!h.IsScalar() || !is_sha256(h.Scalar()))
+        throw Error(doc.where(h, child_path(path, "sha256")) +
+                    "sha256 must be 64 lowercase hex digits");
+      pin = h.Scalar();
+    }
+  } else if (item.IsScalar() && !item.Scalar().empty()) {
+    file = item.Scalar();
+  } else {
+    throw Error(doc.where(item, path) + "a plugin must be a path to a shared library, got " +
+                kind_of(item));
+  }
+  // Paths in a file are relative to that file; paths typed on the command line to the
+  // shell's working directory, and they are the user's own choice.
+  const bool typed = doc.where(item, path).rfind(kCommandLine, 0) == 0;
+  const fs::path folder = fs::path(doc.source()).parent_path();
+  fs::path p = file;
+  if (p.is_relative() && !typed) p = folder / p;
+  p = fs::absolute(p).lexically_normal();
+  std::error_code ec;
+  if (!typed && pin.empty() && fs::exists(p, ec)) {
+    // A file that names a library is code: only its own folder (as written: a symlink there
+    // is the folder owner's choice), a pin or the user's allowance lets it load one (plugin.h).
+    const fs::path own = fs::absolute(folder).lexically_normal();
+    const bool in_own =
+        std::mismatch(own.begin(), own.end(), p.begin(), p.end()).first == own.end();
+    if (!in_own && !plugin_path_allowed(fs::canonical(p, ec).string()))
+      throw Error(doc.where(item, path) + "plugin '" + p.string() +
+                  "' is outside the scenario's folder; a plugin runs native code, so allow its "
+                  "folder (--allow-plugin-dir or ADVAT_PLUGIN_DIRS) or pin it {path, sha256}");
+  }
+  try {
+    if (!pin.empty() && fs::exists(p)) {
+      const std::string got = file_sha256(p.string());
+      if (got != pin)
+        throw Error("plugin '" + p.string() + "': its sha256 is " + got + ", not the pinned " +
+                    pin);
+    }
+    return {p.string(), load_plugin(p.string())};
+  } catch (const Error& e) {
+    throw Error(doc.where(item, path) + e.what());
+  }
+}
+
+std::vector<PluginFile> load_plugins(const ConfigDoc& doc, const YAML::Node& list) {
+  std::vector<PluginFile> plugins;
+  if (!list.IsDefined() || list.IsNull()) return plugins;
   if (!list.IsSequence())
     throw Error(doc.where(list, "plugins") +
                 "'plugins' must be a list of shared-library paths, got " + kind_of(list));
-  for (size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node item = list[i];
-    const std::string path = child_path("plugins", std::to_string(i));
-    if (!item.IsScalar() || item.Scalar().empty())
-      throw Error(doc.where(item, path) + "a plugin must be a path to a shared library, got " +
-                  kind_of(item));
-    fs::path p = item.Scalar();
-    // Paths in a file are relative to that file; paths typed on the command line to the
-    // shell's working directory.
-    const bool typed = doc.where(item, path).rfind(kCommandLine, 0) == 0;
-    if (p.is_relative() && !typed) p = fs::path(doc.source()).parent_path() / p;
-    p = fs::absolute(p).lexically_normal();
-    try {
-      load_plugin(p.string());
-    } catch (const Error& e) {
-      throw Error(doc.where(item, path) + e.what());
-    }
-    paths.push_back(p.string());
-  }
-  return paths;
+  for (size_t i = 0; i < list.size(); ++i)
+    plugins.push_back(load_plugin_entry(doc, list[i], child_path("plugins", std::to_string(i))));
+  return plugins;
 }
 
 // Resolves one agent block: tracker: {policy: name, ...params}.
@@ -528,7 +571,13 @@ YAML::Node to_yaml(const Scenario& s) {
   root["episode"] = episode;
 
   YAML::Node plugins(YAML::NodeType::Sequence);
-  for (const auto& p : s.plugins) plugins.push_back(p);
+  for (const auto& p : s.plugins) {
+    YAML::Node entry(YAML::NodeType::Map);
+    entry["path"] = p.path;
+    entry["sha256"] = p.sha256;
+    entry.SetStyle(YAML::EmitterStyle::Flow);
+    plugins.push_back(entry);
+  }
   if (s.plugins.empty()) plugins.SetStyle(YAML::EmitterStyle::Flow);  // "plugins: []"
   root["plugins"] = plugins;
   return root;

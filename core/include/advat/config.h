@@ -31,12 +31,20 @@ struct Component {
   Params params;     // every declared parameter, defaults filled in
 };
 
+// A library a scenario loaded: where it was, and the SHA-256 of the bytes that ran. resolved.yaml
+// writes both (`{path: ..., sha256: ...}`), so a rerun loads exactly that file or refuses.
+struct PluginFile {
+  std::string path;  // absolute
+  std::string sha256;
+  bool operator==(const PluginFile&) const = default;
+};
+
 struct Scenario {
   std::string source;  // path it was read from
   std::string profile = kDefaultProfile;
   Component world, reward, episode;
   PerRole<Component> agent;          // agent[Role::kTracker].name is the tracker's policy
-  std::vector<std::string> plugins;  // as resolved paths
+  std::vector<PluginFile> plugins;
   WorldSpec world_spec;
 };
 

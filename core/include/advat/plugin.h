@@ -50,9 +50,25 @@ struct PluginInfo {
 
 inline constexpr const char* kPluginEntrySymbol = "advat_plugin_entry";
 
-// Loads a plugin into the global registry. Throws advat::Error with a one-line message for
-// a missing file, a library without the entry point, or a version/size mismatch. Loading
-// the same path twice is a no-op. Libraries are never unloaded (their objects may be alive).
-void load_plugin(const std::string& path);
+// Loads a plugin into the global registry and returns the SHA-256 of the file it loaded (64
+// lowercase hex digits). Throws advat::Error with a one-line message for a missing file, a
+// library without the entry point, or a version/size mismatch. Loading the same path twice is
+// a no-op. Libraries are never unloaded (their objects may be alive). The first load of each
+// library says so on stderr ("advat: loaded plugin PATH (sha256 ...)"): a plugin is native
+// code, so what ran must be visible.
+std::string load_plugin(const std::string& path);
+
+// The SHA-256 of a file's bytes as 64 lowercase hex digits; throws advat::Error if unreadable.
+std::string file_sha256(const std::string& path);
+
+// The trust rule for plugins named inside a file (a scenario's `plugins:`). Such a file is
+// code, so it may load without asking only a library in its own folder (or below it) or one
+// it pins by SHA-256; a library anywhere else must lie in a folder the user allowed, by this
+// function (`advat --allow-plugin-dir DIR`) or in ADVAT_PLUGIN_DIRS (':'-separated folders).
+// Paths the user types (`--plugin`, a `plugins=[...]` override, Python's load_plugin) are the
+// user's own choice and need no allowance.
+void allow_plugin_dir(const std::string& dir);
+// Whether a canonical path lies inside a folder allowed as above.
+bool plugin_path_allowed(const std::string& canonical_path);
 
 }  // namespace advat
