@@ -8,6 +8,7 @@
 
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/picture.h"
 
 namespace advat::cli {
 namespace {
@@ -18,8 +19,6 @@ constexpr int kFrameMinWidth = 160;  // single frames: small observations are en
 constexpr int kThumbMinWidth = 80;   // contact sheet thumbnails
 constexpr int kPad = 6, kGap = 2, kStrip = 3, kBar = 5;
 constexpr Rgb kSheetBackground{32, 32, 32}, kBarBackground{80, 80, 80};
-// Same colours as the trajectory picture of `advat render --out`.
-constexpr Rgb kTrackerColor{30, 90, 220}, kTargetColor{230, 60, 30};
 constexpr Rgb kInView{60, 200, 80}, kLost{220, 60, 50};
 
 uint8_t to_byte(float v, float lo, float scale) {
@@ -61,9 +60,7 @@ Image observation_image(const float* obs, const Shape& s, float lo, float hi, in
 }
 
 double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td) {
-  if (spec.distance_unit == "cells") return td.pixels_per_unit;
-  // A cell-sized mark on a metre world would be a metre wide: 11-pixel lines in a 10 m room.
-  return std::max(td.image.width, td.image.height) / 42.0;
+  return track_marker_unit(spec, td);
 }
 
 FrameRecorder::FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepObserver* next)
@@ -146,8 +143,8 @@ Image FrameRecorder::contact_sheet(const PerRole<std::pair<float, float>>& range
     const Frame& f = frames_[k == 1 ? 0 : (i * (n - 1) + (k - 1) / 2) / (k - 1)];
     const int x0 = kPad + (i % cols) * (cell_w + kPad), y0 = kPad + (i / cols) * (cell_h + kPad);
     const int x1 = x0 + probe_tracker.width + kGap;
-    sheet.fill_rect(x0, y0, probe_tracker.width, kStrip, kTrackerColor);
-    sheet.fill_rect(x1, y0, probe_target.width, kStrip, kTargetColor);
+    sheet.fill_rect(x0, y0, probe_tracker.width, kStrip, kAgentColor.tracker);
+    sheet.fill_rect(x1, y0, probe_target.width, kStrip, kAgentColor.target);
     blit(sheet, thumb(f, Role::kTracker), x0, y0 + kStrip);
     blit(sheet, thumb(f, Role::kTarget), x1, y0 + kStrip);
     // Time bar: how far into the episode, green while the tracker sees the target.

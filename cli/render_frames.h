@@ -32,9 +32,8 @@ bool is_image_shape(const Shape& s);
 // Throws advat::Error unless is_image_shape(s).
 Image observation_image(const float* obs, const Shape& s, float lo, float hi, int min_width);
 
-// Size of the start/end markers and line thickness unit for trajectories on a top-down
-// picture, in pixels: one cell for cell worlds (as the grid pictures always were), else a
-// fixed fraction of the picture so metre worlds get agent-sized marks.
+// advat::track_marker_unit (picture.h), for the trajectory picture of `advat render` and
+// `advat trace` until it is drawn by advat::draw_tracks.
 double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td);
 
 // Captures both agents' observations at reset and after every step whose index is a multiple

@@ -8,6 +8,7 @@ add_library(advat_core SHARED
   src/match.cc
   src/csv.cc
   src/image.cc
+  src/picture.cc
   src/config.cc
   src/evaluate.cc
   src/parallel.cc
@@ -20,7 +21,7 @@ add_library(advat_core SHARED
 target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # The public headers include yaml-cpp (config.h) and nothing else outside the standard
-# library, so that is all an installed advat asks of a plugin's build (cmake/install.cmake).
+# library, so that is all an installed advat asks of a plugin's build (cmake/sdk.cmake).
 # fmt and Eigen are handed on to in-tree code only, for convenience.
 target_link_libraries(advat_core PUBLIC yaml-cpp Threads::Threads
                                         $<BUILD_INTERFACE:fmt::fmt> $<BUILD_INTERFACE:Eigen3::Eigen>

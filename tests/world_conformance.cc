@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstring>
@@ -102,6 +103,9 @@ void check_spec(const WorldSpec& spec) {
         << "one action name per action";
     EXPECT_GE(spec.noop_action, -1);
     EXPECT_LT(spec.noop_action, spec.num_actions[r]);
+    const PictureSize v = spec.view[r];
+    EXPECT_TRUE((v.width == 0 && v.height == 0) || (v.width > 0 && v.height > 0))
+        << "view " << v.width << " x " << v.height << ": expected 0 x 0 (no view) or positive";
   }
 }
 
@@ -422,6 +426,50 @@ void check_view_hooks(const WorldFactory& make_world, const ConformanceOptions& 
   }
 }
 
+// render_view of a world that declares a view: exactly width x height x 3 bytes written,
+// every one (two fills of the buffer give the same picture) and none outside (guard bytes).
+void check_pictures(const WorldFactory& make_world, const ConformanceOptions& opts) {
+  auto w = make_world();
+  const WorldSpec& spec = w->spec();
+  Rng rng(derive_seed(opts.seed, 10));
+  w->reset(rng);
+  constexpr uint8_t kGuardByte = 0xa5;
+  for (int t = 0; t < 6; ++t) {
+    for (Role r : kRoles) {
+      if (!w->has_view(r)) continue;
+      SCOPED_TRACE(std::string(role_name(r)) + " render_view after " + std::to_string(t) +
+                   " steps");
+      const size_t size = size_t(spec.view[r].width) * spec.view[r].height * 3;
+      const size_t guard = size_t(opts.guard_bytes);
+      std::vector<uint8_t> first;
+      for (uint8_t fill : {uint8_t(0x00), uint8_t(0xff)}) {
+        std::vector<uint8_t> raw(size + 2 * guard, kGuardByte);
+        std::fill(raw.begin() + guard, raw.begin() + guard + size, fill);
+        w->render_view(r, raw.data() + guard);
+        for (size_t i = 0; i < guard; ++i) {
+          ASSERT_EQ(raw[i], kGuardByte)
+              << "render_view wrote " << guard - i << " bytes before its buffer";
+          ASSERT_EQ(raw[guard + size + i], kGuardByte)
+              << "render_view wrote past its " << size << "-byte buffer, at offset " << size + i;
+        }
+        std::vector<uint8_t> picture(raw.begin() + guard, raw.begin() + guard + size);
+        if (first.empty()) {
+          first = std::move(picture);
+          continue;
+        }
+        size_t i = 0;
+        while (i < size && first[i] == picture[i]) ++i;
+        ASSERT_EQ(i, size) << "byte " << i << " of the " << spec.view[r].width << " x "
+                           << spec.view[r].height << " picture is left unwritten or differs "
+                           << "between two calls in one state";
+      }
+    }
+    JointAction a;
+    for (Role r : kRoles) a[r] = int(rng.uniform_int(uint64_t(spec.num_actions[r])));
+    w->step(a);
+  }
+}
+
 }  // namespace
 
 void check_world_conformance(const WorldFactory& make_world, const RewardFactory& make_reward,
@@ -438,6 +486,7 @@ void check_world_conformance(const WorldFactory& make_world, const RewardFactory
   ASSERT_NO_FATAL_FAILURE(check_episode_rules(make_world, make_reward, opts));
   ASSERT_NO_FATAL_FAILURE(check_world_replay(make_world, opts));
   ASSERT_NO_FATAL_FAILURE(check_view_hooks(make_world, opts));
+  ASSERT_NO_FATAL_FAILURE(check_pictures(make_world, opts));
 }
 
 std::unique_ptr<RewardShape> registered_reward(const std::string& name, const WorldSpec& world) {

@@ -1,6 +1,6 @@
 // The conformance harness every world must pass (OpenSpiel-style): random rollouts through
 // advat::Match that check the spec's contract (shapes, bounds, occupancy, move sizes,
-// episode flags) and determinism. A world's test calls check_world_conformance() once per
+// episode flags, pictures) and determinism. A world's test calls check_world_conformance() once per
 // configuration; failures are reported through gtest with the seed, episode and step.
 #pragma once
 
@@ -27,6 +27,7 @@ struct ConformanceOptions {
   double noop_tolerance = 1e-9;  // how far spec().noop_action may move an agent
   bool check_occupancy = true;   // agents' cells must be free in occupancy()
   int guard_floats = 64;         // guard region on each side of every observation buffer
+  int guard_bytes = 256;         // guard region on each side of every render_view buffer
 };
 
 // Runs every check; use with ASSERT_NO_FATAL_FAILURE or EXPECT_NO_FATAL_FAILURE.

@@ -12,6 +12,7 @@
 // Use:
 //   advat --plugin build-example/example_plugin.so list
 //   advat eval build-example/open_field.yaml --episodes 5 --out /tmp/ex
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -19,6 +20,7 @@
 #include <vector>
 
 #include "advat/error.h"
+#include "advat/picture.h"
 #include "advat/plugin.h"
 
 namespace {
@@ -31,7 +33,7 @@ using advat::Role;
 constexpr float kWall = 1, kTrackerCode = 2, kTargetCode = 4;
 constexpr int kDx[5] = {0, 0, -1, 1, 0}, kDy[5] = {-1, 1, 0, 0, 0};  // up down left right stay
 constexpr int kStay = 4;
-constexpr int kPixelsPerCell = 4;
+constexpr int kPixelsPerCell = 4, kViewPixelsPerCell = 16;
 
 class OpenField final : public advat::World {
  public:
@@ -46,6 +48,8 @@ class OpenField final : public advat::World {
     spec_.distance_unit = "cells";
     spec_.max_move_per_step = 1.0;
     spec_.noop_action = kStay;
+    const int side = view * kViewPixelsPerCell;  // optional: a world without views keeps 0 x 0
+    spec_.view = {{side, side}, {side, side}};
   }
 
   const advat::WorldSpec& spec() const override { return spec_; }
@@ -106,6 +110,24 @@ class OpenField final : public advat::World {
     td.origin_x = td.origin_y = -0.5;  // the occupancy frame: a pose is its cell's centre
     td.pixels_per_unit = kPixelsPerCell;
     return td;
+  }
+
+  // Optional: what `r` sees, for people (Python's render("tracker"), pictures). Writes
+  // spec().view[r] as RGB into the caller's buffer: the window, walls dark, agents as discs.
+  void render_view(Role r, uint8_t* rgb) const override {
+    const int v = 2 * half_ + 1, k = kViewPixelsPerCell;
+    const advat::Cell self = pos_[r], peer = pos_[advat::other(r)];
+    advat::Image img(v * k, v * k, {235, 235, 235});
+    for (int wy = 0; wy < v; ++wy)
+      for (int wx = 0; wx < v; ++wx)
+        if (occ_.blocked({self.x - half_ + wx, self.y - half_ + wy}))
+          img.fill_rect(wx * k, wy * k, k, k, {40, 40, 40});
+    const double c = (half_ + 0.5) * k;
+    const int dx = peer.x - self.x, dy = peer.y - self.y;
+    if (std::abs(dx) <= half_ && std::abs(dy) <= half_)
+      img.fill_circle(c + dx * k, c + dy * k, 0.4 * k, advat::kAgentColor[advat::other(r)]);
+    img.fill_circle(c, c, 0.3 * k, advat::kAgentColor[r]);  // on top where they share a cell
+    std::copy(img.pixels.begin(), img.pixels.end(), rgb);
   }
 
  private:

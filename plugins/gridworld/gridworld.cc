@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "advat/error.h"
+#include "advat/picture.h"
 #include "advat/registry.h"
 
 namespace advat::gridworld {
@@ -14,7 +15,9 @@ namespace {
 
 // Move deltas in action-index order (up, down, left, right, stay); y grows downwards.
 constexpr int kMoves = 4;
-constexpr int kPixelsPerCell = 4;
+constexpr int kPixelsPerCell = 4;       // top_down()
+constexpr int kViewPixelsPerCell = 12;  // render_view(): a 13-cell window is 156 pixels wide
+constexpr Rgb kFreeColor{235, 235, 235}, kObstacleColor{40, 40, 40};
 
 std::string num(double v) { return format_param_value(ParamValue(v)); }
 
@@ -106,6 +109,8 @@ GridWorld::GridWorld(const GridWorldConfig& cfg) : cfg_(cfg) {
   spec_.distance_unit = "cells";
   spec_.max_move_per_step = 1.0;
   spec_.noop_action = cfg_.noop ? kStay : -1;
+  const int side = cfg_.view * kViewPixelsPerCell;
+  spec_.view = {{side, side}, {side, side}};
 
   // A usable state before the first reset: an empty bordered map, agents side by side.
   map_.assign(cfg_.size + 2, cfg_.size + 2, false);
@@ -287,14 +292,13 @@ std::string GridWorld::map_kind() const {
 }
 
 TopDown GridWorld::top_down() const {
-  constexpr Rgb kFree{235, 235, 235}, kObstacle{40, 40, 40};
   TopDown td;
-  td.image = Image(map_.width * kPixelsPerCell, map_.height * kPixelsPerCell, kFree);
+  td.image = Image(map_.width * kPixelsPerCell, map_.height * kPixelsPerCell, kFreeColor);
   for (int y = 0; y < map_.height; ++y) {
     for (int x = 0; x < map_.width; ++x) {
       if (map_.blocked(x, y)) {
         td.image.fill_rect(x * kPixelsPerCell, y * kPixelsPerCell, kPixelsPerCell, kPixelsPerCell,
-                           kObstacle);
+                           kObstacleColor);
       }
     }
   }
@@ -303,6 +307,27 @@ TopDown GridWorld::top_down() const {
   td.origin_y = -0.5;
   td.pixels_per_unit = kPixelsPerCell;
   return td;
+}
+
+void GridWorld::render_view(Role r, uint8_t* rgb) const {
+  const int v = cfg_.view, k = kViewPixelsPerCell;
+  const Cell self = pos_[r], peer = pos_[other(r)];
+  Image img(v * k, v * k, kFreeColor);
+  for (int wy = 0; wy < v; ++wy)
+    for (int wx = 0; wx < v; ++wx)
+      if (blocked_at(self.x - half_ + wx, self.y - half_ + wy))
+        img.fill_rect(wx * k, wy * k, k, k, kObstacleColor);
+  // The agents as on the map, with the observation's rule for a shared cell: the other agent
+  // drawn smaller on top (sum) or hidden (own).
+  const double centre = (half_ + 0.5) * k;
+  img.fill_circle(centre, centre, 0.45 * k, kAgentColor[r]);
+  const int dx = peer.x - self.x, dy = peer.y - self.y;
+  const bool shared = dx == 0 && dy == 0;
+  if (std::abs(dx) <= half_ && std::abs(dy) <= half_ &&
+      !(shared && cfg_.shared_cell == GridWorldConfig::SharedCell::kOwn))
+    img.fill_circle(centre + dx * k, centre + dy * k, (shared ? 0.25 : 0.45) * k,
+                    kAgentColor[other(r)]);
+  std::memcpy(rgb, img.pixels.data(), img.pixels.size());
 }
 
 ADVAT_REGISTER_WORLD(WorldEntry{

@@ -70,6 +70,8 @@ class GridWorld final : public World {
   void observe(Role r, float* out) const override;
   std::string map_kind() const override;
   TopDown top_down() const override;
+  // The egocentric window as colours (free, obstacle, tracker, target), 12 pixels per cell.
+  void render_view(Role r, uint8_t* rgb) const override;
 
   // Installs a hand-made map (border optional: off-map cells are obstacles) and puts the
   // agents on the given free cells; for tests and custom experiments. The next reset()

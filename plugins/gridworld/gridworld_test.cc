@@ -12,10 +12,10 @@
 #include <vector>
 
 #include "advat/error.h"
+#include "advat/picture.h"
 #include "advat/registry.h"
 #include "allocation_counter.h"
 #include "world_conformance.h"
-
 
 namespace advat::gridworld {
 namespace {
@@ -26,9 +26,7 @@ using StartRule = GridWorldConfig::StartRule;
 
 constexpr int kView = 13, kHalf = 6;
 
-std::unique_ptr<RewardShape> make_reward() {
-  return registered_reward("pzr", GridWorld().spec());
-}
+std::unique_ptr<RewardShape> make_reward() { return registered_reward("pzr", GridWorld().spec()); }
 
 GridWorldConfig config(MapKind map, Encoding enc = Encoding::kRaw) {
   GridWorldConfig c;
@@ -672,6 +670,50 @@ TEST(GridGeometry, TopDownShowsTheMapUnderThePoses) {
   EXPECT_LT(obstacle.r + obstacle.g + obstacle.b, 200);
   EXPECT_GT(free.r + free.g + free.b, 600);
   EXPECT_EQ(td.px(3.0), 3 * 4 + 2.0) << "a pose lands on its cell's centre pixel";
+}
+
+// The egocentric window drawn for people (render_view): 12 pixels per cell, cell (wx, wy)
+// of the window at pixels [12 wx, 12 wx + 12), its centre pixel showing what is there.
+TEST(GridView, DrawsTheWindowWithTheAgentsInTheirColours) {
+  GridWorld w;
+  ASSERT_TRUE(w.has_view(Role::kTracker));
+  ASSERT_EQ(w.spec().view.tracker.width, kView * 12);
+  ASSERT_EQ(w.spec().view.target.height, kView * 12);
+  w.set_state(room(), {3, 2}, {8, 6});
+  const Image tracker = view_image(w, Role::kTracker);
+  ASSERT_EQ(tracker.width, kView * 12);
+  auto at = [](const Image& img, int wx, int wy) { return img.get(wx * 12 + 6, wy * 12 + 6); };
+  auto same = [](Rgb a, Rgb b) { return a.r == b.r && a.g == b.g && a.b == b.b; };
+  const Rgb obstacle{40, 40, 40}, free{235, 235, 235};
+  EXPECT_TRUE(same(at(tracker, kHalf, kHalf), kAgentColor.tracker)) << "the observer at the centre";
+  EXPECT_TRUE(same(at(tracker, kHalf + 5, kHalf + 4), kAgentColor.target)) << "target at (8, 6)";
+  EXPECT_TRUE(same(at(tracker, kHalf + 1, kHalf), obstacle)) << "the obstacle at (4, 2)";
+  EXPECT_TRUE(same(at(tracker, kHalf + 1, kHalf + 1), free)) << "(4, 3) is free";
+  EXPECT_TRUE(same(at(tracker, kHalf - 4, kHalf), obstacle)) << "off the map is an obstacle";
+  const Image target = view_image(w, Role::kTarget);
+  EXPECT_TRUE(same(at(target, kHalf, kHalf), kAgentColor.target));
+  EXPECT_TRUE(same(at(target, kHalf - 5, kHalf - 4), kAgentColor.tracker));
+  // Out of the window the other agent is not drawn: nowhere a pixel of its colour.
+  GridMap open(30, 30, false);
+  w.set_state(open, {10, 10}, {17, 10});
+  const Image alone = view_image(w, Role::kTracker);
+  for (int i = 0; i < alone.width * alone.height; ++i)
+    ASSERT_FALSE(same(alone.get(i % alone.width, i / alone.width), kAgentColor.target)) << i;
+}
+
+TEST(GridView, SharedCellFollowsTheObservationRule) {
+  for (auto rule : {GridWorldConfig::SharedCell::kSum, GridWorldConfig::SharedCell::kOwn}) {
+    GridWorldConfig c;
+    c.shared_cell = rule;
+    GridWorld w(c);
+    w.set_state(room(), {5, 5}, {5, 5});
+    const Image img = view_image(w, Role::kTracker);
+    const int centre = kHalf * 12 + 6;
+    const Rgb middle = img.get(centre, centre), edge = img.get(centre - 4, centre);
+    EXPECT_EQ(middle.b, rule == GridWorldConfig::SharedCell::kSum ? kAgentColor.target.b
+                                                                  : kAgentColor.tracker.b);
+    EXPECT_EQ(edge.b, kAgentColor.tracker.b) << "the observer around the other agent";
+  }
 }
 
 // ---------------------------------------------------------------- determinism and cost

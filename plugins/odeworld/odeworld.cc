@@ -13,7 +13,6 @@
 #include <ode/threading_impl.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdarg>
 #include <cstdio>
@@ -56,13 +55,11 @@ double wrap_deg(double a) {
 }
 
 // ODE's message handler is process-wide; the world stepping on this thread (if any) gets
-// the LCP messages of its dWorldStep attributed to it.
-std::atomic<int64_t> g_lcp_messages{0};
+// the LCP messages of its dWorldStep attributed to it, and none is printed.
 thread_local int64_t* t_stepping_world_count = nullptr;
 
 void on_ode_message(int num, const char* msg, va_list ap) {
   if (num == d_ERR_LCP) {
-    g_lcp_messages.fetch_add(1, std::memory_order_relaxed);
     if (t_stepping_world_count) ++*t_stepping_world_count;
     return;
   }
@@ -292,6 +289,7 @@ OdeWorld::OdeWorld(const OdeWorldConfig& cfg) : cfg_(cfg) {
   } else {
     render_w_ = render_h_ = cfg_.obs_size;
   }
+  spec_.view = {{render_w_, render_h_}, {render_w_, render_h_}};
 
   Rng layout_rng(cfg_.layout_seed);
   scene_ = build_scene(cfg_.scene, 2 * contact_radius_ + 0.3, layout_rng);
@@ -523,10 +521,6 @@ void OdeWorld::step(const JointAction& a) {
 
 int64_t OdeWorld::lcp_messages() const { return phys_->lcp_messages; }
 
-int64_t OdeWorld::lcp_messages_in_process() {
-  return g_lcp_messages.load(std::memory_order_relaxed);
-}
-
 void OdeWorld::set_poses_for_test(const Pose& tracker, const Pose& target) {
   ensure_ode();
   pose_ = {tracker, target};
@@ -626,14 +620,14 @@ void OdeWorld::observe(Role r, float* out) const {
   }
 }
 
-Image OdeWorld::view_image(Role r) const {
+void OdeWorld::render_view(Role r, uint8_t* rgb) const {
   render(r);
-  Image img(render_w_, render_h_);
   for (int row = 0; row < render_h_; ++row) {
     const uint8_t* src = rgba_.data() + size_t(render_h_ - 1 - row) * render_w_ * 4;
-    for (int col = 0; col < render_w_; ++col, src += 4) img.set(col, row, {src[0], src[1], src[2]});
+    for (int col = 0; col < render_w_; ++col, src += 4, rgb += 3) {
+      rgb[0] = src[0], rgb[1] = src[1], rgb[2] = src[2];
+    }
   }
-  return img;
 }
 
 TopDown OdeWorld::top_down() const {

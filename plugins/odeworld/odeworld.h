@@ -72,23 +72,20 @@ class OdeWorld final : public World {
   void observe(Role r, float* out) const override;
   std::string map_kind() const override { return scene_kind_name(cfg_.scene.kind); }
   TopDown top_down() const override;
+  // The first-person view at the render resolution, in colour even when observations are grey.
+  void render_view(Role r, uint8_t* rgb) const override;
   int64_t physics_warnings() const override { return lcp_messages(); }
 
   // Places both agents (z follows the ground) and recomputes the relation; for tests and
   // hand-made situations. Does not check for collisions.
   void set_poses_for_test(const Pose& tracker, const Pose& target);
-  // The first-person view of `r` as an RGB picture at the render resolution.
-  Image view_image(Role r) const;
 
   const OdeWorldConfig& config() const { return cfg_; }
   const Scene& scene() const { return scene_; }
-  // Distance from obstacles that ODE's contacts keep an agent's centre at (radius + skin).
-  double contact_radius() const { return contact_radius_; }
   // ODE's "LCP internal error" messages (the Dantzig solver gave up on a step and kept a
-  // partial solution) during this world's steps, and during any step in this process. ODE
-  // prints none of them: they are counted instead.
+  // partial solution) during this world's steps. ODE prints none of them: they are counted
+  // instead.
   int64_t lcp_messages() const;
-  static int64_t lcp_messages_in_process();
   // "core" or "compatibility" profile of this world's OpenGL context (creates it).
   std::string renderer_profile() const;
 

@@ -155,7 +155,6 @@ TEST(OdeWorld, AgentsDoNotPassThroughPillarsOrEachOther) {
 // 0" at every sub-step. The poses are ones that driving there produced, to the last bit.
 TEST(OdeWorld, AgentsRestingInContactRaiseNoLcpMessages) {
   OdeWorld w(config(SceneKind::kDrRoom));
-  const int64_t in_process = OdeWorld::lcp_messages_in_process();
   // The tracker turning on the spot against the east wall, touching the target; then the
   // target standing in the south-west corner, touching both walls.
   w.set_poses_for_test({9.7125000000000004, 2.8107298093608182, -127.8},
@@ -165,7 +164,6 @@ TEST(OdeWorld, AgentsRestingInContactRaiseNoLcpMessages) {
   w.set_poses_for_test({5, 5, 0}, corner);
   for (int t = 0; t < 10; ++t) w.step({kForward, kNoop});
   EXPECT_EQ(w.lcp_messages(), 0);  // 80 before resting contacts were left out
-  EXPECT_EQ(OdeWorld::lcp_messages_in_process(), in_process);
   EXPECT_EQ(w.pose(Role::kTarget).x, corner.x);
   EXPECT_EQ(w.pose(Role::kTarget).y, corner.y);
   // Resting contacts are left out only while nothing drives into them: the target still
@@ -205,19 +203,17 @@ TEST(OdeWorld, HeldActionsRaiseNoLcpMessagesAndStayDeterministic) {
   EXPECT_EQ(b.lcp_messages(), 0);
 }
 
-// ODE's handler is process-wide: a message from outside any world's step is counted for the
-// process, attributed to no world, and printed nowhere.
-TEST(OdeWorld, LcpMessagesAreCountedInsteadOfPrinted) {
+// ODE's handler is process-wide: a message from outside any world's step, on this thread or
+// another, is attributed to no world and printed nowhere.
+TEST(OdeWorld, LcpMessagesOutsideAStepArePrintedNowhere) {
   OdeWorld w(config(SceneKind::kDrRoom));
   Rng rng(1);
   w.reset(rng);  // installs the handler
-  const int64_t before = OdeWorld::lcp_messages_in_process();
   ::testing::internal::CaptureStderr();
   dMessage(d_ERR_LCP, "LCP internal error, s <= 0 (s=%.4e)", 0.0);
   std::thread other([] { dMessage(d_ERR_LCP, "LCP internal error, s <= 0 (s=%.4e)", 0.0); });
   other.join();
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
-  EXPECT_EQ(OdeWorld::lcp_messages_in_process(), before + 2);
   EXPECT_EQ(w.lcp_messages(), 0);
 }
 

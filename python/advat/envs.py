@@ -65,12 +65,14 @@ class _MatchEnv:
 
     def render(self, view=None):
         """An RGB uint8 array (height, width, 3). view: "top_down" (the map with the tracker
-        blue and the target red), "tracker" or "target" (first-person, worlds that have it);
-        default: the tracker's first-person view if the world has one, else the map."""
+        blue and the target red), "tracker" or "target" (what that agent sees, in worlds that
+        draw it: odeworld's camera, gridworld's window); default: the tracker's view in 3D
+        worlds that have one, else the map."""
         if self.render_mode is None:
             return None
         if view is None:
-            view = "tracker" if self._env.has_view else "top_down"
+            first_person = self._env.has_view and self.spec_dict["family"] == "physics3d"
+            view = "tracker" if first_person else "top_down"
         if view == "top_down":
             return self._env.top_down()
         return self._env.view(view)

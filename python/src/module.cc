@@ -15,9 +15,9 @@
 #include "advat/config.h"
 #include "advat/error.h"
 #include "advat/match.h"
+#include "advat/picture.h"
 #include "advat/plugin.h"
 #include "advat/rng.h"
-#include "odeworld/odeworld.h"
 #include "vector_env.h"
 
 namespace py = pybind11;
@@ -54,24 +54,13 @@ py::dict spec_dict(const WorldSpec& spec) {
     role["observation_shape"] = py::make_tuple(s.c, s.h, s.w);
     role["num_actions"] = spec.num_actions[r];
     role["action_names"] = spec.action_names[r];
+    const PictureSize& v = spec.view[r];
+    role["view_shape"] = v.width > 0 && v.height > 0
+                             ? py::object(py::make_tuple(v.height, v.width, 3))
+                             : py::object(py::none());
     d[role_name(r)] = role;
   }
   return d;
-}
-
-// The top-down map with both agents drawn on it (tracker blue, target red, as the CLI's
-// pictures).
-Image top_down_with_agents(const World& world) {
-  TopDown td = world.top_down();
-  const double radius =
-      std::max(2.0, 0.45 * td.pixels_per_unit * (world.spec().distance_unit == "m" ? 0.5 : 1.0));
-  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
-  for (Role r : {Role::kTarget, Role::kTracker}) {
-    const Pose p = world.pose(r);
-    td.image.fill_circle(td.px(p.x), td.py(p.y), radius,
-                         r == Role::kTracker ? tracker_color : target_color);
-  }
-  return std::move(td.image);
 }
 
 // One scenario's match, played by Python one step at a time.
@@ -111,15 +100,6 @@ struct Env {
     const Pose p = match->world().pose(r);
     return py::make_tuple(p.x, p.y, p.yaw_deg);
   }
-  // The one world with first-person pictures; other worlds may add one later.
-  const odeworld::OdeWorld* ode() const {
-    return dynamic_cast<const odeworld::OdeWorld*>(&match->world());
-  }
-  Image view(Role r) const {
-    if (const auto* w = ode()) return w->view_image(r);
-    throw Error("world '" + match->world().spec().name +
-                "' has no first-person view; render the top-down map instead");
-  }
 };
 
 // A numpy view of a VectorEnv buffer, kept alive by the Python VectorEnv object.
@@ -149,10 +129,7 @@ void bind_env(py::module_& m) {
       .def_property_readonly("max_steps", [](const Env& e) { return e.match->rules().max_steps; })
       .def_property_readonly("done", [](const Env& e) { return e.match->done(); })
       .def_property_readonly("has_view",
-                             [](const Env& e) {
-                               return dynamic_cast<const odeworld::OdeWorld*>(&e.match->world()) !=
-                                      nullptr;
-                             })
+                             [](const Env& e) { return e.match->world().has_view(Role::kTracker); })
       .def("reset", [](Env& e, uint64_t episode_seed) { e.match->reset(episode_seed); })
       .def("observation",
            [](const Env& e, const std::string& role) {
@@ -172,7 +149,7 @@ void bind_env(py::module_& m) {
       .def("top_down",
            [](const Env& e) { return to_array(top_down_with_agents(e.match->world())); })
       .def("view", [](const Env& e, const std::string& role) {
-        return to_array(e.view(parse_role(role)));
+        return to_array(view_image(e.match->world(), parse_role(role)));
       });
 }
 

@@ -1,4 +1,5 @@
-"""render(): the grid map as RGB with both agents drawn, odeworld's first-person view."""
+"""render(): the grid map as RGB with both agents drawn, the grid window and odeworld's
+first-person view through the world's view hook."""
 
 import numpy as np
 import pytest
@@ -18,9 +19,18 @@ def test_grid_top_down():
     assert img.dtype == np.uint8 and img.ndim == 3 and img.shape[2] == 3
     assert img.shape[0] >= 80 and img.shape[1] >= 80  # at least a pixel per cell of 80x80
     assert has_color(img, (30, 90, 220)) and has_color(img, (230, 60, 30))
-    with pytest.raises(advat.Error, match="first-person"):
-        env.render("tracker")
     assert advat.parallel_env(GRID, render_mode=None).render() is None
+
+
+def test_grid_view_is_the_window():
+    env = advat.parallel_env(GRID)
+    env.reset(seed=1)
+    view = env.render("tracker")
+    side = env.spec_dict["tracker"]["observation_shape"][1] * 12
+    assert view.shape == (side, side, 3) == env.spec_dict["tracker"]["view_shape"]
+    centre = view[side // 2, side // 2]
+    assert tuple(centre) == (30, 90, 220)  # the observer, in the middle of its window
+    assert tuple(env.render("target")[side // 2, side // 2]) == (230, 60, 30)
 
 
 def test_odeworld_reset_step_render():

@@ -1,8 +1,10 @@
 // The world API: a static descriptor (WorldSpec), the narrow read-only view that scripted
-// policies may use (WorldView), and the mutable simulation (World). Worlds know nothing of
-// rewards, policies or episodes; the game loop (match.h) composes them.
+// policies may use (WorldView), and the mutable simulation (World) with its pictures for
+// people (top-down map, optional per-role view). Worlds know nothing of rewards, policies or
+// episodes; the game loop (match.h) composes them.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +19,10 @@ namespace advat {
 // Which column of the paper's Table 2 (and which episode rules) a world's defaults follow.
 enum class WorldFamily { kGrid2d, kPhysics3d };
 
+struct PictureSize {
+  int width = 0, height = 0;  // pixels
+};
+
 struct WorldSpec {
   std::string name;  // registry name, e.g. gridworld
   WorldFamily family = WorldFamily::kGrid2d;
@@ -26,6 +32,7 @@ struct WorldSpec {
   std::string distance_unit = "cells";  // "cells" or "m"
   double max_move_per_step = 1.0;       // bound on |pose change| per step, world units
   int noop_action = -1;                 // the action that leaves an agent in place, or -1
+  PerRole<PictureSize> view;            // render_view()'s picture per role; 0 x 0: none
 };
 
 // What a scripted policy may read of the true state. Worlds implement it; policies get a
@@ -56,6 +63,11 @@ class World : public WorldView {
   virtual std::string map_kind() const = 0;
   // The scene seen from above, for pictures.
   virtual TopDown top_down() const = 0;
+  // What `r` sees, drawn for a person (a first-person render, a coloured window): writes
+  // spec().view[r] as row-major RGB, top row first, into a caller-owned buffer. Worlds
+  // without views keep spec().view at 0 x 0 and this default, which draws nothing.
+  virtual void render_view(Role /*r*/, uint8_t* /*rgb*/) const {}
+  bool has_view(Role r) const { return spec().view[r].width > 0 && spec().view[r].height > 0; }
   // Steps since construction on which the physics engine could not solve its constraints
   // exactly (the 3D world: ODE's LCP messages); a health figure for metrics.csv, 0 for
   // worlds without an engine.
