@@ -10,7 +10,6 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
-#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -20,8 +19,6 @@
 
 namespace advat::odeworld {
 namespace {
-
-std::atomic<int> g_contexts{0};
 
 struct Vertex {
   float p[3], n[3], uv[2], mat[2];  // mat = (texture layer, specular weight)
@@ -293,8 +290,6 @@ constexpr float kIdentity[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1}
 
 }  // namespace
 
-int Renderer::contexts_created() { return g_contexts.load(); }
-
 Renderer::Renderer(int width, int height, double agent_radius, double agent_height)
     : dummy_(4),
       width_(width),
@@ -324,14 +319,13 @@ Renderer::Renderer(int width, int height, double agent_radius, double agent_heig
     profile_ = "compatibility";
   }
   if (!ctx_) throw Error("odeworld renderer: OSMesa could not create an OpenGL context");
-  ++g_contexts;
   make_current();
-  gl_version_ = reinterpret_cast<const char*>(glGetString(GL_VERSION));
   GLint major = 0, minor = 0;
   glGetIntegerv(GL_MAJOR_VERSION, &major);
   glGetIntegerv(GL_MINOR_VERSION, &minor);
   if (major * 10 + minor < 33) {
-    throw Error("odeworld renderer: OpenGL 3.3 needed, OSMesa offers " + gl_version_);
+    throw Error(std::string("odeworld renderer: OpenGL 3.3 needed, OSMesa offers ") +
+                reinterpret_cast<const char*>(glGetString(GL_VERSION)));
   }
 
   GLuint ids[2];

@@ -44,11 +44,8 @@ class Renderer {
 
   int width() const { return width_; }
   int height() const { return height_; }
-  // "core" or "compatibility", and GL_VERSION, for logs and the README's claims.
+  // "core" or "compatibility", for logs and the README's claims.
   const std::string& profile() const { return profile_; }
-  const std::string& gl_version() const { return gl_version_; }
-  // Contexts this process has created so far (tests use it to fork before the first one).
-  static int contexts_created();
 
  private:
   struct Target {
@@ -74,7 +71,7 @@ class Renderer {
   std::vector<uint8_t> dummy_;  // OSMesa's default framebuffer (unused, 1x1)
   int width_, height_;
   double agent_radius_, agent_height_;
-  std::string profile_, gl_version_;
+  std::string profile_;
   Program programs_[4];  // by number of lights - 1
   Program* current_ = nullptr;
   unsigned vao_ = 0, vbo_ = 0, agent_vao_ = 0, agent_vbo_ = 0, texture_ = 0;
