@@ -15,6 +15,11 @@ foreach(f IN LISTS advat_test_dirs)
   add_subdirectory(${d})
 endforeach()
 
-# core/ includes nothing from plugins/ or cli/, and neither names a plugin.
+# Who may include whom (layering_test.sh's opening comment), on the source tree; and the
+# script shown to fail on fake trees with violations, a missing folder and a failing grep.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+                               ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_catches_violations
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.sh violations)
+add_test(NAME layering_fails_on_errors
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.sh errors)
