@@ -55,10 +55,6 @@ const std::vector<std::string> kEvalColumns = {
     "scenario", "world", "map_kind",   "tracker",   "target",  "seed",          "episode",
     "ar",       "el",    "terminated", "truncated", "success", "target_return", "penalty"};
 
-size_t eval_column(const char* name) {
-  return size_t(std::find(kEvalColumns.begin(), kEvalColumns.end(), name) - kEvalColumns.begin());
-}
-
 // FNV-1a over the file's bytes, in hex.
 std::string file_digest(const std::string& path) {
   uint64_t h = 14695981039346656037ull;
@@ -115,27 +111,29 @@ bool play_setting(const Scenario& s, int episodes, uint64_t seed, const SettingD
 }
 
 // A finished scenario's rows, checked; throws advat::Error if they are not all there.
-std::vector<std::vector<std::string>> read_setting(const SettingDir& d, int episodes) {
-  auto rows = read_csv(d.rows());
-  if (rows.empty() || rows[0] != kEvalColumns || int(rows.size()) != episodes + 1)
+CsvTable read_setting(const SettingDir& d, int episodes) {
+  CsvTable t(d.rows());
+  if (t.header() != kEvalColumns || int(t.size()) != episodes + 1)
     throw Error(d.rows() + ": not a finished evaluation; delete its directory to play it again");
-  rows.erase(rows.begin());
-  return rows;
+  return t;
 }
 
-EpisodeStats episode_from_row(const std::vector<std::string>& row) {
-  static const size_t ar = eval_column("ar"), el = eval_column("el"),
-                      terminated = eval_column("terminated"), truncated = eval_column("truncated"),
-                      success = eval_column("success"), target = eval_column("target_return"),
-                      penalty = eval_column("penalty");
+std::vector<std::string> fields(const CsvTable& t, size_t r) {
+  std::vector<std::string> out;
+  for (size_t c = 0; c < t.header().size(); ++c) out.push_back(t.field(r, c));
+  return out;
+}
+
+EpisodeStats episode_from_row(const CsvTable& t, size_t r) {
+  const auto flag = [&](const char* name) { return t.field(r, t.column(name, "a flag")) == "1"; };
   EpisodeStats e;
-  e.tracker_return = std::stod(row[ar]);
-  e.length = std::stoi(row[el]);
-  e.terminated = row[terminated] == "1";
-  e.truncated = row[truncated] == "1";
-  e.success = row[success] == "1";
-  e.target_return = std::stod(row[target]);
-  e.penalty = std::stod(row[penalty]);
+  e.tracker_return = t.number(r, t.column("ar", "the tracker's return"));
+  e.length = int(t.integer(r, t.column("el", "the episode length")));
+  e.terminated = flag("terminated");
+  e.truncated = flag("truncated");
+  e.success = flag("success");
+  e.target_return = t.number(r, t.column("target_return", "the target's return"));
+  e.penalty = t.number(r, t.column("penalty", "the summed penalty"));
   return e;
 }
 
@@ -165,7 +163,8 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
     const size_t count = ++finished;
     if (!options.progress) return;
     EvalSummary sum;
-    for (const auto& row : read_setting(d, episodes)) sum.add(episode_from_row(row));
+    const CsvTable rows = read_setting(d, episodes);
+    for (size_t r = 1; r < rows.size(); ++r) sum.add(episode_from_row(rows, r));
     std::lock_guard<std::mutex> lock(print_mu);
     const std::string when =
         reuse
@@ -188,23 +187,25 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
   CsvWriter eval((fs::path(out_dir) / "eval.csv").string(), kEvalColumns);
   std::vector<SettingResult> results;
   std::map<std::pair<size_t, std::string>, size_t> index;
-  const size_t kind = eval_column("map_kind");
   for (size_t k = 0; k < n; ++k) {
     const Scenario& s = scenarios[k];
-    for (const auto& row : read_setting(dirs[k], episodes)) {
-      eval.write(row);
-      auto key = std::make_pair(k, row[kind]);
+    const CsvTable rows = read_setting(dirs[k], episodes);
+    const size_t kind = rows.column("map_kind", "the map kind of a result");
+    for (size_t r = 1; r < rows.size(); ++r) {
+      eval.write(fields(rows, r));
+      const std::string& map_kind = rows.field(r, kind);
+      auto key = std::make_pair(k, map_kind);
       if (!index.count(key)) {
         index[key] = results.size();
         results.push_back({scenario_label(s),
                            s.world.name,
-                           row[kind],
+                           map_kind,
                            agent_label(s.agent.tracker),
                            agent_label(s.agent.target),
                            {},
                            {}});
       }
-      const EpisodeStats e = episode_from_row(row);
+      const EpisodeStats e = episode_from_row(rows, r);
       results[index[key]].stats.add(e);
       results[index[key]].episodes.push_back(e);
     }

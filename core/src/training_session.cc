@@ -207,8 +207,10 @@ void TrainingSession::run_workers(const std::function<void(int)>& worker) {
   const std::string metrics_path = (fs::path(run_.out_dir) / "metrics.csv").string();
   metrics_ = std::make_unique<CsvWriter>(metrics_path, metrics_columns(), run_.resume);
   if (run_.resume) {
-    const auto rows = read_csv(metrics_path);
-    if (rows.size() > 1) last_validated_ = std::stoll(rows.back()[0]);
+    const CsvTable rows(metrics_path);
+    if (rows.size() > 1)
+      last_validated_ = rows.integer(
+          rows.size() - 1, rows.column("global_updates", "the last validation to resume after"));
   }
   updates_ = start_.global_updates;
   env_steps_ = start_.env_steps;
