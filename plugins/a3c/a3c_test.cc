@@ -1,5 +1,6 @@
 // The A3C learner end to end on the 2D grid: shared Adam, checkpoints (round trip and every
 // kind of damage), determinism of a 1-worker training, divergence handling, resume.
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -218,15 +219,28 @@ TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
   fs::remove_all(dir);
 }
 
-// The value of column `name` in every data row of metrics.csv.
+// The value of column `name` in every data row of metrics.csv; a file without data rows is a
+// failure, so that the loops over the values below cannot pass on nothing.
 std::vector<double> metrics_column(const fs::path& dir, const std::string& name) {
   const auto rows = read_csv((dir / "metrics.csv").string());
+  std::vector<double> v;
+  EXPECT_GE(rows.size(), 2u) << (dir / "metrics.csv") << " has no rows";
+  if (rows.size() < 2) return v;
   const auto it = std::find(rows[0].begin(), rows[0].end(), name);
   EXPECT_NE(it, rows[0].end()) << "no column " << name;
-  std::vector<double> v;
   if (it == rows[0].end()) return v;
   for (size_t r = 1; r < rows.size(); ++r) v.push_back(std::stod(rows[r][it - rows[0].begin()]));
   return v;
+}
+
+fs::path g_header_only;  // EXPECT_NONFATAL_FAILURE cannot see local variables
+
+TEST(A3cTraining, MetricsColumnFailsOnAFileWithoutRows) {
+  g_header_only = temp_dir("header_only");
+  fs::create_directories(g_header_only);
+  std::ofstream(g_header_only / "metrics.csv") << "global_updates,physics_warnings\n";
+  EXPECT_NONFATAL_FAILURE(metrics_column(g_header_only, "physics_warnings"), "has no rows");
+  fs::remove_all(g_header_only);
 }
 
 TEST(A3cTraining, MetricsRecordEachLearnersEntropyAndValueLoss) {
