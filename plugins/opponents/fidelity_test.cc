@@ -141,9 +141,9 @@ struct Setting {
   std::vector<double> reference;  // the reference code's value of each of kStatistics
 };
 
-// The reference code's column of the fidelity issue's table; the last two values are rules of
-// its code that no sampling blurs (its tracker's own code overwrites a shared cell; an
-// episode ends when `C_far > 10`).
+// Each setting's statistics (kStatistics order) measured on the reference code run as is,
+// rounded to two digits; the last two values are rules of its code that no sampling blurs
+// (its tracker's own code overwrites a shared cell; an episode ends when `C_far > 10`).
 const std::vector<Setting>& settings() {
   static const std::vector<Setting> s = {
       {"scenarios/grid_block_ram.yaml",
@@ -166,7 +166,7 @@ constexpr double kReferenceUnits = 300;
 // more of these tolerances (Ram's turn rate 15, Nav's 10, the start distance 6) or breaks one
 // of the exact rules (the view of a shared cell, the far streak that ends an episode).
 constexpr double kTolerance = 4;
-// The table quotes two digits; a rounded reference is off by up to half its last digit.
+// The references are rounded to two digits: off by up to half their last digit.
 double rounding(double ref) { return std::fabs(ref) >= 10 ? 0.05 : 0.005; }
 
 Stats measure(const Setting& s, const std::vector<std::string>& overrides) {
