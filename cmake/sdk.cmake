@@ -31,8 +31,8 @@ install(EXPORT advatTargets NAMESPACE advat:: DESTINATION ${ADVAT_CMAKE_INSTALL_
 
 # The conformance harness needs GoogleTest, so it exists only in a build with tests; it is a
 # separate export set so that a plugin without tests does not need GoogleTest.
-if(TARGET advat_testing)
-  install(TARGETS advat_testing EXPORT advatConformanceTargets
+if(TARGET advat_conformance)
+  install(TARGETS advat_conformance EXPORT advatConformanceTargets
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(FILES tests/world_conformance.h tests/allocation_counter.h
           DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/advat/testing)

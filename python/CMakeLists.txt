@@ -36,7 +36,7 @@ endforeach()
 if(ADVAT_BUILD_TESTS)
   # Run from the source root (tests read scenarios/ by relative path); ADVAT_BIN is the CLI
   # the trace-equivalence test compares against, ADVAT_SAMPLE_PLUGIN a test plugin
-  # (tests/config).
+  # (tests/plugin).
   add_test(NAME python_tests
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/tests

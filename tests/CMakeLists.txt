@@ -1,12 +1,13 @@
 # Shared test support: the world conformance harness every world must pass and the
-# allocation counter. Installed as advat::conformance (cmake/install.cmake), so an
+# allocation counter. Installed as advat::conformance (cmake/sdk.cmake), so an
 # out-of-tree world is checked by the same code as the built-in ones.
-add_library(advat_testing STATIC world_conformance.cc allocation_counter.cc)
-target_link_libraries(advat_testing PUBLIC advat_core GTest::gtest)
-target_include_directories(advat_testing PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/advat/testing>)
-set_target_properties(advat_testing PROPERTIES EXPORT_NAME conformance OUTPUT_NAME advat_conformance)
-add_library(advat::conformance ALIAS advat_testing)
+add_library(advat_conformance STATIC world_conformance.cc allocation_counter.cc)
+target_link_libraries(advat_conformance PUBLIC advat_core GTest::gtest)
+target_include_directories(advat_conformance
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/advat/testing>)
+set_target_properties(advat_conformance PROPERTIES EXPORT_NAME conformance)
+add_library(advat::conformance ALIAS advat_conformance)
 
 # Each subfolder (core, config, e2e, ...) declares its own tests.
 file(GLOB advat_test_dirs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)

@@ -71,10 +71,10 @@ def test_vector_env_bad_arguments():
 
 
 def test_load_plugin_makes_its_names_usable(tmp_path):
-    # tests/config's sample plugin links nothing of advat: it needs the core's symbols from
+    # tests/plugin's sample plugin links nothing of advat: it needs the core's symbols from
     # the process, as in the CLI.
     plugin = os.environ.get("ADVAT_SAMPLE_PLUGIN") or str(
-        ROOT / "build" / "tests" / "config" / "plugins" / "libadvat_sample_plugin.so")
+        ROOT / "build" / "tests" / "plugin" / "plugins" / "libadvat_sample_plugin.so")
     advat.load_plugin(plugin)
     advat.load_plugin(plugin)  # a second load is a no-op
     env = advat.single_agent_env(GRID, "tracker", ["reward.name=sample_constant",

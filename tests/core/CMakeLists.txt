@@ -3,3 +3,5 @@ advat_test(core_test SOURCES rng_test.cc params_test.cc csv_test.cc match_test.c
                     occupancy_test.cc)
 advat_test(stats_test SOURCES stats_test.cc)
 advat_test(tune_test SOURCES tune_test.cc)
+# evaluate(): threads, resuming, stopping (over the fakes).
+advat_test(evaluate_test SOURCES evaluate_test.cc LIBS advat_test_fakes)

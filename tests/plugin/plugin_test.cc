@@ -1,5 +1,5 @@
 // Shared-library plugins: loading from a scenario's plugins list and directly, and every way a
-// library can be rejected. The libraries are built by tests/config/CMakeLists.txt.
+// library can be rejected. The libraries are built by tests/plugin/CMakeLists.txt.
 #include "advat/plugin.h"
 
 #include <gtest/gtest.h>

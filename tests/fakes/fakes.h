@@ -1,6 +1,6 @@
-// Test-only registry entries, so the config and plugin tests depend on no in-tree plugin:
-// a one-dimensional "line" world in a 2D and a 3D flavour, a reward shape with per-family
-// defaults, and scripted policies with role restrictions.
+// Test-only registry entries, so the scenario, evaluation and plugin-loading tests depend on
+// no in-tree plugin: a one-dimensional "line" world in a 2D and a 3D flavour, a reward shape
+// with per-family defaults, and scripted policies with role restrictions.
 #pragma once
 
 #include <gtest/gtest.h>
