@@ -27,6 +27,15 @@ uint8_t to_byte(float v, float lo, float scale) {
   return t >= 255 ? 255 : uint8_t(std::lround(t));
 }
 
+// Enlarged by an integer factor (nearest neighbour) to at least min_width pixels wide.
+Image enlarged(const Image& src, int min_width) {
+  const int k = std::max(1, (min_width + src.width - 1) / src.width);
+  Image img(src.width * k, src.height * k);
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) img.fill_rect(x * k, y * k, k, k, src.get(x, y));
+  return img;
+}
+
 void blit(Image& dst, const Image& src, int x0, int y0) {
   for (int y = 0; y < src.height; ++y)
     for (int x = 0; x < src.width; ++x) dst.set(x0 + x, y0 + y, src.get(x, y));
@@ -68,12 +77,19 @@ FrameRecorder::FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepO
   if (opt_.dir.empty()) return;
   if (opt_.every < 1)
     throw Error(fmt::format("--every {}: expected a positive number of steps", opt_.every));
-  for (Role r : kRoles)
-    if (!is_image_shape(shape_[r]))
-      throw Error(fmt::format(
-          "--frames: world '{}' gives the {} a {}x{}x{} observation (C x H x W); frames need 1 "
-          "(grey) or 3 (RGB) channels and at least 8x8 pixels",
-          spec.name, role_name(r), shape_[r].c, shape_[r].h, shape_[r].w));
+  for (Role r : kRoles) {
+    if (is_image_shape(shape_[r])) continue;
+    const auto drawn = [&](Role q) { return spec.view[q].width > 0 && spec.view[q].height > 0; };
+    if (drawn(Role::kTracker) && drawn(Role::kTarget)) {
+      views_ = true;
+      return;
+    }
+    throw Error(
+        fmt::format("--frames: world '{}' gives the {} a {}x{}x{} observation (C x H x W) and "
+                    "draws no views; frames need 1 (grey) or 3 (RGB) channels and at least 8x8 "
+                    "pixels, or a world with render_view",
+                    spec.name, role_name(r), shape_[r].c, shape_[r].h, shape_[r].w));
+  }
 }
 
 void FrameRecorder::capture(const World& w, int t, bool in_view) {
@@ -81,9 +97,19 @@ void FrameRecorder::capture(const World& w, int t, bool in_view) {
   f.t = t;
   f.in_view = in_view;
   for (Role r : kRoles) {
+    if (views_) {
+      f.view[r] = view_image(w, r);
+      continue;
+    }
     f.obs[r].resize(size_t(shape_[r].size()));
     w.observe(r, f.obs[r].data());
   }
+}
+
+Image FrameRecorder::picture(const Frame& f, Role r, const PerRole<std::pair<float, float>>& range,
+                             int min_width) const {
+  if (views_) return enlarged(f.view[r], min_width);
+  return observation_image(f.obs[r].data(), shape_[r], range[r].first, range[r].second, min_width);
 }
 
 void FrameRecorder::on_reset(const World& w) {
@@ -128,10 +154,7 @@ Image FrameRecorder::contact_sheet(const PerRole<std::pair<float, float>>& range
   const int k = std::min(std::max(1, opt_.sheet_frames), n);
   const int cols = std::min(std::max(1, opt_.sheet_columns), k);
   const int rows = (k + cols - 1) / cols;
-  auto thumb = [&](const Frame& f, Role r) {
-    return observation_image(f.obs[r].data(), shape_[r], range[r].first, range[r].second,
-                             kThumbMinWidth);
-  };
+  auto thumb = [&](const Frame& f, Role r) { return picture(f, r, range, kThumbMinWidth); };
   const Image probe_tracker = thumb(frames_[0], Role::kTracker);
   const Image probe_target = thumb(frames_[0], Role::kTarget);
   const int cell_w = probe_tracker.width + kGap + probe_target.width;
@@ -163,9 +186,8 @@ int FrameRecorder::write(const World& w) const {
   const fs::path dir(opt_.dir);
   for (const Frame& f : frames_) {
     for (Role r : kRoles) {
-      const Image img = observation_image(f.obs[r].data(), shape_[r], range[r].first,
-                                          range[r].second, kFrameMinWidth);
-      write_png((dir / fmt::format("{}_{:04d}.png", role_name(r), f.t)).string(), img);
+      write_png((dir / fmt::format("{}_{:04d}.png", role_name(r), f.t)).string(),
+                picture(f, r, range, kFrameMinWidth));
     }
   }
   write_png((dir / "top_down.png").string(), w.top_down().image);

@@ -1,6 +1,6 @@
 // `advat render --frames DIR`: what both agents saw during one episode, as PNG frames, plus
 // the final top-down view and a contact sheet; works for any world whose observations are
-// grey or RGB images.
+// grey or RGB images, and for any other world that draws its views (World::render_view).
 #pragma once
 
 #include <string>
@@ -38,9 +38,11 @@ double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td);
 
 // Captures both agents' observations at reset and after every step whose index is a multiple
 // of `every` (and always after the last step), then forwards the event to `next`.
+// The frames are the observations themselves when both are images, else the world's views.
 class FrameRecorder : public StepObserver {
  public:
-  // Throws advat::Error if frames are asked for and an observation is not an image.
+  // Throws advat::Error if frames are asked for, an observation is not an image and the
+  // world has no view.
   FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepObserver* next);
   void on_reset(const World& w) override;
   void on_step(const World& w, const Transition& tr) override;
@@ -54,13 +56,17 @@ class FrameRecorder : public StepObserver {
     int t = 0;
     bool in_view = false;
     PerRole<std::vector<float>> obs;
+    PerRole<Image> view;  // instead of obs when views_
   };
   void capture(const World& w, int t, bool in_view);
   PerRole<std::pair<float, float>> value_range() const;
+  Image picture(const Frame& f, Role r, const PerRole<std::pair<float, float>>& range,
+                int min_width) const;
   Image contact_sheet(const PerRole<std::pair<float, float>>& range) const;
 
   FrameOptions opt_;
   PerRole<Shape> shape_;
+  bool views_ = false;
   StepObserver* next_;
   std::vector<Frame> frames_;
   int length_ = 0;  // steps played

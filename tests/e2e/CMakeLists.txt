@@ -40,3 +40,11 @@ if(TARGET population_cli_test)
   add_dependencies(population_cli_test advat)
   target_compile_definitions(population_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()
+
+# `advat render --frames` for worlds whose observations are pictures and for those drawn
+# through their view hook.
+advat_test(render_cli_test SOURCES render_test.cc)
+if(TARGET render_cli_test)
+  add_dependencies(render_cli_test advat)
+  target_compile_definitions(render_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()
