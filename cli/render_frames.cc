@@ -8,6 +8,7 @@
 
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/picture.h"
 
 namespace advat::cli {
 namespace {
@@ -18,14 +19,21 @@ constexpr int kFrameMinWidth = 160;  // single frames: small observations are en
 constexpr int kThumbMinWidth = 80;   // contact sheet thumbnails
 constexpr int kPad = 6, kGap = 2, kStrip = 3, kBar = 5;
 constexpr Rgb kSheetBackground{32, 32, 32}, kBarBackground{80, 80, 80};
-// Same colours as the trajectory picture of `advat render --out`.
-constexpr Rgb kTrackerColor{30, 90, 220}, kTargetColor{230, 60, 30};
 constexpr Rgb kInView{60, 200, 80}, kLost{220, 60, 50};
 
 uint8_t to_byte(float v, float lo, float scale) {
   const double t = (double(v) - lo) * scale;
   if (!(t > 0)) return 0;  // also NaN
   return t >= 255 ? 255 : uint8_t(std::lround(t));
+}
+
+// Enlarged by an integer factor (nearest neighbour) to at least min_width pixels wide.
+Image enlarged(const Image& src, int min_width) {
+  const int k = std::max(1, (min_width + src.width - 1) / src.width);
+  Image img(src.width * k, src.height * k);
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) img.fill_rect(x * k, y * k, k, k, src.get(x, y));
+  return img;
 }
 
 void blit(Image& dst, const Image& src, int x0, int y0) {
@@ -61,9 +69,7 @@ Image observation_image(const float* obs, const Shape& s, float lo, float hi, in
 }
 
 double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td) {
-  if (spec.distance_unit == "cells") return td.pixels_per_unit;
-  // A cell-sized mark on a metre world would be a metre wide: 11-pixel lines in a 10 m room.
-  return std::max(td.image.width, td.image.height) / 42.0;
+  return track_marker_unit(spec, td);
 }
 
 FrameRecorder::FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepObserver* next)
@@ -71,12 +77,19 @@ FrameRecorder::FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepO
   if (opt_.dir.empty()) return;
   if (opt_.every < 1)
     throw Error(fmt::format("--every {}: expected a positive number of steps", opt_.every));
-  for (Role r : kRoles)
-    if (!is_image_shape(shape_[r]))
-      throw Error(fmt::format(
-          "--frames: world '{}' gives the {} a {}x{}x{} observation (C x H x W); frames need 1 "
-          "(grey) or 3 (RGB) channels and at least 8x8 pixels",
-          spec.name, role_name(r), shape_[r].c, shape_[r].h, shape_[r].w));
+  for (Role r : kRoles) {
+    if (is_image_shape(shape_[r])) continue;
+    const auto drawn = [&](Role q) { return spec.view[q].width > 0 && spec.view[q].height > 0; };
+    if (drawn(Role::kTracker) && drawn(Role::kTarget)) {
+      views_ = true;
+      return;
+    }
+    throw Error(
+        fmt::format("--frames: world '{}' gives the {} a {}x{}x{} observation (C x H x W) and "
+                    "draws no views; frames need 1 (grey) or 3 (RGB) channels and at least 8x8 "
+                    "pixels, or a world with render_view",
+                    spec.name, role_name(r), shape_[r].c, shape_[r].h, shape_[r].w));
+  }
 }
 
 void FrameRecorder::capture(const World& w, int t, bool in_view) {
@@ -84,9 +97,19 @@ void FrameRecorder::capture(const World& w, int t, bool in_view) {
   f.t = t;
   f.in_view = in_view;
   for (Role r : kRoles) {
+    if (views_) {
+      f.view[r] = view_image(w, r);
+      continue;
+    }
     f.obs[r].resize(size_t(shape_[r].size()));
     w.observe(r, f.obs[r].data());
   }
+}
+
+Image FrameRecorder::picture(const Frame& f, Role r, const PerRole<std::pair<float, float>>& range,
+                             int min_width) const {
+  if (views_) return enlarged(f.view[r], min_width);
+  return observation_image(f.obs[r].data(), shape_[r], range[r].first, range[r].second, min_width);
 }
 
 void FrameRecorder::on_reset(const World& w) {
@@ -131,10 +154,7 @@ Image FrameRecorder::contact_sheet(const PerRole<std::pair<float, float>>& range
   const int k = std::min(std::max(1, opt_.sheet_frames), n);
   const int cols = std::min(std::max(1, opt_.sheet_columns), k);
   const int rows = (k + cols - 1) / cols;
-  auto thumb = [&](const Frame& f, Role r) {
-    return observation_image(f.obs[r].data(), shape_[r], range[r].first, range[r].second,
-                             kThumbMinWidth);
-  };
+  auto thumb = [&](const Frame& f, Role r) { return picture(f, r, range, kThumbMinWidth); };
   const Image probe_tracker = thumb(frames_[0], Role::kTracker);
   const Image probe_target = thumb(frames_[0], Role::kTarget);
   const int cell_w = probe_tracker.width + kGap + probe_target.width;
@@ -146,8 +166,8 @@ Image FrameRecorder::contact_sheet(const PerRole<std::pair<float, float>>& range
     const Frame& f = frames_[k == 1 ? 0 : (i * (n - 1) + (k - 1) / 2) / (k - 1)];
     const int x0 = kPad + (i % cols) * (cell_w + kPad), y0 = kPad + (i / cols) * (cell_h + kPad);
     const int x1 = x0 + probe_tracker.width + kGap;
-    sheet.fill_rect(x0, y0, probe_tracker.width, kStrip, kTrackerColor);
-    sheet.fill_rect(x1, y0, probe_target.width, kStrip, kTargetColor);
+    sheet.fill_rect(x0, y0, probe_tracker.width, kStrip, kAgentColor.tracker);
+    sheet.fill_rect(x1, y0, probe_target.width, kStrip, kAgentColor.target);
     blit(sheet, thumb(f, Role::kTracker), x0, y0 + kStrip);
     blit(sheet, thumb(f, Role::kTarget), x1, y0 + kStrip);
     // Time bar: how far into the episode, green while the tracker sees the target.
@@ -166,9 +186,8 @@ int FrameRecorder::write(const World& w) const {
   const fs::path dir(opt_.dir);
   for (const Frame& f : frames_) {
     for (Role r : kRoles) {
-      const Image img = observation_image(f.obs[r].data(), shape_[r], range[r].first,
-                                          range[r].second, kFrameMinWidth);
-      write_png((dir / fmt::format("{}_{:04d}.png", role_name(r), f.t)).string(), img);
+      write_png((dir / fmt::format("{}_{:04d}.png", role_name(r), f.t)).string(),
+                picture(f, r, range, kFrameMinWidth));
     }
   }
   write_png((dir / "top_down.png").string(), w.top_down().image);

@@ -1,12 +1,13 @@
 # Shared test support: the world conformance harness every world must pass and the
-# allocation counter. Installed as advat::conformance (cmake/install.cmake), so an
+# allocation counter. Installed as advat::conformance (cmake/sdk.cmake), so an
 # out-of-tree world is checked by the same code as the built-in ones.
-add_library(advat_testing STATIC world_conformance.cc allocation_counter.cc)
-target_link_libraries(advat_testing PUBLIC advat_core GTest::gtest)
-target_include_directories(advat_testing PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/advat/testing>)
-set_target_properties(advat_testing PROPERTIES EXPORT_NAME conformance OUTPUT_NAME advat_conformance)
-add_library(advat::conformance ALIAS advat_testing)
+add_library(advat_conformance STATIC world_conformance.cc allocation_counter.cc)
+target_link_libraries(advat_conformance PUBLIC advat_core GTest::gtest)
+target_include_directories(advat_conformance
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/advat/testing>)
+set_target_properties(advat_conformance PROPERTIES EXPORT_NAME conformance)
+add_library(advat::conformance ALIAS advat_conformance)
 
 # Each subfolder (core, config, e2e, ...) declares its own tests.
 file(GLOB advat_test_dirs RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*/CMakeLists.txt)
@@ -15,6 +16,11 @@ foreach(f IN LISTS advat_test_dirs)
   add_subdirectory(${d})
 endforeach()
 
-# core/ includes nothing from plugins/ or cli/, and neither names a plugin.
+# Who may include whom (layering_test.sh's opening comment), on the source tree; and the
+# script shown to fail on fake trees with violations, a missing folder and a failing grep.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh
-         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+                               ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_catches_violations
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.sh violations)
+add_test(NAME layering_fails_on_errors
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.sh errors)
