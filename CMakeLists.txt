@@ -66,15 +66,10 @@ include(cmake/advat.cmake)
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(cli)
-if(ADVAT_BUILD_PYTHON)
-  add_subdirectory(python)
-endif()
+add_subdirectory(python)  # advat.results (the plots) always; the extension with ADVAT_BUILD_PYTHON
 
 if(ADVAT_BUILD_TESTS)
   add_subdirectory(tests)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/notebooks_export/CMakeLists.txt)
-    add_subdirectory(notebooks_export)  # Python tests of the CSV -> plot/notebook exporter
-  endif()
 endif()
 if(ADVAT_BUILD_BENCH)
   add_subdirectory(bench)

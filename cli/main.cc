@@ -18,6 +18,7 @@
 #include "advat/learner.h"
 #include "advat/plugin.h"
 #include "commands.h"
+#include "exporter.h"
 #include "render_frames.h"
 
 namespace advat::cli {
@@ -200,6 +201,15 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->type_name("RUN[,RUN...]");
 
+  std::string export_dir, export_png, export_notebook;
+  auto* xo = app.add_subcommand(
+      "export", "draw a run directory's plots and write a notebook that redraws them");
+  xo->add_option("RUN_DIR", export_dir,
+                 "directory of advat train, eval, trace, experiment or population")
+      ->required();
+  xo->add_option("--png", export_png, "plot path (default RUN_DIR/<plot>.png)");
+  xo->add_option("--notebook", export_notebook, "notebook path (default RUN_DIR/<plot>.ipynb)");
+
   std::string paired_dir;
   auto* pa = app.add_subcommand(
       "paired", "compare an experiment's arms on the same test episodes (evaluation_paired.csv)");
@@ -304,6 +314,7 @@ int main(int argc, char** argv) {
       exploit.plugins = plugins;
       return run_exploit(exploit);
     }
+    if (xo->parsed()) return run_export(export_dir, export_png, export_notebook);
     if (pa->parsed()) return run_paired(paired_dir);
     if (na->parsed()) return run_nash(nash);
     if (cp->parsed()) return run_crossplay(crossplay);

@@ -9,6 +9,7 @@
 
 #include "advat/csv.h"
 #include "advat/error.h"
+#include "exporter.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
@@ -401,12 +402,14 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
 
 void draw_exported_plots(const std::string& dir, const std::string& png,
                          const std::string& notebook, const std::string& what) {
-  const std::string cmd = fmt::format(
-      "MPLBACKEND=Agg PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 '{}' '{}' --png '{}' "
-      "--notebook '{}' >/dev/null",
-      ADVAT_EXPORTER, dir, png, notebook);
-  if (std::system(cmd.c_str()) != 0)
-    fmt::print("{} not drawn (the tables are written); retry with: {}\n", what, cmd);
+  std::string why;
+  try {
+    if (run_exporter(dir, png, notebook, true) == 0) return;
+  } catch (const Error& e) {
+    why = std::string(" (") + e.what() + ")";
+  }
+  fmt::print("{} not drawn{} (the tables are written); retry with: {}\n", what, why,
+             export_command(dir, png, notebook));
 }
 
 void draw_sweep_plots(const std::string& out_dir) {

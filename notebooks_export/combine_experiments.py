@@ -23,13 +23,15 @@ import os
 import shutil
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
+# The source tree's pure-Python advat package (advat.results; no compiled extension needed).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
 
-import advat_results as ar  # noqa: E402
-import sweep_results  # noqa: E402
+from advat import results as ar  # noqa: E402
+from advat.results import export, sweep  # noqa: E402
 
 STACKED = ["trials.csv", "arms.csv", "paired.csv", "evaluation.csv", "summary.csv", "eval.csv"]
+# Stacked when every part has it (experiments from before it have none).
+OPTIONAL = ["curves.csv"]
 TRIAL_FILES = ["metrics.csv", "command.yaml", "resolved.yaml", "train.log"]
 
 
@@ -70,12 +72,15 @@ def _same(parts, what, key):
 
 
 def load_part(d):
-    if not sweep_results.is_experiment(d):
+    if not sweep.is_experiment(d):
         raise ar.ResultsError(f"{d}: not an experiment directory (no trials.csv and arms.csv; "
                               "is its evaluation finished?)")
     part = {"dir": d}
     for name in STACKED + ["table.csv"]:
         part[name] = _read(os.path.join(d, name))
+    for name in OPTIONAL:
+        if os.path.isfile(os.path.join(d, name)):
+            part[name] = _read(os.path.join(d, name))
     part["trials"] = _column(part["trials.csv"], "trial", os.path.join(d, "trials.csv"))
     part["arms"] = list(dict.fromkeys(
         _column(part["trials.csv"], "arm", os.path.join(d, "trials.csv"))))
@@ -104,6 +109,9 @@ def check_parts(parts):
     _same(parts, "the bootstrap options of arms.csv", lambda p: _bootstrap(p, "arms.csv"))
     _same(parts, "the bootstrap options of evaluation.csv",
           lambda p: _bootstrap(p, "evaluation.csv"))
+    if all("curves.csv" in p for p in parts):
+        _same(parts, "the columns of curves.csv", lambda p: p["curves.csv"][0])
+        _same(parts, "the bootstrap options of curves.csv", lambda p: _bootstrap(p, "curves.csv"))
     _same(parts, "the evaluation episodes and their seeds (eval.csv)", _episodes)
     seen = {}
     for p in parts:
@@ -165,7 +173,7 @@ def combine(out, part_dirs):
         raise ar.ResultsError(f"{out} already holds an experiment (trials.csv); choose a new "
                               "directory")
     os.makedirs(out, exist_ok=True)
-    for name in STACKED:
+    for name in STACKED + [n for n in OPTIONAL if all(n in p for p in parts)]:
         _write(os.path.join(out, name), parts[0][name][0], _stacked(parts, name))
     _write(os.path.join(out, "table.csv"), *_table_side_by_side(parts))
     _write(os.path.join(out, "parts.csv"), ["trial", "part"],
@@ -180,8 +188,6 @@ def combine(out, part_dirs):
         for f in sorted(os.listdir(p["dir"])):
             if f.startswith("resolved-") and f.endswith(".yaml"):
                 shutil.copyfile(os.path.join(p["dir"], f), os.path.join(out, f))
-    import export
-
     return export.export(out, notebook=os.path.join(out, "experiment.ipynb"))
 
 

@@ -12,6 +12,8 @@ import numpy as np
 from . import _advat
 from .spaces import Box, Discrete
 
+_advat.Error.__module__ = "advat"  # shown as advat.Error in tracebacks
+
 AGENTS = ("tracker", "target")
 _METADATA = {"name": "advat_v0", "render_modes": ["rgb_array"], "render_fps": 10,
              "is_parallelizable": True}

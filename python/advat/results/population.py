@@ -10,7 +10,7 @@ import math
 import os
 import re
 
-import advat_results as ar
+from advat import results as ar
 
 TABLES = {"payoff": "payoff.csv", "nash_over_time": "nash_over_time.csv",
           "cycling": "cycling.csv"}

@@ -1,37 +1,40 @@
-#!/usr/bin/python3
 """Turns an advat run directory (train / eval / trace / experiment / population) into a PNG
 plot and a Jupyter notebook.
 
-usage: /usr/bin/python3 notebooks_export/export.py RUN_DIR [--png OUT.png] [--notebook OUT.ipynb]
+usage: advat export RUN_DIR [--png OUT.png] [--notebook OUT.ipynb]
+   or: python3 -m advat.results.export RUN_DIR [--png OUT.png] [--notebook OUT.ipynb]
 
 By default writes RUN_DIR/<plot>.png and RUN_DIR/<plot>.ipynb, where <plot> is
 learning_curve (train), summary (eval), trace (trace), learning_curves (experiment) or
 population (population), and prints the paths written. An experiment also gets
 evaluation.png (Table 1 / figure 4 as bars), next to the first PNG.
+
+The notebook imports advat.results and reads the run by its path relative to the
+notebook's own folder (where Jupyter starts its kernel), so the two can be moved or shared
+together.
 """
 
 import argparse
 import os
 import sys
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
-
-import advat_results as ar  # noqa: E402
+from advat import results as ar
 
 _SOURCES = {
     "command.yaml": "the command that started the run (`command.yaml`)",
 }
 
 
-def _provenance_markdown(run):
-    lines = [f"# advat {run.kind} run: `{run.name}`", "",
-             f"Data: the CSV files in `{run.path}`:"]
+def _provenance_markdown(run, notebook_dir):
+    data_dir = os.path.relpath(run.path, notebook_dir)
+    where = "this notebook's folder" if data_dir == "." else f"`{data_dir}` (from this notebook)"
+    lines = [f"# advat {run.kind} run: `{run.name}`", "", f"Data: the CSV files in {where}:"]
     for name, t in run.tables.items():
         fname = {"metrics": "metrics.csv", "eval": "eval.csv", "summary": "summary.csv",
                  "steps": "steps.csv", "test_eval": "test/eval.csv",
                  "test_summary": "test/summary.csv", "trials": "trials.csv", "arms": "arms.csv",
-                 "paired": "paired.csv", "evaluation": "evaluation.csv", "payoff": "payoff.csv",
+                 "paired": "paired.csv", "evaluation": "evaluation.csv", "curves": "curves.csv",
+                 "payoff": "payoff.csv",
                  "nash_over_time": "nash_over_time.csv", "cycling": "cycling.csv"}[name]
         lines.append(f"- `{fname}`: {ar.n_rows(t)} rows")
     if "summary" in run.tables and not os.path.isfile(os.path.join(run.path, "summary.csv")):
@@ -39,10 +42,11 @@ def _provenance_markdown(run):
     produced_by = {"train": "`advat train`", "eval": "`advat eval`", "trace": "`advat trace`",
                    "experiment": "`advat experiment`", "population": "`advat population`"}
     lines += ["", f"Produced by {produced_by[run.kind]}."]
-    rerun = ar.rerun_command(run)
+    rerun = ar.rerun_command(run, relative_to=notebook_dir)
     if rerun:
-        lines += ["", "To rerun (seed and episode count taken from `eval.csv` / `summary.csv`; "
-                  "scenario names then come from the resolved files' names):", "",
+        lines += ["", "To rerun from this notebook's folder (seed and episode count taken from "
+                  "`eval.csv` / `summary.csv`; scenario names then come from the resolved "
+                  "files' names):", "",
                   "```sh", rerun, "```"]
     if run.kind == "trace":
         lines += ["", "Note: the episode seed is not recorded in a trace directory."]
@@ -56,20 +60,29 @@ def _provenance_markdown(run):
     return "\n".join(lines)
 
 
-def build_notebook(run):
-    """An unexecuted nbformat v4 notebook that loads `run` and draws its plots."""
+# The notebook's first code cell: no absolute path, so that the run directory and its
+# notebook can be moved together.
+_SETUP = """\
+try:
+    import advat.results as ar
+except ImportError as e:
+    raise ImportError("this notebook needs the Python package advat: `cmake --install build "
+                      "--component python`, or PYTHONPATH=<prefix>/lib/advat/python") from e
+
+run = ar.load_run({data_dir!r})  # relative to this notebook's folder
+print(run.describe())"""
+
+
+def build_notebook(run, notebook_dir=None):
+    """An unexecuted nbformat v4 notebook that loads `run` and draws its plots, to be saved
+    in notebook_dir (default: the run directory)."""
     import nbformat
     from nbformat import v4
 
-    setup = "\n".join([
-        "import sys",
-        f"sys.path.insert(0, {HERE!r})  # the notebooks_export folder",
-        "import advat_results as ar",
-        "",
-        f"run = ar.load_run({run.path!r})",
-        "print(run.describe())",
-    ])
-    cells = [v4.new_markdown_cell(_provenance_markdown(run)), v4.new_code_cell(setup)]
+    notebook_dir = os.path.abspath(notebook_dir or run.path)
+    data_dir = os.path.relpath(run.path, notebook_dir)
+    cells = [v4.new_markdown_cell(_provenance_markdown(run, notebook_dir)),
+             v4.new_code_cell(_SETUP.format(data_dir=data_dir))]
     if run.kind == "train":
         cells += [
             v4.new_markdown_cell("## Learning curve\nValidation AR / EL / success rate, the "
@@ -86,9 +99,10 @@ def build_notebook(run):
     elif run.kind == "experiment":
         cells += [
             v4.new_markdown_cell("## Learning curves and statistics per arm\nValidation AR vs "
-                                 "env steps with one band per arm across seeds (percentile "
-                                 "bootstrap interval of the mean), the validation-curve "
-                                 "statistics and Table 1 with their intervals (`arms.csv`)."),
+                                 "env steps with one band per arm across seeds (the percentile "
+                                 "bootstrap interval of the mean, from `curves.csv`), the "
+                                 "validation-curve statistics and Table 1 with their intervals "
+                                 "(`arms.csv`, `evaluation.csv`)."),
             v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
         ]
         if "evaluation" in run.tables:
@@ -96,8 +110,8 @@ def build_notebook(run):
                 v4.new_markdown_cell("## Evaluation\nAR and EL of each arm's best trackers in "
                                      "every setting (Table 1, figure 4), with intervals over "
                                      "seeds, or over the episodes of an arm's one trial."),
-                v4.new_code_cell("import sweep_results\n"
-                                 "fig = sweep_results.plot_evaluation(run)\nar.show(fig)"),
+                v4.new_code_cell("from advat.results import sweep\n"
+                                 "fig = sweep.plot_evaluation(run)\nar.show(fig)"),
             ]
     elif run.kind == "population":
         cells += [
@@ -140,11 +154,11 @@ def export(run_dir, png=None, notebook=None):
     ar.save(ar.plot(run), png)
     written = [png]
     if run.kind == "experiment" and "evaluation" in run.tables:  # older runs have none
-        import sweep_results
+        from . import sweep
 
-        written.append(ar.save(sweep_results.plot_evaluation(run),
+        written.append(ar.save(sweep.plot_evaluation(run),
                                os.path.join(os.path.dirname(png), "evaluation.png")))
-    nb = build_notebook(run)
+    nb = build_notebook(run, os.path.dirname(os.path.abspath(notebook)))
     try:
         with open(notebook, "w", encoding="utf-8") as f:
             nbformat.write(nb, f)
@@ -153,9 +167,11 @@ def export(run_dir, png=None, notebook=None):
     return written + [notebook]
 
 
-def main(argv=None):
+def main(argv=None, prog="advat.results.export"):
+    """The command line; `advat export` calls it with prog="advat", so that its errors read
+    "advat: error: ..." like the program's own."""
     p = argparse.ArgumentParser(
-        prog="export.py",
+        prog=prog,
         description="Plot an advat run directory (train, eval, trace, experiment or population) and write a Jupyter "
                     "notebook that loads it.")
     p.add_argument("run_dir", metavar="RUN_DIR", help="directory written by advat train / "
@@ -164,7 +180,7 @@ def main(argv=None):
     p.add_argument("--notebook", metavar="OUT.ipynb",
                    help="notebook path (default RUN_DIR/<plot>.ipynb)")
     a = p.parse_args(argv)
-    return ar.print_written("export.py", lambda: export(a.run_dir, a.png, a.notebook))
+    return ar.print_written(prog, lambda: export(a.run_dir, a.png, a.notebook))
 
 
 if __name__ == "__main__":

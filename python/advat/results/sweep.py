@@ -1,19 +1,19 @@
 """The experiment directory of `advat experiment` with seeds: its tables (trials.csv,
-arms.csv, paired.csv, summary.csv) and every trial's metrics.csv; learning curves with one
-band per arm across seeds, the per-arm statistics and Table 1 with intervals; the evaluation
-as bars (Table 1, figure 4).
+arms.csv, paired.csv, evaluation.csv, curves.csv, summary.csv) and every trial's
+metrics.csv; learning curves with one band per arm across seeds, the per-arm statistics and
+Table 1 with intervals; the evaluation as bars (Table 1, figure 4).
 
-Bands use the same percentile bootstrap as arms.csv (B and seed from its columns), drawn
-with numpy's generator, so a band's edges are close to but not the bits of advat's own.
+Every interval drawn is one advat wrote into a table (the bands: curves.csv); nothing here
+resamples, so a plot shows the bits of the tables.
 """
 
 import os
 import re
 
-import advat_results as ar
+from advat import results as ar
 
 TABLES = {"trials": "trials.csv", "arms": "arms.csv", "paired": "paired.csv",
-          "evaluation": "evaluation.csv"}
+          "evaluation": "evaluation.csv", "curves": "curves.csv"}
 SCHEMAS = {
     "trials.csv": (["trial", "arm", "run", "seed", "validations", "global_updates", "env_steps",
                     "wall_seconds", "best_val_ar", "best_val_el", "final_val_ar", "final_val_el",
@@ -31,6 +31,10 @@ SCHEMAS = {
                         "level", "bootstrap_samples", "bootstrap_seed"],
                        ["n", "mean", "ci_lo", "ci_hi", "level", "bootstrap_samples",
                         "bootstrap_seed"]),
+    "curves.csv": (["arm", "global_updates", "env_steps", "n", "val_ar_mean", "ci_lo", "ci_hi",
+                    "level", "bootstrap_samples", "bootstrap_seed"],
+                   ["global_updates", "env_steps", "n", "val_ar_mean", "ci_lo", "ci_hi", "level",
+                    "bootstrap_samples", "bootstrap_seed"]),
 }
 HEADLINE = ["auc_val_ar", "best_val_ar", "final_val_ar"]
 _SETTING = re.compile(r"^(ar|el)\[(.*)/(.*)\]$")
@@ -91,12 +95,23 @@ def bootstrap_options(run):
     return int(a["bootstrap_samples"][0]), int(a["bootstrap_seed"][0]), float(a["level"][0])
 
 
-def arm_curve(run, arm):
-    """The arm's validation AR across its trials at the global updates every trial has:
-    (env steps (mean over trials), mean AR, lower, upper, per-trial AR lists). The band is
-    the percentile bootstrap interval of the mean over trials (None when one trial)."""
-    import numpy as np
+def trial_curves(run, arm):
+    """(env steps, validation AR) of each of the arm's trials, from its metrics.csv."""
+    trials = [str(t) for t, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
+              if str(a) == arm]
+    return [(run.curves[t]["env_steps"], run.curves[t]["val_ar_mean"]) for t in trials]
 
+
+def arm_curve(run, arm):
+    """The arm's validation AR over its seeds: (env steps, mean, lower, upper) at the global
+    updates every trial of the arm has. With curves.csv, all four are its columns (lower and
+    upper nan where it has no interval: one trial); an experiment from before curves.csv
+    gets the mean over its trials' metrics.csv and lower = upper = None."""
+    if "curves" in run.tables:
+        rs = sorted((r for r in ar.rows(run.tables["curves"]) if str(r["arm"]) == arm),
+                    key=lambda r: r["global_updates"])
+        return ([r["env_steps"] for r in rs], [r["val_ar_mean"] for r in rs],
+                [r["ci_lo"] for r in rs], [r["ci_hi"] for r in rs])
     trials = [str(t) for t, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
               if str(a) == arm]
     per = [run.curves[t] for t in trials]
@@ -104,24 +119,26 @@ def arm_curve(run, arm):
     for m in per[1:]:
         common &= set(m["global_updates"])
     updates = sorted(u for u in common if not ar.isnan(u))
-    if not updates:
-        return [], [], None, None, []
-    ys, steps = [], []
-    for m in per:
-        at = {u: i for i, u in enumerate(m["global_updates"])}
-        ys.append([m["val_ar_mean"][at[u]] for u in updates])
-        steps.append([m["env_steps"][at[u]] for u in updates])
-    x = list(np.array(steps, dtype=float).mean(axis=0))
-    y = np.array(ys, dtype=float)
-    mean = y.mean(axis=0)
-    if len(per) < 2:
-        return x, list(mean), None, None, ys
-    samples, seed, level = bootstrap_options(run)
-    rng = np.random.default_rng(seed)
-    idx = rng.integers(0, len(per), size=(samples, len(per)))
-    means = y[idx].mean(axis=1)
-    lo, hi = np.quantile(means, [(1 - level) / 2, (1 + level) / 2], axis=0)
-    return x, list(mean), list(lo), list(hi), ys
+    at = [{u: i for i, u in enumerate(m["global_updates"])} for m in per]
+
+    def mean(column, u):
+        return sum(m[column][a[u]] for m, a in zip(per, at)) / len(per)
+
+    return ([mean("env_steps", u) for u in updates], [mean("val_ar_mean", u) for u in updates],
+            None, None)
+
+
+def curve_band_text(run):
+    """What the learning-curve bands are, from curves.csv's columns, for titles."""
+    c = run.tables.get("curves")
+    if c is None:
+        return ("no bands: this experiment has no curves.csv (written by advat experiment "
+                "since it draws them), so lines are means over seeds only")
+    if not ar.n_rows(c):
+        return "no bands: curves.csv has no rows"
+    return (f"band {100 * float(c['level'][0]):.0f}% percentile bootstrap interval over seeds "
+            f"(curves.csv: B = {int(c['bootstrap_samples'][0])}, "
+            f"seed {int(c['bootstrap_seed'][0])})")
 
 
 def _errorbar(ax, xs, rows, color, label):
@@ -145,24 +162,24 @@ def plot_experiment(run):
 
     names = arms(run)
     ar._require_rows(run.tables["trials"], os.path.join(run.path, "trials.csv"))
-    samples, seed, level = bootstrap_options(run)
     colors = colormaps["tab10"]
     fig = ar._new_figure(12, 9)
     grid = fig.add_gridspec(2, 2, height_ratios=[1.3, 1])
     ax = fig.add_subplot(grid[0, :])
     for i, arm in enumerate(names):
-        x, mean, lo, hi, ys = arm_curve(run, arm)
         c = colors(i % 10)
-        for y in ys:
-            ax.plot(x, y, "-", color=c, alpha=0.5, linewidth=0.7)
-        if lo is not None:
+        trials = trial_curves(run, arm)
+        for tx, ty in trials:
+            ax.plot(*ar._finite_xy(tx, ty), "-", color=c, alpha=0.5, linewidth=0.7)
+        x, mean, lo, hi = arm_curve(run, arm)
+        if lo is not None and any(not ar.isnan(v) for v in lo):
             ax.fill_between(x, lo, hi, color=c, alpha=0.2, linewidth=0)
-        seeds = "1 seed" if len(ys) == 1 else f"{len(ys)} seeds"
+        seeds = "1 seed" if len(trials) == 1 else f"{len(trials)} seeds"
         ax.plot(x, mean, "-o", color=c, markersize=3, label=f"{arm} ({seeds})")
     ax.set_xlabel("env steps")
     ax.set_ylabel("validation AR (greedy tracker)")
-    ax.set_title(f"Validation AR per arm: mean over seeds, band {100 * level:.0f}% percentile "
-                 f"bootstrap interval (B = {samples}, seed {seed}); thin lines: single trials")
+    ax.set_title(f"Validation AR per arm: mean over seeds, {curve_band_text(run)}; thin lines: "
+                 "single trials", fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
 

@@ -1,4 +1,7 @@
-"""Reads advat's CSV results (train / eval / trace directories) and draws their plots.
+"""advat.results: reads the CSV files of advat's run directories (train, eval, trace,
+experiment, population) and draws their plots; advat.results.export writes a plot and a
+notebook per directory (`advat export RUN_DIR`). Pure Python: it needs matplotlib, not the
+compiled advat extension, so plots work wherever the CSV files are.
 
 Plain Python structures only (the csv module, no pandas): a table is a dict of column name
 -> list, numbers converted, '' and 'nan' read as float('nan'). Plots are matplotlib Figures
@@ -30,6 +33,11 @@ def print_written(prog, write):
             print(path)
     except ResultsError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
+        return 1
+    except ImportError as e:  # matplotlib or nbformat: what to install, not a traceback
+        print(f"{prog}: error: the plots need matplotlib and nbformat (Debian: "
+              f"python3-matplotlib python3-nbformat; bash .ci/install-deps): {e}",
+              file=sys.stderr)
         return 1
     return 0
 
@@ -300,13 +308,13 @@ def load_run(run_dir):
     kind = detect_kind(run_dir)
     tables, curves = {}, {}
     if kind == "population":
-        import population_results
+        from . import population
 
-        tables = population_results.load_tables(run_dir)
+        tables = population.load_tables(run_dir)
     elif kind == "experiment":
-        import sweep_results
+        from . import sweep
 
-        tables, curves = sweep_results.load_tables(run_dir)
+        tables, curves = sweep.load_tables(run_dir)
         _load_eval_tables(run_dir, tables)
     elif kind == "train":
         tables["metrics"] = read_known(os.path.join(run_dir, "metrics.csv"))
@@ -688,9 +696,10 @@ def plot_trace(run):
     return fig
 
 
-def rerun_command(run):
+def rerun_command(run, relative_to=None):
     """The advat command line that reproduces an eval run from its resolved files, or None
-    when the directory does not record enough (seed and episode count must be uniform)."""
+    when the directory does not record enough (seed and episode count must be uniform).
+    With relative_to, the files' paths are relative to that directory."""
     if run.kind != "eval" or "eval" not in run.tables:
         return None
     files = [f for f in run.configs if f.startswith("resolved")]
@@ -698,7 +707,10 @@ def rerun_command(run):
     episodes = set(run.tables["summary"]["episodes"])
     if not files or len(seeds) != 1 or len(episodes) != 1:
         return None
-    paths = " ".join(os.path.join(run.path, f) for f in files)
+    paths = [os.path.join(run.path, f) for f in files]
+    if relative_to is not None:
+        paths = [os.path.relpath(p, relative_to) for p in paths]
+    paths = " ".join(paths)
     return f"advat eval {paths} --episodes {episodes.pop()} --seed {seeds.pop()} --out OUT_DIR"
 
 
@@ -721,13 +733,13 @@ def trace_info(run):
 def plot(run):
     """The main plot of the run's kind."""
     if run.kind == "experiment":
-        import sweep_results
+        from . import sweep
 
-        return sweep_results.plot_experiment(run)
+        return sweep.plot_experiment(run)
     if run.kind == "population":
-        import population_results
+        from . import population
 
-        return population_results.plot_population(run)
+        return population.plot_population(run)
     return {"train": plot_learning_curve, "eval": plot_summary, "trace": plot_trace}[run.kind](run)
 
 
@@ -747,7 +759,7 @@ def show(fig):
         import io
     except ImportError:
         print(f"(figure drawn: {fig._suptitle.get_text() if fig._suptitle else 'untitled'}; "
-              "use advat_results.save(fig, path) to write it)")
+              "use advat.results.save(fig, path) to write it)")
         return
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI)
@@ -784,13 +796,13 @@ def summary_text(run):
     if run.kind == "eval":
         return summary_table_text(run.tables["summary"])
     if run.kind == "experiment":
-        import sweep_results
+        from . import sweep
 
-        return sweep_results.summary_text(run)
+        return sweep.summary_text(run)
     if run.kind == "population":
-        import population_results
+        from . import population
 
-        return population_results.summary_text(run)
+        return population.summary_text(run)
     m = run.tables["metrics"]
     out = []
     best = [i for i, b in enumerate(m["best"]) if b == 1]

@@ -1,28 +1,36 @@
-"""Tests of advat_results and export.py on small hand-written run directories.
+"""Tests of advat.results and its exporter on small hand-written run directories, with the
+source tree's pure-Python package alone (no compiled extension: plots must not need it).
 
-Run: cd notebooks_export && /usr/bin/python3 -m unittest -v test_export
+Run: /usr/bin/python3 -m unittest discover -v -s python/tests/results   (or ctest -R results)
 """
 
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, HERE)
+PACKAGE_DIR = os.path.normpath(os.path.join(HERE, "..", ".."))  # python/: holds advat/
+ROOT = os.path.dirname(PACKAGE_DIR)
+sys.path.insert(0, PACKAGE_DIR)
 
 import matplotlib.image  # noqa: E402
 import nbformat  # noqa: E402
 import numpy as np  # noqa: E402
 
-import advat_results as ar  # noqa: E402
-import export  # noqa: E402
+import advat.results as ar  # noqa: E402
+from advat.results import export  # noqa: E402
+from advat.results import population as pr  # noqa: E402
+from advat.results import sweep as sr  # noqa: E402
 
 PYTHON = "/usr/bin/python3"
-EXPORT = os.path.join(HERE, "export.py")
+EXPORT = ["-m", "advat.results.export"]
+# What the exporter and the notebooks see: the package, nothing of this test's sys.path.
+PACKAGE_ENV = dict(os.environ, PYTHONPATH=PACKAGE_DIR, MPLBACKEND="Agg")
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 METRICS_HEADER = ("global_updates,env_steps,wall_seconds,train_tracker_return,"
@@ -168,8 +176,21 @@ EVALUATION = EVALUATION_HEADER + "".join(
         ("B", "ar", -4, -5, -3), ("B", "el", 21, 20, 22)])
 
 
+# The learning-curve bands as advat experiment writes them; the intervals are not ones a
+# resampling of the fixture's two seeds could give (11.75, 13.25), so a plot that draws them
+# read them. B's rows are out of order.
+CURVES = """\
+arm,global_updates,env_steps,n,val_ar_mean,ci_lo,ci_hi,level,bootstrap_samples,bootstrap_seed
+A,200,3305,2,14,13.5,14.5,0.9,2000,11
+A,400,6550,2,40.5,40,41,0.9,2000,11
+B,400,6350,2,12.5,11.75,13.25,0.9,2000,11
+B,200,3325,2,1,0.5,1.5,0.9,2000,11
+"""
+
+
 def make_experiment(dir_):
     write(dir_, "trials.csv", TRIALS)
+    write(dir_, "curves.csv", CURVES)
     write(dir_, "arms.csv", ARMS)
     write(dir_, "evaluation.csv", EVALUATION)
     write(dir_, "paired.csv", PAIRED)
@@ -293,11 +314,12 @@ class ErrorTest(TempDirCase):
         for f in fragments:
             self.assertIn(f, msg)
         # the CLI: one line on stderr, exit status 1, nothing written to stdout
-        p = subprocess.run([PYTHON, EXPORT, run_dir], capture_output=True, text=True)
+        p = subprocess.run([PYTHON, *EXPORT, run_dir], capture_output=True, text=True,
+                           env=PACKAGE_ENV)
         self.assertEqual(p.returncode, 1, p.stderr)
         self.assertEqual(p.stdout, "")
         self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
-        self.assertTrue(p.stderr.startswith("export.py: error: "), p.stderr)
+        self.assertTrue(p.stderr.startswith("advat.results.export: error: "), p.stderr)
         for f in fragments:
             self.assertIn(f, p.stderr)
         return msg
@@ -350,8 +372,8 @@ class ErrorTest(TempDirCase):
 
     def test_unwritable_output(self):
         d = make_trace(self.sub("s"))
-        p = subprocess.run([PYTHON, EXPORT, d, "--png", os.path.join(self.tmp, "no", "x.png")],
-                           capture_output=True, text=True)
+        p = subprocess.run([PYTHON, *EXPORT, d, "--png", os.path.join(self.tmp, "no", "x.png")],
+                           capture_output=True, text=True, env=PACKAGE_ENV)
         self.assertEqual(p.returncode, 1)
         self.assertIn("cannot write", p.stderr)
         self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
@@ -451,17 +473,47 @@ class ExperimentTest(TempDirCase):
         self.assertEqual(run.tables["trials"]["auc_val_ar"][1], 24)
         self.assertTrue(ar.isnan(run.tables["trials"]["steps_to_250"][0]))
 
-    def test_arm_curve_is_the_mean_over_seeds_with_a_band_around_it(self):
-        import sweep_results as sr
+    def test_arm_curve_is_read_from_curves_csv(self):
         run = ar.load_run(make_experiment(self.sub("exp")))
-        x, mean, lo, hi, ys = sr.arm_curve(run, "A")
-        self.assertEqual(len(ys), 2)
-        self.assertEqual(x, [3305.0, 6550.0])  # env steps averaged over the seeds
-        self.assertEqual(mean, [14.0, 40.5])
-        for m, a, b in zip(mean, lo, hi):
-            self.assertLessEqual(a, m)
-            self.assertGreaterEqual(b, m)
-        self.assertEqual((lo[1], hi[1]), (40.0, 41.0))  # resampling two seeds: min .. max
+        self.assertEqual(sr.arm_curve(run, "B"), ([3325, 6350], [1, 12.5], [0.5, 11.75],
+                                                  [1.5, 13.25]))  # sorted by global updates
+        self.assertEqual([list(y) for _, y in sr.trial_curves(run, "A")],
+                         [[13.5, 40], [14.5, 41]])  # each trial's own metrics.csv
+
+    def test_bands_are_curves_csv_intervals(self):
+        fig = ar.plot(ar.load_run(make_experiment(self.sub("exp"))))
+        band_b = fig.axes[0].collections[1]
+        ys = sorted({round(float(y), 6) for y in band_b.get_paths()[0].vertices[:, 1]})
+        self.assertEqual(ys, [0.5, 1.5, 11.75, 13.25])
+        self.assertIn("90% percentile bootstrap interval over seeds (curves.csv: B = 2000, "
+                      "seed 11)", fig.axes[0].get_title())
+
+    def test_arm_without_an_interval_has_no_band(self):
+        d = make_experiment(self.sub("exp"))
+        write(d, "curves.csv", "\n".join(
+            l.replace(",2,", ",1,").replace("13.5,14.5", "nan,nan").replace("40,41", "nan,nan")
+            if l.startswith("A,") else l for l in CURVES.splitlines()) + "\n")
+        fig = ar.plot(ar.load_run(d))
+        self.assertEqual(len(fig.axes[0].collections), 1)  # B's band only
+
+    def test_experiment_from_before_curves_csv_has_mean_lines_and_says_there_are_no_bands(self):
+        d = make_experiment(self.sub("old"))
+        os.remove(os.path.join(d, "curves.csv"))
+        run = ar.load_run(d)
+        x, mean, lo, hi = sr.arm_curve(run, "A")
+        self.assertEqual((x, mean, lo, hi), ([3305.0, 6550.0], [14.0, 40.5], None, None))
+        fig = ar.plot(run)
+        self.assertEqual(len(fig.axes[0].collections), 0)
+        self.assertIn("no bands: this experiment has no curves.csv", fig.axes[0].get_title())
+        lines = {l.get_label(): l for l in fig.axes[0].get_lines()}
+        self.assertEqual(list(lines["A (2 seeds)"].get_ydata()), [14.0, 40.5])
+        PlotTest.assert_png(self, fig, "old.png")
+
+    def test_curves_csv_columns_are_checked(self):
+        d = make_experiment(self.sub("exp"))
+        write(d, "curves.csv", CURVES.replace("ci_lo,", "lo,"))
+        with self.assertRaisesRegex(ar.ResultsError, "curves.csv line 1: missing column"):
+            ar.load_run(d)
 
     def test_plot_has_one_band_per_arm_and_the_interval_panels(self):
         run = ar.load_run(make_experiment(self.sub("exp")))
@@ -469,7 +521,6 @@ class ExperimentTest(TempDirCase):
         curves = fig.axes[0]
         self.assertEqual(len(curves.collections), 2)  # one fill_between band per arm
         self.assertEqual(PlotTest.legend_texts(self, curves), ["A (2 seeds)", "B (2 seeds)"])
-        self.assertIn("B = 1000, seed 7", curves.get_title())
         self.assertIn("Table 1", fig.axes[2].get_title())
         self.assertEqual([t.get_text() for t in fig.axes[2].get_xticklabels()],
                          ["Block\nNav"])
@@ -483,7 +534,6 @@ class ExperimentTest(TempDirCase):
                 if isinstance(c, ErrorbarContainer) for s in c.lines[2][0].get_segments()]
 
     def test_evaluation_bars_carry_the_interval_over_seeds(self):
-        import sweep_results as sr
         run = ar.load_run(make_experiment(self.sub("exp")))
         self.assertEqual(sr.evaluation_row(run, "A", "Block", "Nav", "el")["ci_hi"], 85)
         fig = sr.plot_evaluation(run)
@@ -497,7 +547,6 @@ class ExperimentTest(TempDirCase):
         PlotTest.assert_png(self, fig, "evaluation.png")
 
     def test_evaluation_of_one_trial_per_arm_has_the_interval_over_its_episodes(self):
-        import sweep_results as sr
         fig = sr.plot_evaluation(ar.load_run(make_single_trial_experiment(self.sub("one"))))
         self.assertEqual([b.get_height() for b in fig.axes[0].patches], [20, -5])
         self.assertEqual(self.error_bars(fig.axes[0]), [(12, 27), (-5, -5)])
@@ -511,7 +560,6 @@ class ExperimentTest(TempDirCase):
         self.assertEqual(PlotTest.legend_texts(self, fig.axes[0]), ["A (1 seed)", "B (1 seed)"])
 
     def test_evaluation_plot_needs_evaluation_csv(self):
-        import sweep_results as sr
         d = make_experiment(self.sub("exp"))
         os.remove(os.path.join(d, "evaluation.csv"))
         with self.assertRaisesRegex(ar.ResultsError, "has no evaluation.csv"):
@@ -535,8 +583,8 @@ class ExperimentTest(TempDirCase):
 
 class NotebookTest(TempDirCase):
     def run_cells(self, nb_path):
-        """Runs the code cells in order in one fresh interpreter, as a kernel would, from an
-        unrelated working directory so the notebook's own sys.path setup is what works."""
+        """Runs the code cells in order in one fresh interpreter, as a kernel would: in the
+        notebook's folder, with the advat package importable and nothing else of this test."""
         nb = nbformat.read(nb_path, as_version=4)
         sources = [c.source for c in nb.cells if c.cell_type == "code"]
         driver = ("import json, sys\n"
@@ -545,14 +593,23 @@ class NotebookTest(TempDirCase):
                   "    print(f'--- cell {i}', flush=True)\n"
                   "    exec(compile(src, f'<cell {i}>', 'exec'), ns)\n")
         p = subprocess.run([PYTHON, "-c", driver], input=json.dumps(sources), capture_output=True,
-                           text=True, cwd=self.tmp, timeout=300)
+                           text=True, cwd=os.path.dirname(nb_path), env=PACKAGE_ENV, timeout=300)
         self.assertEqual(p.returncode, 0, p.stdout[-2000:] + p.stderr[-3000:])
         return nb, p.stdout
 
     def export_cli(self, *args):
-        p = subprocess.run([PYTHON, EXPORT, *args], capture_output=True, text=True, timeout=300)
+        p = subprocess.run([PYTHON, *EXPORT, *args], capture_output=True, text=True, timeout=300,
+                           env=PACKAGE_ENV, cwd=self.tmp)
         self.assertEqual(p.returncode, 0, p.stderr)
         return p.stdout.splitlines()
+
+    def assert_portable(self, nb):
+        """No absolute path in the notebook: neither the run's nor the source tree's."""
+        text = nbformat.writes(nb)
+        for path in (self.tmp, os.path.realpath(self.tmp), PACKAGE_DIR, ROOT):
+            self.assertNotIn(path, text)
+        code = [c.source for c in nb.cells if c.cell_type == "code"]
+        self.assertIn("import advat.results as ar", code[0])
 
     def check(self, run_dir, stem, expected_output, extra_plots=()):
         written = self.export_cli(run_dir)
@@ -565,14 +622,46 @@ class NotebookTest(TempDirCase):
         nbformat.validate(nb)
         self.assertEqual(nb.nbformat, 4)
         self.assertEqual(nb.cells[0].cell_type, "markdown")
+        self.assert_portable(nb)
         code = [c.source for c in nb.cells if c.cell_type == "code"]
-        self.assertIn(f"sys.path.insert(0, {HERE!r})", code[0])
+        self.assertIn("ar.load_run('.')", code[0])
         self.assertTrue(any("summary_text" in c for c in code))
         self.assertTrue(all(not c.get("outputs") for c in nb.cells if c.cell_type == "code"))
-        _, out = self.run_cells(ipynb)
+        # Moved with its run directory, the notebook still runs.
+        moved = os.path.join(self.tmp, "moved", os.path.basename(run_dir))
+        os.renames(run_dir, moved)
+        _, out = self.run_cells(os.path.join(moved, stem + ".ipynb"))
+        os.renames(moved, run_dir)
         for e in expected_output:
             self.assertIn(e, out)
         return nb
+
+    def test_notebook_elsewhere_reads_the_run_by_its_relative_path(self):
+        d = make_experiment(self.sub("exp"))
+        ipynb = os.path.join(self.tmp, "notes", "exp.ipynb")
+        os.makedirs(os.path.dirname(ipynb))
+        self.export_cli(d, "--notebook", ipynb)
+        nb = nbformat.read(ipynb, as_version=4)
+        self.assert_portable(nb)
+        self.assertIn("ar.load_run('../exp')", nb.cells[1].source)
+        self.assertIn("`../exp` (from this notebook)", nb.cells[0].source)
+        _, out = self.run_cells(ipynb)
+        self.assertIn("experiment run", out)
+
+    @unittest.skipUnless(shutil.which("jupyter"), "jupyter (Debian jupyter-nbconvert) is absent")
+    def test_nbconvert_executes_the_notebook(self):
+        d = make_train(self.sub("run1"))
+        self.export_cli(d)
+        p = subprocess.run(["jupyter", "nbconvert", "--to", "notebook", "--execute",
+                            "--output", "executed.ipynb", "learning_curve.ipynb"],
+                           capture_output=True, text=True, timeout=300, cwd=d,
+                           env=dict(PACKAGE_ENV, HOME=self.tmp))
+        self.assertEqual(p.returncode, 0, p.stderr[-3000:])
+        nb = nbformat.read(os.path.join(d, "executed.ipynb"), as_version=4)
+        outputs = [o for c in nb.cells if c.cell_type == "code" for o in c.outputs]
+        self.assertTrue(any(o.get("output_type") == "display_data" and "image/png" in o["data"]
+                            for o in outputs), "no plot in the executed notebook")
+        self.assertFalse([o for o in outputs if o.get("output_type") == "error"])
 
     def test_train_notebook(self):
         d = make_train(self.sub("run1"))
@@ -619,16 +708,17 @@ class NotebookTest(TempDirCase):
 
 
 def documented_columns(file_name):
-    """The column names docs/csv.md lists under '## <file_name>' (the first table there)."""
+    """The column names docs/csv.md lists under '## <file_name>' or '### <file_name>' (the
+    first table there)."""
     import re
-    with open(os.path.join(HERE, "..", "docs", "csv.md")) as f:
+    with open(os.path.join(ROOT, "docs", "csv.md")) as f:
         lines = f.read().split("\n")
     columns, in_section, in_table = [], False, False
     for i, line in enumerate(lines):
-        if line.startswith("## "):
+        if line.startswith("##"):  # "## <file>" or "### <file>", as tests/csv_docs.h
             if in_section:
                 break
-            in_section = line.startswith("## " + file_name)
+            in_section = line.lstrip("#").startswith(" " + file_name)
             continue
         if not in_section:
             continue
@@ -651,7 +741,7 @@ class SchemaMatchesDocs(unittest.TestCase):
     documents, so the exporter and the writers cannot drift apart unnoticed."""
 
     def test_required_columns_are_documented(self):
-        for file_name, (required, _) in ar.SCHEMAS.items():
+        for file_name, (required, _) in {**ar.SCHEMAS, **sr.SCHEMAS}.items():
             documented = documented_columns(file_name)
             self.assertTrue(documented, f"docs/csv.md documents no columns of {file_name}")
             for column in required:
@@ -687,9 +777,9 @@ def make_population(dir_):
 
 class PopulationTest(TempDirCase):
     export_cli, run_cells, check = NotebookTest.export_cli, NotebookTest.run_cells, NotebookTest.check
+    assert_portable = NotebookTest.assert_portable
 
     def test_population_directory_is_detected_and_read(self):
-        import population_results as pr
         d = make_population(self.sub("pop"))
         self.assertEqual(ar.detect_kind(d), "population")
         run = ar.load_run(d)
@@ -725,7 +815,6 @@ class PopulationTest(TempDirCase):
         self.assertIn("`advat population`", nb.cells[0].source)
 
     def test_population_columns_are_documented(self):
-        import population_results as pr
         for file_name, (required, _) in pr.SCHEMAS.items():
             documented = documented_columns(file_name)
             for column in required:
