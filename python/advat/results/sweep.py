@@ -132,10 +132,9 @@ def curve_band_text(run):
     """What the learning-curve bands are, from curves.csv's columns, for titles."""
     c = run.tables.get("curves")
     if c is None:
-        return ("no bands: this experiment has no curves.csv (written by advat experiment "
-                "since it draws them), so lines are means over seeds only")
+        return "no bands (no curves.csv: an experiment from before it)"
     if not ar.n_rows(c):
-        return "no bands: curves.csv has no rows"
+        return "no bands (curves.csv has no rows)"
     return (f"band {100 * float(c['level'][0]):.0f}% percentile bootstrap interval over seeds "
             f"(curves.csv: B = {int(c['bootstrap_samples'][0])}, "
             f"seed {int(c['bootstrap_seed'][0])})")
@@ -210,8 +209,9 @@ def plot_experiment(run):
     ax.set_ylabel("AR")
     ax.set_title("Table 1: evaluation AR of each arm's best trackers")
     ax.grid(alpha=0.3, axis="y")
-    fig.suptitle(f"Experiment {run.name}: {ar.n_rows(run.tables['trials'])} trials, "
-                 f"{len(names)} arms", fontsize=13)
+    n = ar.n_rows(run.tables["trials"])
+    fig.suptitle(f"Experiment {run.name}: {n} trial{'s' * (n != 1)}, {len(names)} "
+                 f"arm{'s' * (len(names) != 1)}", fontsize=13)
     return fig
 
 

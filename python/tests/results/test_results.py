@@ -504,7 +504,8 @@ class ExperimentTest(TempDirCase):
         self.assertEqual((x, mean, lo, hi), ([3305.0, 6550.0], [14.0, 40.5], None, None))
         fig = ar.plot(run)
         self.assertEqual(len(fig.axes[0].collections), 0)
-        self.assertIn("no bands: this experiment has no curves.csv", fig.axes[0].get_title())
+        self.assertIn("no bands (no curves.csv: an experiment from before it)",
+                      fig.axes[0].get_title())
         lines = {l.get_label(): l for l in fig.axes[0].get_lines()}
         self.assertEqual(list(lines["A (2 seeds)"].get_ydata()), [14.0, 40.5])
         PlotTest.assert_png(self, fig, "old.png")
