@@ -1,6 +1,7 @@
 #include "exporter.h"
 
 #include <fmt/format.h>
+#include <sys/wait.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -54,8 +55,8 @@ int run_exporter(const std::string& run_dir, const std::string& png, const std::
       quiet ? " >/dev/null" : "");
   const int status = std::system(cmd.c_str());
   if (status == -1 || !WIFEXITED(status))
-    throw Error(fmt::format("the plot exporter ({} -m advat.results.export) did not finish",
-                            kPython));
+    throw Error(
+        fmt::format("the plot exporter ({} -m advat.results.export) did not finish", kPython));
   const int rc = WEXITSTATUS(status);
   if (rc == 127) throw Error(fmt::format("{} not found: run bash .ci/install-deps", kPython));
   return rc;

@@ -35,6 +35,8 @@ def print_written(prog, write):
         print(f"{prog}: error: {e}", file=sys.stderr)
         return 1
     except ImportError as e:  # matplotlib or nbformat: what to install, not a traceback
+        if (e.name or "").split(".")[0] not in ("matplotlib", "nbformat", "numpy"):
+            raise
         print(f"{prog}: error: the plots need matplotlib and nbformat (Debian: "
               f"python3-matplotlib python3-nbformat; bash .ci/install-deps): {e}",
               file=sys.stderr)
