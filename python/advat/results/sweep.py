@@ -95,11 +95,15 @@ def bootstrap_options(run):
     return int(a["bootstrap_samples"][0]), int(a["bootstrap_seed"][0]), float(a["level"][0])
 
 
+def _trials(run, arm):
+    """The arm's trial names in trials.csv order."""
+    return [str(t) for t, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
+            if str(a) == arm]
+
+
 def trial_curves(run, arm):
     """(env steps, validation AR) of each of the arm's trials, from its metrics.csv."""
-    trials = [str(t) for t, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
-              if str(a) == arm]
-    return [(run.curves[t]["env_steps"], run.curves[t]["val_ar_mean"]) for t in trials]
+    return [(run.curves[t]["env_steps"], run.curves[t]["val_ar_mean"]) for t in _trials(run, arm)]
 
 
 def arm_curve(run, arm):
@@ -112,9 +116,7 @@ def arm_curve(run, arm):
                     key=lambda r: r["global_updates"])
         return ([r["env_steps"] for r in rs], [r["val_ar_mean"] for r in rs],
                 [r["ci_lo"] for r in rs], [r["ci_hi"] for r in rs])
-    trials = [str(t) for t, a in zip(run.tables["trials"]["trial"], run.tables["trials"]["arm"])
-              if str(a) == arm]
-    per = [run.curves[t] for t in trials]
+    per = [run.curves[t] for t in _trials(run, arm)]
     common = set(per[0]["global_updates"])
     for m in per[1:]:
         common &= set(m["global_updates"])

@@ -237,6 +237,21 @@ class TempDirCase(unittest.TestCase):
         return path
 
 
+class PackageTest(unittest.TestCase):
+    def test_results_import_without_the_compiled_extension(self):
+        code = ("import sys, advat.results\n"
+                "assert 'advat._advat' not in sys.modules, 'loaded the extension'\n"
+                "import advat\n"
+                "try:\n"
+                "    advat.parallel_env\n"
+                "    advat.Error\n"
+                "except ImportError:\n"
+                "    print('no extension here')\n")
+        p = subprocess.run([PYTHON, "-c", code], capture_output=True, text=True, env=PACKAGE_ENV)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertEqual(p.stdout, "no extension here\n")  # the source tree has no _advat
+
+
 class ReadTest(TempDirCase):
     def test_numbers_converted_and_missing_values_are_nan(self):
         m = ar.read_known(write(self.tmp, "metrics.csv", METRICS_NO_TRP))
