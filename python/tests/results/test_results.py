@@ -791,6 +791,57 @@ def make_population(dir_):
     return dir_
 
 
+def make_part(dir_, arm):
+    """The part of make_experiment's experiment that trained and evaluated `arm` alone
+    (advat experiment --only ARM), as combine_experiments.py reads it."""
+    def only(text, column):
+        lines = text.splitlines()
+        c = lines[0].split(",").index(column)
+        return "\n".join([lines[0]] + [l for l in lines[1:] if l.split(",")[c] == arm]) + "\n"
+
+    make_experiment(dir_)
+    trials = [t for t in ("A/seed1", "A/seed2", "B/seed1", "B/seed2") if t.startswith(arm)]
+    for t in {"A": ("B/seed1", "B/seed2"), "B": ("A/seed1", "A/seed2")}[arm]:
+        shutil.rmtree(os.path.join(dir_, t))
+    for name, text, column in (("trials.csv", TRIALS, "arm"), ("arms.csv", ARMS, "arm"),
+                               ("evaluation.csv", EVALUATION, "arm"),
+                               ("curves.csv", CURVES, "arm")):
+        write(dir_, name, only(text, column))
+    write(dir_, "paired.csv", PAIRED.splitlines()[0] + "\n")
+    write(dir_, "table.csv", f"map,target,ar_{arm},el_{arm}\nBlock,Nav,1,2\n")
+    write(dir_, "summary.csv", SUMMARY.splitlines()[0] + "\n" + "".join(
+        f"Block_Nav_{t},gridworld,block,{t},navigator,2,1,0,10,0,0\n" for t in trials))
+    write(dir_, "eval.csv", EVAL.splitlines()[0] + "\n" + "".join(
+        f"Block_Nav_{t},gridworld,block,{t},navigator,1,{e},1,10,0,1,0\n"
+        for t in trials for e in (0, 1)))
+    return dir_
+
+
+class CombineTest(TempDirCase):
+    def test_parts_with_curves_csv_combine_into_the_curves_of_the_whole(self):
+        sys.path.insert(0, os.path.join(ROOT, "notebooks_export"))
+        import combine_experiments
+
+        a, b = make_part(self.sub("a"), "A"), make_part(self.sub("b"), "B")
+        out = os.path.join(self.tmp, "whole")
+        written = combine_experiments.combine(out, [a, b])
+        with open(os.path.join(out, "curves.csv")) as f:
+            self.assertEqual(f.read(), CURVES)  # A's rows, then B's, as written
+        run = ar.load_run(out)
+        self.assertEqual(sr.arm_curve(run, "B")[2], [0.5, 11.75])
+        self.assertIn(os.path.join(out, "learning_curves.png"), written)
+
+    def test_curves_csv_only_when_every_part_has_one(self):
+        sys.path.insert(0, os.path.join(ROOT, "notebooks_export"))
+        import combine_experiments
+
+        a, b = make_part(self.sub("a"), "A"), make_part(self.sub("b"), "B")
+        os.remove(os.path.join(b, "curves.csv"))
+        out = os.path.join(self.tmp, "whole")
+        combine_experiments.combine(out, [a, b])
+        self.assertFalse(os.path.exists(os.path.join(out, "curves.csv")))
+
+
 class PopulationTest(TempDirCase):
     export_cli, run_cells, check = NotebookTest.export_cli, NotebookTest.run_cells, NotebookTest.check
     assert_portable = NotebookTest.assert_portable
