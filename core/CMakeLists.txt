@@ -16,6 +16,7 @@ add_library(advat_core SHARED
   src/training_session.cc
   src/stats.cc
   src/tune.cc
+  src/vector_env.cc
 )
 target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -1,7 +1,7 @@
 # The Python package `advat` (docs/python.md): the pybind11 extension _advat, linked with the
 # core and every in-tree plugin, next to the pure-Python half, in ${PROJECT_BINARY_DIR}/python
 # so that PYTHONPATH=build/python imports it; `cmake --install` puts both into site-packages.
-pybind11_add_module(_advat src/module.cc src/vector_env.cc)
+pybind11_add_module(_advat src/module.cc)
 target_link_libraries(_advat PRIVATE advat_core ${CMAKE_DL_LIBS})
 advat_link_all_plugins(_advat)
 target_include_directories(_advat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

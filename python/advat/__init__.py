@@ -23,7 +23,8 @@ def single_agent_env(scenario, role="tracker", overrides=(), render_mode="rgb_ar
     return SingleAgentEnv(scenario, role, overrides, render_mode=render_mode)
 
 
-def vector_env(scenario, num_envs, threads=1, overrides=(), role=None):
-    """num_envs matches stepped in `threads` C++ threads with auto-reset; role=None: both
-    agents' actions from Python, else only that agent's."""
+def vector_env(scenario, num_envs, threads=None, overrides=(), role=None):
+    """num_envs matches stepped in `threads` C++ threads (None: one per 128 envs, at most
+    one per core) with auto-reset; role=None: both agents' actions from Python, else only
+    that agent's."""
     return VectorEnv(scenario, num_envs, threads, overrides, role)

@@ -184,8 +184,9 @@ class SingleAgentEnv(_MatchEnv):
 
 
 class VectorEnv:
-    """num_envs matches of one scenario, stepped in `threads` C++ threads with the GIL
-    released. Env i plays episodes i, i + num_envs, ... of `advat eval --seed S` and resets
+    """num_envs matches of one scenario, stepped in `threads` C++ threads (None: one per 128
+    envs, at most one per core) with the GIL released; Python threads sharing one VectorEnv
+    take turns in step() and reset(). Env i plays episodes i, i + num_envs, ... of `advat eval --seed S` and resets
     itself when an episode ends: at such a step the flags and reward are the ended episode's
     and the observation is the new episode's first (infos["episode_return"] and
     ["episode_length"] hold the ended episode's totals there).
@@ -195,10 +196,13 @@ class VectorEnv:
 
     metadata = _METADATA
 
-    def __init__(self, scenario, num_envs, threads=1, overrides=(), role=None):
+    def __init__(self, scenario, num_envs, threads=None, overrides=(), role=None):
         if role not in (None,) + AGENTS:
             raise ValueError(f"role {role!r}: None (both agents), 'tracker' or 'target'")
-        self._v = _advat._VectorEnv(str(scenario), int(num_envs), int(threads),
+        threads = 0 if threads is None else int(threads)
+        if threads < 1 and threads != 0:
+            raise ValueError(f"threads {threads}: at least 1, or None to choose by num_envs")
+        self._v = _advat._VectorEnv(str(scenario), int(num_envs), threads,
                                     [str(o) for o in overrides], role or "both")
         self.num_envs, self.threads, self.role = self._v.num_envs, self._v.threads, role
         self.spec_dict = self._v.spec

@@ -17,13 +17,16 @@
 #include "advat/match.h"
 #include "advat/plugin.h"
 #include "advat/rng.h"
+#include "advat/vector_env.h"
 #include "odeworld/odeworld.h"
-#include "vector_env.h"
 
 namespace py = pybind11;
 
 namespace advat::python {
 namespace {
+
+// The policy built in the roles Python plays (never asked).
+constexpr const char* kStandIn = "random";
 
 Role parse_role(const std::string& name) {
   if (name == "tracker") return Role::kTracker;
@@ -74,7 +77,8 @@ Image top_down_with_agents(const World& world) {
   return std::move(td.image);
 }
 
-// One scenario's match, played by Python one step at a time.
+// One scenario's match, played by Python one step at a time. No method releases the GIL,
+// so Python threads sharing one Env (parallel_env, single_agent_env) take turns.
 struct Env {
   Scenario scenario;  // as loaded, for resolved_yaml
   std::vector<Role> from_python;
@@ -84,7 +88,7 @@ struct Env {
       const std::vector<std::string>& python_roles)
       : scenario(load_scenario(path, overrides)) {
     for (const auto& name : python_roles) from_python.push_back(parse_role(name));
-    match = make_match(with_stand_ins(scenario, from_python));
+    match = make_match(with_stand_ins(scenario, from_python, kStandIn));
   }
   int act(Role r, int tracker_action) {
     require_running();
@@ -180,8 +184,8 @@ void bind_vector_env(py::module_& m) {
   py::class_<VectorEnv>(m, "_VectorEnv")
       .def(py::init([](const std::string& scenario, int num_envs, int threads,
                        const std::vector<std::string>& overrides, const std::string& learner) {
-             return std::make_unique<VectorEnv>(scenario, overrides, num_envs, threads,
-                                                parse_learner(learner));
+             return std::make_unique<VectorEnv>(load_scenario(scenario, overrides), num_envs,
+                                                threads, parse_learner(learner), kStandIn);
            }),
            py::arg("scenario"), py::arg("num_envs"), py::arg("threads"), py::arg("overrides"),
            py::arg("learner"))

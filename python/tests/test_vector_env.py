@@ -58,3 +58,45 @@ def test_buffers_are_preallocated_views():
     assert obs["tracker"].dtype == np.float32 and not obs["tracker"].flags.owndata
     obs2, *_ = vec.step({"tracker": np.zeros(4, np.int32), "target": np.ones(4, np.int32)})
     assert obs2["tracker"] is obs["tracker"]
+
+
+STEP_FROM_FOUR_THREADS = """
+import sys, threading
+import numpy as np
+import advat
+n, calls = 256, 200
+vec = advat.vector_env(sys.argv[1], n, threads=2, overrides=["episode.max_steps=15"])
+vec.reset(seed=3)
+def hammer(k):
+    rng = np.random.default_rng(k)
+    for i in range(calls):
+        vec.step(rng.integers(4, size=(n, 2)))
+        if k == 0 and i % 50 == 49:
+            vec.reset(seed=i)
+threads = [threading.Thread(target=hammer, args=(k,)) for k in range(4)]
+for t in threads:
+    t.start()
+for t in threads:
+    t.join()
+obs, rewards, terms, truncs, infos = vec.step(np.zeros((n, 2), np.int64))
+assert np.all(infos["t"] <= 15) and np.isfinite(rewards["tracker"]).all()
+print("intact")
+"""
+
+
+def test_four_python_threads_stepping_one_env_take_turns():
+    # step() releases the GIL while C++ steps: without a lock across it, concurrent callers
+    # stepped the same matches at once and aborted the interpreter ("double free or
+    # corruption"), hence a child process.
+    import os
+    import subprocess
+    import sys
+    r = subprocess.run([sys.executable, "-c", STEP_FROM_FOUR_THREADS, GRID],
+                       capture_output=True, text=True, timeout=300, env=os.environ.copy())
+    assert r.returncode == 0 and "intact" in r.stdout, r.stderr[-2000:]
+
+
+def test_default_threads_follow_num_envs():
+    import os
+    assert advat.vector_env(GRID, 8).threads == 1
+    assert advat.vector_env(GRID, 256).threads == min(2, os.cpu_count())

@@ -1,7 +1,7 @@
-// N matches of one scenario stepped together in worker threads, writing observations,
-// rewards and episode ends into buffers allocated once (the Python side wraps them as numpy
-// arrays without copying). Finished episodes reset at once (auto-reset). No Python here, so
-// the caller can release the GIL around step().
+// B matches of one scenario stepped together by a fixed pool of threads, writing
+// observations, rewards and episode ends into buffers allocated once (Python wraps them as
+// numpy arrays without copying; a batched learner reads them in place). Finished episodes
+// reset at once (auto-reset). Results do not depend on the number of threads.
 #pragma once
 
 #include <atomic>
@@ -18,19 +18,27 @@
 #include "advat/config.h"
 #include "advat/match.h"
 
-namespace advat::python {
+namespace advat {
 
-// The scenario with the built-in `random` policy standing in for the roles Python plays:
-// their scenario policy is never asked, and a learner without a checkpoint (a training
-// scenario) could not even be built.
-Scenario with_stand_ins(Scenario s, const std::vector<Role>& from_python);
+// The scenario with the registry's policy `stand_in` (default parameters) in the roles the
+// caller plays: their scenario policy is never asked, and a learner without a checkpoint (a
+// training scenario) could not even be built. Throws Error if stand_in is not registered.
+Scenario with_stand_ins(Scenario s, const std::vector<Role>& from_caller,
+                        const std::string& stand_in);
+
+// Worker threads for B envs when the caller does not say: one per kEnvsPerThread envs, at
+// most one per core. Handing a few envs to a second thread costs more than it saves.
+inline constexpr int kEnvsPerThread = 128;
+int default_vector_threads(int num_envs);
 
 class VectorEnv {
  public:
-  // learner: which roles take actions from the caller; an unset role is played by the
-  // scenario's policy. Both unset is not allowed (that is `advat eval`).
-  VectorEnv(const std::string& scenario, const std::vector<std::string>& overrides, int num_envs,
-            int threads, std::optional<Role> learner);
+  // learner: the role that takes actions from the caller, the other one played by the
+  // scenario's policy; unset: both roles take actions from the caller. stand_in: a
+  // registered policy built in the caller's roles and never asked (see with_stand_ins).
+  // threads: 0 picks default_vector_threads(num_envs). Throws Error on bad arguments.
+  VectorEnv(const Scenario& scenario, int num_envs, int threads, std::optional<Role> learner,
+            const std::string& stand_in);
   ~VectorEnv();
   VectorEnv(const VectorEnv&) = delete;
   VectorEnv& operator=(const VectorEnv&) = delete;
@@ -38,6 +46,9 @@ class VectorEnv {
   // Env i starts episode i of `advat eval --seed seed`; its next episodes are i + N, i + 2N...
   void reset(uint64_t seed);
   // actions: num_envs x 2 (tracker, target) when both roles learn, else num_envs values.
+  // Throws Error (every env left unstepped) if an action is out of range.
+  // reset() and step() may be called from several threads: the calls take turns (a lock
+  // held across each), since the pool and the matches serve one step at a time.
   void step(const int64_t* actions);
 
   int num_envs() const { return int(matches_.size()); }
@@ -75,6 +86,7 @@ class VectorEnv {
 
   int threads_ = 1;
   std::vector<std::thread> workers_;
+  std::mutex call_;  // held across a whole reset() or step()
   std::mutex mutex_;
   std::condition_variable start_, finished_;
   uint64_t generation_ = 0;
@@ -88,4 +100,4 @@ class VectorEnv {
   std::exception_ptr error_;  // the first one of this step
 };
 
-}  // namespace advat::python
+}  // namespace advat

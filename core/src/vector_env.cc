@@ -1,4 +1,4 @@
-#include "vector_env.h"
+#include "advat/vector_env.h"
 
 #include <algorithm>
 #include <cstring>
@@ -8,26 +8,34 @@
 #include "advat/registry.h"
 #include "advat/rng.h"
 
-namespace advat::python {
+namespace advat {
 
-Scenario with_stand_ins(Scenario s, const std::vector<Role>& from_python) {
-  const PolicyEntry& random = Registry::global().policies.get("random");
-  for (Role r : from_python)
-    s.agent[r] = Component{"random", Params::defaults(random.params, role_name(r))};
+Scenario with_stand_ins(Scenario s, const std::vector<Role>& from_caller,
+                        const std::string& stand_in) {
+  const PolicyEntry& entry = Registry::global().policies.get(stand_in);
+  for (Role r : from_caller)
+    s.agent[r] = Component{stand_in, Params::defaults(entry.params, role_name(r))};
   return s;
 }
 
-VectorEnv::VectorEnv(const std::string& scenario, const std::vector<std::string>& overrides,
-                     int num_envs, int threads, std::optional<Role> learner)
-    : scenario_(load_scenario(scenario, overrides)), learner_(learner) {
+int default_vector_threads(int num_envs) {
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  return std::clamp(num_envs / kEnvsPerThread, 1, cores);
+}
+
+VectorEnv::VectorEnv(const Scenario& scenario, int num_envs, int threads,
+                     std::optional<Role> learner, const std::string& stand_in)
+    : scenario_(scenario), learner_(learner) {
   if (num_envs < 1)
     throw Error("vector_env: num_envs must be at least 1, got " + std::to_string(num_envs));
-  if (threads < 1)
-    throw Error("vector_env: threads must be at least 1, got " + std::to_string(threads));
-  threads_ = std::min(threads, num_envs);
-  const Scenario played =
-      with_stand_ins(scenario_, learner ? std::vector<Role>{*learner}
-                                        : std::vector<Role>{kRoles.begin(), kRoles.end()});
+  if (threads < 0)
+    throw Error("vector_env: threads must be at least 1 (0: by num_envs), got " +
+                std::to_string(threads));
+  threads_ = std::min(threads == 0 ? default_vector_threads(num_envs) : threads, num_envs);
+  const Scenario played = with_stand_ins(
+      scenario_,
+      learner ? std::vector<Role>{*learner} : std::vector<Role>{kRoles.begin(), kRoles.end()},
+      stand_in);
   for (int i = 0; i < num_envs; ++i) matches_.push_back(make_match(played));
   const size_t n = size_t(num_envs);
   for (Role r : kRoles) obs[r].assign(n * spec().observation[r].size(), 0.0f);
@@ -59,6 +67,7 @@ VectorEnv::~VectorEnv() {
 }
 
 void VectorEnv::reset(uint64_t seed) {
+  std::lock_guard<std::mutex> call(call_);
   seed_ = seed;
   for (int i = 0; i < num_envs(); ++i) {
     episode_[i] = uint64_t(i);
@@ -159,6 +168,9 @@ void VectorEnv::worker() {
 }
 
 void VectorEnv::step(const int64_t* actions) {
+  // Two steps at once would hand the same chunks and matches to two pools' worth of
+  // threads (a double free in the matches): callers take turns.
+  std::lock_guard<std::mutex> call(call_);
   // Checked here, not in the workers, so that a bad action leaves every env unstepped.
   const int per_env = learner_ ? 1 : 2;
   for (int i = 0; i < num_envs(); ++i) {
@@ -188,4 +200,4 @@ void VectorEnv::step(const int64_t* actions) {
   if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
 }
 
-}  // namespace advat::python
+}  // namespace advat
