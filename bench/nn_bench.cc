@@ -1,4 +1,4 @@
-// Cost of the A3C networks at batch 1, float32. Run from the source root:
+// Cost of the actor-critic networks, float32. Run from the source root:
 //   build-dir/bench/nn_bench              Google Benchmark: acting (one forward) and learning
 //                                         (a 20-step rollout forward + A3C loss + BPTT
 //                                         backward, also reported per env step), every net
@@ -7,6 +7,10 @@
 //                                         (over the rollout): FLOPs, CPU time, GFLOPS, and a
 //                                         plain Eigen GEMM of the same shapes timed in the
 //                                         same run; medians over N rounds (default 3)
+//   build-dir/bench/nn_bench --layers --batch=B [NET...]
+//                                         the same for B episodes per step (step_batch and
+//                                         backward over 20 x B columns, as a batched learner
+//                                         runs them; output gradients fixed, no loss)
 // Times are thread CPU time, so that other processes on a shared machine slow both sides
 // of a comparison alike instead of inflating one of them.
 #include <benchmark/benchmark.h>
@@ -43,14 +47,15 @@ const NetCase kNets[] = {
 constexpr int kNumNets = int(std::size(kNets));
 
 struct Setup {
-  explicit Setup(const NetCase& c) : net(NetSpec::load_file(c.spec), c.io) {
+  explicit Setup(const NetCase& c, int episodes = 1)
+      : net(NetSpec::load_file(c.spec), c.io), batch(episodes) {
     Rng rng(1);
     params.resize(net.num_params());
     grads.assign(net.num_params(), 0.0f);
     net.init_params(params.data(), rng);
     const int obs = c.io.observation.size();
     const bool grid = c.io.observation.h == 13;
-    for (int i = 0; i < obs * kRollout * 2; ++i) {
+    for (int i = 0; i < obs * kRollout * 2 * batch; ++i) {
       // Grid cells hold the codes 0, 1, 2, 4; the 3D image is grey in [-1, 1].
       observations.push_back(grid ? float(int(rng.uniform_int(uint64_t(5))) & 6)
                                   : float(rng.uniform(-1, 1)));
@@ -59,6 +64,18 @@ struct Setup {
       actions.push_back(int(rng.uniform_int(uint64_t(c.io.num_actions))));
       rewards.push_back(float(rng.uniform(-1, 1)));
     }
+    for (int k = 0; k < kRollout * batch; ++k)
+      tracker_actions.push_back(int32_t(k % std::max(1, c.io.tracker_num_actions)));
+  }
+  // Step t of the batch: B own observations, then B tracker observations.
+  BatchInput<float> batch_input(int t) const {
+    const size_t obs = net.io().observation.size(), base = size_t(2) * t * batch * obs;
+    BatchInput<float> in{observations.data() + base, nullptr, nullptr, nullptr};
+    if (net.tracker_aware()) {
+      in.tracker_observation = observations.data() + base + batch * obs;
+      in.tracker_action = tracker_actions.data() + size_t(t) * batch;
+    }
+    return in;
   }
   StepInput<float> input(int t) const {
     const int obs = net.io().observation.size();
@@ -72,6 +89,7 @@ struct Setup {
   // One learning step as the A3C worker runs it: the rollout's forward steps, the loss,
   // backward into zeroed gradients.
   float learn(Rollout<float>& ro, LstmState<float>& st) {
+    if (batch > 1) return learn_batch(ro);
     ro.clear();
     for (int t = 0; t < kRollout; ++t) net.step(params.data(), input(t), st, ro);
     const A3cLossTerms terms =
@@ -82,7 +100,22 @@ struct Setup {
     net.backward(params.data(), ro, ro.d_logits(), ro.d_values(), ro.d_trp(), grads.data());
     return terms.total;
   }
+  // B episodes: the forward steps and backward over T x B columns into zeroed gradients.
+  float learn_batch(Rollout<float>& ro) {
+    ro.clear();
+    BatchState<float> st = net.make_batch_state(batch);
+    for (int t = 0; t < kRollout; ++t) net.step_batch(params.data(), batch_input(t), st, ro);
+    const int cols = kRollout * batch, A = net.num_actions();
+    for (int k = 0; k < cols * A; ++k) ro.d_logits()[k] = k % A == 0 ? 0.75f : -0.25f;
+    std::fill(ro.d_values(), ro.d_values() + cols, 0.5f);
+    std::fill(ro.d_trp(), ro.d_trp() + cols, 0.25f);
+    std::fill(grads.begin(), grads.end(), 0.0f);
+    net.backward(params.data(), ro, ro.d_logits(), ro.d_values(), ro.d_trp(), grads.data());
+    return ro.values()[0];
+  }
   Network<float> net;
+  int batch = 1;
+  std::vector<int32_t> tracker_actions;
   // Aligned as the learner's (FloatVec): the gradient's summation order, and so its hash,
   // depends on the buffer's alignment, not only on the network.
   AlignedVec<float> params, grads;
@@ -202,11 +235,11 @@ std::string rate(double f, double seconds) {
 
 // Rounds of: learning steps with every layer timed, the same learning steps untimed, and
 // the GEMMs of every layer; medians of each over the rounds.
-void layer_table(const NetCase& c, int rounds, double min_time) {
-  Setup s(c);
-  Rollout<float> ro = s.net.make_rollout(kRollout);
+void layer_table(const NetCase& c, int rounds, double min_time, int batch) {
+  Setup s(c, batch);
+  Rollout<float> ro = s.net.make_rollout(kRollout, batch);
   LstmState<float> st = s.net.make_state();
-  const std::vector<LayerCost> costs = s.net.layer_costs(kRollout);
+  const std::vector<LayerCost> costs = s.net.layer_costs(kRollout, batch);
   const size_t L = costs.size();
   GemmTimer gemm;
   std::vector<std::vector<double>> fwd(L), bwd(L), gfwd(L), gbwd(L);
@@ -236,9 +269,9 @@ void layer_table(const NetCase& c, int rounds, double min_time) {
     }
   }
   fmt::print(
-      "\n{}: {} steps per rollout; forward = one acting step, backward = the rollout; "
-      "medians of {} rounds, CPU time; gradient bits hash {:016x}\n",
-      c.name, kRollout, rounds, hash);
+      "\n{}: {} steps per rollout of {} episode(s); forward = one acting step, backward = "
+      "the rollout; medians of {} rounds, CPU time; gradient bits hash {:016x}\n",
+      c.name, kRollout, batch, rounds, hash);
   fmt::print("{:<18} {:<4} {:>8} {:>9} {:>7} {:>9} {:>7} {:>6}  {}\n", "layer", "pass", "MFLOP",
              "us", "GFLOPS", "GEMM us", "GFLOPS", "ratio", "GEMMs m x n x k");
   double sum = 0, gsum = 0;
@@ -271,7 +304,7 @@ void layer_table(const NetCase& c, int rounds, double min_time) {
 bool run_layer_tables(int argc, char** argv) {
   std::vector<std::string> names;
   bool layers = false;
-  int rounds = 3;
+  int rounds = 3, batch = 1;
   double min_time = 1.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -279,6 +312,8 @@ bool run_layer_tables(int argc, char** argv) {
       layers = true;
     } else if (a.rfind("--rounds=", 0) == 0) {
       rounds = std::max(1, std::stoi(a.substr(9)));
+    } else if (a.rfind("--batch=", 0) == 0) {
+      batch = std::max(1, std::stoi(a.substr(8)));
     } else if (a.rfind("--min_time=", 0) == 0) {
       min_time = std::stod(a.substr(11));
     } else if (layers && a.rfind("--", 0) != 0) {
@@ -288,7 +323,7 @@ bool run_layer_tables(int argc, char** argv) {
   if (!layers) return false;
   for (const NetCase& c : kNets) {
     if (names.empty() || std::find(names.begin(), names.end(), c.name) != names.end())
-      layer_table(c, rounds, min_time);
+      layer_table(c, rounds, min_time, batch);
   }
   return true;
 }

@@ -748,73 +748,95 @@ void LstmCell<S>::declare(ParamLayout& layout, const std::string& prefix) {
 }
 
 template <typename S>
-std::vector<GemmShape> LstmCell<S>::gemms(int T, bool backward, bool with_dx) const {
+std::vector<GemmShape> LstmCell<S>::gemms(int T, bool backward, bool with_dx, int n) const {
   const int H = hidden_, I = in_;
-  if (!backward) return {{4 * H, T, I + H}};
+  if (!backward) return {{4 * H, n, I + H}};
   // T - 1 recurrent products dh = W_hh^T dz, then the weight and input gradients.
-  std::vector<GemmShape> g(size_t(std::max(T - 1, 0)), GemmShape{H, 1, 4 * H});
-  g.push_back({4 * H, I + H, T});
-  if (with_dx) g.push_back({I, T, 4 * H});
+  std::vector<GemmShape> g(size_t(std::max(T - 1, 0)), GemmShape{H, n, 4 * H});
+  g.push_back({4 * H, I + H, T * n});
+  if (with_dx) g.push_back({I, T * n, 4 * H});
   return g;
 }
 
 template <typename S>
 void LstmCell<S>::forward(const S* params, const S* xh, const S* c_prev, S* gates, S* c, S* tanh_c,
-                          S* h) const {
+                          S* h, int n) const {
   const int H = hidden_;
-  VecMap<S> z(gates, 4 * H);
-  z.noalias() = CMatMap<S>(params + w_, 4 * H, in_ + H) * CVecMap<S>(xh, in_ + H);
-  z += CVecMap<S>(params + b_, 4 * H);
-  auto zi = z.segment(0, H).array();
-  auto zf = z.segment(H, H).array();
-  auto zg = z.segment(2 * H, H).array();
-  auto zo = z.segment(3 * H, H).array();
+  CMatMap<S> w(params + w_, 4 * H, in_ + H);
+  MatMap<S> z(gates, 4 * H, n);
+  // One episode takes Eigen's matrix-vector kernel, as A3C always has (its bits).
+  if (n == 1) {
+    VecMap<S>(gates, 4 * H).noalias() = w * CVecMap<S>(xh, in_ + H);
+  } else {
+    z.noalias() = w * CMatMap<S>(xh, in_ + H, n);
+  }
+  z.colwise() += CVecMap<S>(params + b_, 4 * H);
+  auto zi = z.topRows(H).array();
+  auto zf = z.middleRows(H, H).array();
+  auto zg = z.middleRows(2 * H, H).array();
+  auto zo = z.bottomRows(H).array();
   // Sigmoid as 1 / (1 + exp(-z)); exp(-z) may overflow to inf for very negative z, which
   // still gives the correct limit 0.
   zi = (S(1) + (-zi).exp()).inverse();
   zf = (S(1) + (-zf).exp()).inverse();
   zg = zg.tanh();
   zo = (S(1) + (-zo).exp()).inverse();
-  VecMap<S> cv(c, H), tc(tanh_c, H);
-  cv.array() = zf * CVecMap<S>(c_prev, H).array() + zi * zg;
+  MatMap<S> cv(c, H, n), tc(tanh_c, H, n);
+  cv.array() = zf * CMatMap<S>(c_prev, H, n).array() + zi * zg;
   tc.array() = cv.array().tanh();
-  VecMap<S>(h, H).array() = zo * tc.array();
+  MatMap<S>(h, H, n).array() = zo * tc.array();
 }
 
 template <typename S>
 void LstmCell<S>::backward(const S* params, int T, const S* xh, const S* c_prev, const S* gates,
-                           const S* tanh_c, const S* dh, S* dz, S* dx, S* grads) const {
+                           const S* tanh_c, const S* dh, S* dz, S* dx, S* grads, int n,
+                           const uint8_t* starts) const {
   const int H = hidden_, I = in_;
+  const size_t cols = size_t(T) * n;
   CMatMap<S> w(params + w_, 4 * H, I + H);
-  // dz holds 4H x T gate gradients followed by 2H of carried state gradients.
-  VecMap<S> dh_next(dz + size_t(4) * H * T, H);
-  VecMap<S> dc_next(dz + size_t(4) * H * T + H, H);
+  // dz holds 4H x (T n) gate gradients followed by 2H x n of carried state gradients.
+  MatMap<S> dh_next(dz + size_t(4) * H * cols, H, n);
+  MatMap<S> dc_next(dz + size_t(4) * H * cols + size_t(H) * n, H, n);
   dh_next.setZero();
   dc_next.setZero();
   for (int t = T - 1; t >= 0; --t) {
-    const S* g = gates + size_t(4) * H * t;
-    auto i = CVecMap<S>(g, H).array();
-    auto f = CVecMap<S>(g + H, H).array();
-    auto gg = CVecMap<S>(g + 2 * H, H).array();
-    auto o = CVecMap<S>(g + 3 * H, H).array();
-    auto tc = CVecMap<S>(tanh_c + size_t(H) * t, H).array();
-    auto cp = CVecMap<S>(c_prev + size_t(H) * t, H).array();
-    S* d = dz + size_t(4) * H * t;
-    dh_next.array() += CVecMap<S>(dh + size_t(H) * t, H).array();
+    const size_t col = size_t(t) * n;
+    CMatMap<S> g(gates + 4 * H * col, 4 * H, n);
+    auto i = g.topRows(H).array();
+    auto f = g.middleRows(H, H).array();
+    auto gg = g.middleRows(2 * H, H).array();
+    auto o = g.bottomRows(H).array();
+    auto tc = CMatMap<S>(tanh_c + H * col, H, n).array();
+    auto cp = CMatMap<S>(c_prev + H * col, H, n).array();
+    MatMap<S> d(dz + 4 * H * col, 4 * H, n);
+    dh_next.array() += CMatMap<S>(dh + H * col, H, n).array();
     auto dhv = dh_next.array();
     dc_next.array() += dhv * o * (S(1) - tc * tc);
     auto dc = dc_next.array();
-    VecMap<S>(d, H).array() = dc * gg * i * (S(1) - i);
-    VecMap<S>(d + H, H).array() = dc * cp * f * (S(1) - f);
-    VecMap<S>(d + 2 * H, H).array() = dc * i * (S(1) - gg * gg);
-    VecMap<S>(d + 3 * H, H).array() = dhv * tc * o * (S(1) - o);
+    d.topRows(H).array() = dc * gg * i * (S(1) - i);
+    d.middleRows(H, H).array() = dc * cp * f * (S(1) - f);
+    d.middleRows(2 * H, H).array() = dc * i * (S(1) - gg * gg);
+    d.bottomRows(H).array() = dhv * tc * o * (S(1) - o);
     dc_next.array() *= f;
-    if (t > 0) dh_next.noalias() = w.rightCols(H).transpose() * CVecMap<S>(d, 4 * H);
+    if (t == 0) break;
+    if (n == 1) {
+      VecMap<S>(dh_next.data(), H).noalias() =
+          w.rightCols(H).transpose() * CVecMap<S>(d.data(), 4 * H);
+    } else {
+      dh_next.noalias() = w.rightCols(H).transpose() * d;
+    }
+    if (starts == nullptr) continue;
+    for (int j = 0; j < n; ++j) {
+      if (!starts[col + j]) continue;
+      dh_next.col(j).setZero();
+      dc_next.col(j).setZero();
+    }
   }
-  CMatMap<S> d_gates(dz, 4 * H, T);
-  MatMap<S>(grads + w_, 4 * H, I + H).noalias() += d_gates * CMatMap<S>(xh, I + H, T).transpose();
+  CMatMap<S> d_gates(dz, 4 * H, cols);
+  MatMap<S>(grads + w_, 4 * H, I + H).noalias() +=
+      d_gates * CMatMap<S>(xh, I + H, cols).transpose();
   VecMap<S>(grads + b_, 4 * H) += d_gates.rowwise().sum();
-  if (dx != nullptr) MatMap<S>(dx, I, T).noalias() = w.leftCols(I).transpose() * d_gates;
+  if (dx != nullptr) MatMap<S>(dx, I, cols).noalias() = w.leftCols(I).transpose() * d_gates;
 }
 
 // ---------------------------------------------------------------------------------------

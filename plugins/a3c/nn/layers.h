@@ -13,6 +13,7 @@
 #include <Eigen/StdVector>
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -223,8 +224,8 @@ class Linear : public Layer<S> {
 
 // LSTM cell with PyTorch's gate order (i, f, g, o), one bias (PyTorch's b_ih + b_hh).
 // The weight is [W_ih | W_hh], 4H x (I + H) column-major, applied to [x; h_prev] so one
-// GEMV computes all gates. The cell has no layer interface: the network drives it step by
-// step forward and runs BPTT over a rollout with backward().
+// GEMV (one GEMM over n episodes) computes all gates. The cell has no layer interface: the
+// network drives it step by step forward and runs BPTT over a rollout with backward().
 template <typename S>
 class LstmCell {
  public:
@@ -232,18 +233,23 @@ class LstmCell {
   int input_size() const { return in_; }
   int hidden() const { return hidden_; }
   void declare(ParamLayout& layout, const std::string& prefix);
-  // The products of one forward step, or of backward over T steps (see Layer::gemms).
-  std::vector<GemmShape> gemms(int T, bool backward, bool with_dx) const;
-  // xh: [x; h_prev] (I + H); c_prev: H. Writes gates (4H, after the nonlinearities), c,
-  // tanh(c) and h.
-  void forward(const S* params, const S* xh, const S* c_prev, S* gates, S* c, S* tanh_c,
-               S* h) const;
-  // BPTT over T steps. Inputs are per-step columns: xh (I+H) x T, c_prev H x T, gates
-  // 4H x T, tanh_c H x T, dh (dL/dh_t from the layers above) H x T. The state before step 0
-  // is a constant (truncated BPTT). dz is 4H x T + 2H scratch (it ends holding the gate
-  // gradients); writes dL/dx (I x T) into dx unless null; accumulates parameter gradients.
+  // The products of one forward step, or of backward over T steps (see Layer::gemms), for
+  // n episodes side by side.
+  std::vector<GemmShape> gemms(int T, bool backward, bool with_dx, int n = 1) const;
+  // One step of n episodes, one column each: xh: [x; h_prev] (I + H) x n; c_prev: H x n.
+  // Writes gates (4H x n, after the nonlinearities), c, tanh(c) and h (H x n each).
+  void forward(const S* params, const S* xh, const S* c_prev, S* gates, S* c, S* tanh_c, S* h,
+               int n = 1) const;
+  // BPTT over T steps of n episodes. Inputs hold n columns per step (column t * n + j is
+  // episode j at step t): xh (I+H), c_prev H, gates 4H, tanh_c H, dh (dL/dh from the layers
+  // above) H. The state before step 0 is a constant (truncated BPTT), and so is the state
+  // entering step t of episode j where starts[t * n + j] is set (it was reset there: no
+  // gradient flows to the episode before). dz is 4H x (T n) + 2H n scratch (it ends holding
+  // the gate gradients); writes dL/dx (I x T n) into dx unless null; accumulates parameter
+  // gradients.
   void backward(const S* params, int T, const S* xh, const S* c_prev, const S* gates,
-                const S* tanh_c, const S* dh, S* dz, S* dx, S* grads) const;
+                const S* tanh_c, const S* dh, S* dz, S* dx, S* grads, int n = 1,
+                const uint8_t* starts = nullptr) const;
 
  private:
   int in_, hidden_;

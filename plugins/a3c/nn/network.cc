@@ -181,27 +181,29 @@ std::string Network<S>::summary() const {
 }
 
 template <typename S>
-std::vector<LayerCost> Network<S>::layer_costs(int T) const {
+std::vector<LayerCost> Network<S>::layer_costs(int T, int batch) const {
   std::vector<LayerCost> rows;
+  const int B = batch, TB = T * batch;
   for (size_t i = 0; i < encoder_.size(); ++i) {
     const Layer<S>& l = *encoder_[i];
-    rows.push_back({fmt::format("encoder.{}.{}", i, l.kind()), l.gemms(n_in_, false, false),
-                    l.gemms(n_in_ * T, true, i > 0)});
+    rows.push_back({fmt::format("encoder.{}.{}", i, l.kind()), l.gemms(n_in_ * B, false, false),
+                    l.gemms(n_in_ * TB, true, i > 0)});
   }
   for (size_t i = 0; i < body_.size(); ++i) {
     const Layer<S>& l = *body_[i];
-    rows.push_back({fmt::format("body.{}.{}", i, l.kind()), l.gemms(1, false, false),
-                    l.gemms(T, true, i > 0 || !encoder_.empty())});
+    rows.push_back({fmt::format("body.{}.{}", i, l.kind()), l.gemms(B, false, false),
+                    l.gemms(TB, true, i > 0 || !encoder_.empty())});
   }
   if (tracker_aware_)
     rows.push_back(
-        {"tracker_action.fc", embed_->gemms(1, false, false), embed_->gemms(T, true, false)});
-  if (lstm_) rows.push_back({"lstm", lstm_->gemms(1, false, false), lstm_->gemms(T, true, true)});
+        {"tracker_action.fc", embed_->gemms(B, false, false), embed_->gemms(TB, true, false)});
+  if (lstm_)
+    rows.push_back({"lstm", lstm_->gemms(1, false, false, B), lstm_->gemms(T, true, true, B)});
   LayerCost heads{"heads", {}, {}};
   for (const Linear<S>* h : {policy_.get(), value_.get(), trp_.get()}) {
     if (h == nullptr) continue;
-    for (const GemmShape& g : h->gemms(1, false, false)) heads.forward.push_back(g);
-    for (const GemmShape& g : h->gemms(T, true, true)) heads.backward.push_back(g);
+    for (const GemmShape& g : h->gemms(B, false, false)) heads.forward.push_back(g);
+    for (const GemmShape& g : h->gemms(TB, true, true)) heads.backward.push_back(g);
   }
   rows.push_back(heads);
   return rows;
@@ -217,16 +219,27 @@ LstmState<S> Network<S>::make_state() const {
 }
 
 template <typename S>
-Rollout<S> Network<S>::make_rollout(int max_steps) const {
+BatchState<S> Network<S>::make_batch_state(int batch) const {
+  if (batch < 1) throw std::invalid_argument("make_batch_state: batch must be >= 1");
+  const int h = lstm_ ? lstm_->hidden() : 0;
+  return BatchState<S>{Mat<S>::Zero(h, batch), Mat<S>::Zero(h, batch)};
+}
+
+template <typename S>
+Rollout<S> Network<S>::make_rollout(int max_steps, int batch) const {
   if (max_steps < 1) throw std::invalid_argument("make_rollout: max_steps must be >= 1");
+  if (batch < 1) throw std::invalid_argument("make_rollout: batch must be >= 1");
   Rollout<S> ro;
-  const size_t cap = max_steps;
+  // Every per-step buffer holds batch columns per step: size them in columns.
+  const size_t cap = size_t(max_steps) * batch;
   ro.capacity_ = max_steps;
+  ro.batch_ = batch;
   ro.input_.assign(n_in_ * io_.observation.size() * cap, S(0));
+  ro.starts_.assign(cap, 0);
   for (const auto& l : encoder_) {
     ro.enc_out_.emplace_back(n_in_ * l->out_size() * cap, S(0));
-    ro.enc_cache_.emplace_back(n_in_ * l->cache_size() * (l->backward_uses_cache() ? cap : 1),
-                               S(0));
+    ro.enc_cache_.emplace_back(
+        n_in_ * l->cache_size() * (l->backward_uses_cache() ? cap : size_t(batch)), S(0));
   }
   for (const auto& l : body_) ro.body_out_.emplace_back(l->out_size() * cap, S(0));
   if (tracker_aware_) {
@@ -237,11 +250,11 @@ Rollout<S> Network<S>::make_rollout(int max_steps) const {
   if (lstm_) {
     const size_t h = lstm_->hidden(), xh = body_size_ + h;
     ro.xh_.assign(xh * cap, S(0));
-    ro.cs_.assign(h * (cap + 1), S(0));
+    ro.cs_.assign(h * (cap + batch), S(0));
     ro.gates_.assign(4 * h * cap, S(0));
     ro.tanh_c_.assign(h * cap, S(0));
     ro.h_.assign(h * cap, S(0));
-    ro.dz_.assign(4 * h * cap + 2 * h, S(0));
+    ro.dz_.assign(4 * h * cap + 2 * h * batch, S(0));
   }
   const size_t a = io_.num_actions;
   ro.logits_.assign(a * cap, S(0));
@@ -278,84 +291,112 @@ const S* Network<S>::lstm_input(const Rollout<S>& ro) const {
 }
 
 template <typename S>
-StepOutput<S> Network<S>::forward_at(const S* params, const StepInput<S>& in, LstmState<S>& state,
-                                     Rollout<S>& ro, int t, bool record) const {
-  const int n = n_in_;
+BatchOutput<S> Network<S>::forward_at(const S* params, const BatchInput<S>& in, S* h, S* c,
+                                      Rollout<S>& ro, int t, bool record) const {
+  const int B = ro.batch_, n = n_in_ * B;
+  const size_t col = size_t(t) * B;  // this step's first column
   const int obs = io_.observation.size();
-  S* input = ro.input_.data() + size_t(t) * n * obs;
-  copy_observation(in.observation, input);
-  if (tracker_aware_) {
-    if (in.tracker_observation == nullptr || in.tracker_action < 0 ||
-        in.tracker_action >= io_.tracker_num_actions) {
+  if (tracker_aware_ && (in.tracker_observation == nullptr || in.tracker_action == nullptr)) {
+    throw std::invalid_argument(
+        "tracker-aware network needs the tracker's observation and a valid tracker action");
+  }
+  // Episode j's observations are columns n_in j, n_in j + 1 of the step: the encoder's
+  // outputs of one episode are adjacent and so already their concatenation [own; tracker].
+  S* input = ro.input_.data() + col * n_in_ * obs;
+  for (int j = 0; j < B; ++j) {
+    copy_observation(in.observation + size_t(j) * obs, input + size_t(j) * n_in_ * obs);
+    if (!tracker_aware_) continue;
+    const int a = in.tracker_action[j];
+    if (a < 0 || a >= io_.tracker_num_actions) {
       throw std::invalid_argument(
-          "tracker-aware network needs the tracker's observation and a "
-          "valid tracker action");
+          "tracker-aware network needs the tracker's observation and a valid tracker action");
     }
-    copy_observation(in.tracker_observation, input + obs);
+    copy_observation(in.tracker_observation + size_t(j) * obs,
+                     input + (size_t(j) * n_in_ + 1) * obs);
   }
   LayerTimes* prof = ro.profile_;
   int row = 0;
   const S* x = input;
   for (size_t l = 0; l < encoder_.size(); ++l, ++row) {
     const Layer<S>& layer = *encoder_[l];
-    S* y = ro.enc_out_[l].data() + size_t(t) * n * layer.out_size();
+    S* y = ro.enc_out_[l].data() + col * n_in_ * layer.out_size();
     // Step t's slot when backward will read it; else forward's one-step workspace, if any.
     S* cache = nullptr;
     if (layer.backward_uses_cache()) {
       if (record || layer.forward_uses_cache())
-        cache = ro.enc_cache_[l].data() + size_t(t) * n * layer.cache_size();
+        cache = ro.enc_cache_[l].data() + col * n_in_ * layer.cache_size();
     } else if (layer.forward_uses_cache()) {
       cache = ro.enc_cache_[l].data();
     }
     timed(prof, false, row, [&] { layer.forward(params, x, y, cache, n); });
     x = y;
   }
-  // The n feature vectors of this step are adjacent columns, so they already are their
-  // concatenation [own; tracker].
   for (size_t l = 0; l < body_.size(); ++l, ++row) {
-    S* y = ro.body_out_[l].data() + size_t(t) * body_[l]->out_size();
-    timed(prof, false, row, [&] { body_[l]->forward(params, x, y, nullptr, 1); });
+    S* y = ro.body_out_[l].data() + col * body_[l]->out_size();
+    timed(prof, false, row, [&] { body_[l]->forward(params, x, y, nullptr, B); });
     x = y;
   }
   if (tracker_aware_) {
-    S* sum = ro.sum_.data() + size_t(t) * body_size_;
+    S* sum = ro.sum_.data() + col * body_size_;
     timed(prof, false, row++, [&] {
-      S* onehot = ro.onehot_.data() + size_t(t) * io_.tracker_num_actions;
-      std::fill(onehot, onehot + io_.tracker_num_actions, S(0));
-      onehot[in.tracker_action] = 1;
-      S* e = ro.embed_.data() + size_t(t) * body_size_;
-      embed_->forward(params, onehot, e, nullptr, 1);
-      VecMap<S>(sum, body_size_) = CVecMap<S>(x, body_size_) + CVecMap<S>(e, body_size_);
+      const int A = io_.tracker_num_actions;
+      S* onehot = ro.onehot_.data() + col * A;
+      std::fill(onehot, onehot + size_t(A) * B, S(0));
+      for (int j = 0; j < B; ++j) onehot[size_t(j) * A + in.tracker_action[j]] = 1;
+      S* e = ro.embed_.data() + col * body_size_;
+      embed_->forward(params, onehot, e, nullptr, B);
+      MatMap<S>(sum, body_size_, B) = CMatMap<S>(x, body_size_, B) + CMatMap<S>(e, body_size_, B);
     });
     x = sum;
   }
+  uint8_t* starts = ro.starts_.data() + col;
+  for (int j = 0; j < B; ++j) starts[j] = in.episode_start != nullptr && in.episode_start[j];
   if (lstm_) {
-    const int h = lstm_->hidden();
-    S* hout = ro.h_.data() + size_t(t) * h;
+    const int H = lstm_->hidden(), X = body_size_ + H;
+    S* hout = ro.h_.data() + col * H;
     timed(prof, false, row++, [&] {
-      S* xh = ro.xh_.data() + size_t(t) * (body_size_ + h);
-      std::memcpy(xh, x, sizeof(S) * body_size_);
-      std::memcpy(xh + body_size_, state.h.data(), sizeof(S) * h);
-      S* c_prev = ro.cs_.data() + size_t(t) * h;
-      std::memcpy(c_prev, state.c.data(), sizeof(S) * h);
-      lstm_->forward(params, xh, c_prev, ro.gates_.data() + size_t(t) * 4 * h, c_prev + h,
-                     ro.tanh_c_.data() + size_t(t) * h, hout);
-      std::memcpy(state.h.data(), hout, sizeof(S) * h);
-      std::memcpy(state.c.data(), c_prev + h, sizeof(S) * h);
+      S* xh = ro.xh_.data() + col * X;
+      S* c_prev = ro.cs_.data() + col * H;
+      for (int j = 0; j < B; ++j) {
+        if (starts[j]) {
+          std::fill(h + size_t(j) * H, h + size_t(j + 1) * H, S(0));
+          std::fill(c + size_t(j) * H, c + size_t(j + 1) * H, S(0));
+        }
+        std::memcpy(xh + size_t(j) * X, x + size_t(j) * body_size_, sizeof(S) * body_size_);
+        std::memcpy(xh + size_t(j) * X + body_size_, h + size_t(j) * H, sizeof(S) * H);
+      }
+      std::memcpy(c_prev, c, sizeof(S) * H * B);
+      S* c_out = c_prev + size_t(H) * B;
+      lstm_->forward(params, xh, c_prev, ro.gates_.data() + col * 4 * H, c_out,
+                     ro.tanh_c_.data() + col * H, hout, B);
+      std::memcpy(h, hout, sizeof(S) * H * B);
+      std::memcpy(c, c_out, sizeof(S) * H * B);
     });
     x = hout;
   }
-  StepOutput<S> out;
-  S* logits = ro.logits_.data() + size_t(t) * io_.num_actions;
+  BatchOutput<S> out;
+  S* logits = ro.logits_.data() + col * io_.num_actions;
   timed(prof, false, row, [&] {
-    policy_->forward(params, x, logits, nullptr, 1);
-    value_->forward(params, x, ro.values_.data() + t, nullptr, 1);
-    if (trp_) trp_->forward(params, x, ro.trp_.data() + t, nullptr, 1);
+    policy_->forward(params, x, logits, nullptr, B);
+    value_->forward(params, x, ro.values_.data() + col, nullptr, B);
+    if (trp_) trp_->forward(params, x, ro.trp_.data() + col, nullptr, B);
   });
   out.logits = logits;
-  out.value = ro.values_[t];
-  if (trp_) out.trp = ro.trp_[t];
+  out.values = ro.values_.data() + col;
+  if (trp_) out.trp = ro.trp_.data() + col;
   return out;
+}
+
+template <typename S>
+StepOutput<S> Network<S>::forward_one(const S* params, const StepInput<S>& in, LstmState<S>& state,
+                                      Rollout<S>& ro, int t, bool record) const {
+  if (ro.batch_ != 1)
+    throw std::invalid_argument(fmt::format("step: the rollout has batch {}, not 1", ro.batch_));
+  const int32_t tracker_action = in.tracker_action;
+  BatchInput<S> batch{in.observation, in.tracker_observation,
+                      in.tracker_observation ? &tracker_action : nullptr, nullptr};
+  const BatchOutput<S> b = forward_at(params, batch, state.h.data(), state.c.data(), ro, t, record);
+  return StepOutput<S>{b.logits, b.values[0], b.trp ? b.trp[0] : S(0)};
 }
 
 template <typename S>
@@ -365,7 +406,7 @@ StepOutput<S> Network<S>::step(const S* params, const StepInput<S>& in, LstmStat
     throw std::length_error(
         fmt::format("rollout full ({} steps): run backward and clear() it", ro.capacity_));
   }
-  StepOutput<S> out = forward_at(params, in, state, ro, ro.size_, true);
+  StepOutput<S> out = forward_one(params, in, state, ro, ro.size_, true);
   ++ro.size_;
   return out;
 }
@@ -374,14 +415,43 @@ template <typename S>
 StepOutput<S> Network<S>::infer(const S* params, const StepInput<S>& in, LstmState<S>& state,
                                 Rollout<S>& scratch) const {
   scratch.size_ = 0;
-  return forward_at(params, in, state, scratch, 0, false);
+  return forward_one(params, in, state, scratch, 0, false);
+}
+
+template <typename S>
+BatchOutput<S> Network<S>::step_batch(const S* params, const BatchInput<S>& in,
+                                      BatchState<S>& state, Rollout<S>& ro) const {
+  if (ro.size_ >= ro.capacity_) {
+    throw std::length_error(
+        fmt::format("rollout full ({} steps): run backward and clear() it", ro.capacity_));
+  }
+  if (lstm_ && state.batch() != ro.batch_) {
+    throw std::invalid_argument(fmt::format("step_batch: state of batch {}, rollout of batch {}",
+                                            state.batch(), ro.batch_));
+  }
+  BatchOutput<S> out = forward_at(params, in, state.h.data(), state.c.data(), ro, ro.size_, true);
+  ++ro.size_;
+  return out;
+}
+
+template <typename S>
+BatchOutput<S> Network<S>::infer_batch(const S* params, const BatchInput<S>& in,
+                                       BatchState<S>& state, Rollout<S>& scratch) const {
+  if (lstm_ && state.batch() != scratch.batch_) {
+    throw std::invalid_argument(fmt::format("infer_batch: state of batch {}, scratch of batch {}",
+                                            state.batch(), scratch.batch_));
+  }
+  scratch.size_ = 0;
+  return forward_at(params, in, state.h.data(), state.c.data(), scratch, 0, false);
 }
 
 template <typename S>
 void Network<S>::backward(const S* params, Rollout<S>& ro, const S* d_logits, const S* d_values,
                           const S* d_trp, S* grads) const {
-  const int T = ro.size_;
-  if (T == 0) return;
+  const int steps = ro.size_, batch = ro.batch_;
+  if (steps == 0) return;
+  // Every layer but the LSTM sees the rollout as one batch of T = steps x batch columns.
+  const int T = steps * batch;
   S* ga = ro.grad_a_.data();
   S* gb = ro.grad_b_.data();
   S* scratch = ro.scratch_.data();
@@ -407,8 +477,8 @@ void Network<S>::backward(const S* params, Rollout<S>& ro, const S* d_logits, co
   });
   if (lstm_) {
     timed(prof, true, lstm_row, [&] {
-      lstm_->backward(params, T, ro.xh_.data(), ro.cs_.data(), ro.gates_.data(), ro.tanh_c_.data(),
-                      ga, ro.dz_.data(), gb, grads);
+      lstm_->backward(params, steps, ro.xh_.data(), ro.cs_.data(), ro.gates_.data(),
+                      ro.tanh_c_.data(), ga, ro.dz_.data(), gb, grads, batch, ro.starts_.data());
     });
     std::swap(ga, gb);
   }

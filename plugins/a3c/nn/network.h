@@ -1,11 +1,13 @@
-// A Conv-LSTM actor-critic network built from a NetSpec, acting at batch 1 and training by
-// BPTT over a rollout (A3C, paper 4.3). The network holds only its architecture and the
-// ParamLayout: parameters and gradients are flat arrays the caller owns (one block each,
+// A Conv-LSTM actor-critic network built from a NetSpec, acting on one episode (A3C, paper
+// 4.3) or on B episodes at once with one matrix product per layer (a batched learner), and
+// training by BPTT over a rollout of T steps x B episodes. The network holds only its architecture
+// and the ParamLayout: parameters and gradients are flat arrays the caller owns (one block each,
 // for Hogwild sharing and one-blob checkpoints); activations live in a Rollout the caller
 // owns (one per worker). A Network is immutable after construction and may be shared by
 // threads; a Rollout and an LstmState may not.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +43,41 @@ struct StepInput {
   int tracker_action = -1;                 // tracker-aware only, the tracker's action now
 };
 
+// The LSTM's (h, c) of B episodes, one column each; reset(j) at episode j's start.
+template <typename S>
+struct BatchState {
+  Mat<S> h, c;
+  int batch() const { return int(h.cols()); }
+  void reset() {
+    h.setZero();
+    c.setZero();
+  }
+  void reset(int j) {
+    h.col(j).setZero();
+    c.col(j).setZero();
+  }
+};
+
+// One step of B episodes; arrays hold B entries (observations B x C x H x W, adjacent).
+template <typename S>
+struct BatchInput {
+  const S* observation = nullptr;
+  const S* tracker_observation = nullptr;   // tracker-aware only
+  const int32_t* tracker_action = nullptr;  // tracker-aware only
+  // Optional: where set, episode j starts at this step: its state is zeroed first and BPTT
+  // stops there (nothing flows back into the episode before).
+  const uint8_t* episode_start = nullptr;
+};
+
+// Views into the Rollout's buffers (B columns of this step); valid until the slot is
+// overwritten.
+template <typename S>
+struct BatchOutput {
+  const S* logits = nullptr;  // num_actions x B, column-major
+  const S* values = nullptr;  // B
+  const S* trp = nullptr;     // B; null without a TRP head
+};
+
 // Views into the Rollout's buffers; valid until that step's slot is overwritten.
 template <typename S>
 struct StepOutput {
@@ -65,19 +102,21 @@ struct LayerTimes {
   std::vector<double> forward, backward;
 };
 
-// Per-worker activations of up to capacity() steps, kept for backward. Allocated once by
-// Network::make_rollout; clear() starts a new rollout without freeing anything.
+// Per-worker activations of up to capacity() steps of batch() episodes, kept for backward.
+// Allocated once by Network::make_rollout; clear() starts a new rollout without freeing
+// anything. Per-step outputs are laid out column t * batch() + j for episode j at step t.
 template <typename S>
 class Rollout {
  public:
   int size() const { return size_; }
   int capacity() const { return capacity_; }
+  int batch() const { return batch_; }
   void clear() { size_ = 0; }
   // Times every layer's forward and backward into *times (resized here) until reset to
   // null. Costs a clock read per layer call.
   void set_profile(LayerTimes* times);
-  // Outputs of the recorded steps, column t = step t: logits num_actions x size() (column
-  // major), values and trp size() each.
+  // Outputs of the recorded steps: logits num_actions x (size() batch()) (column major),
+  // values and trp size() batch() each.
   const S* logits() const { return logits_.data(); }
   const S* values() const { return values_.data(); }
   const S* trp() const { return trp_.data(); }
@@ -88,8 +127,9 @@ class Rollout {
 
  private:
   friend class Network<S>;
-  int size_ = 0, capacity_ = 0;
-  AlignedVec<S> input_;  // HWC observations, n_in per step
+  int size_ = 0, capacity_ = 0, batch_ = 1;
+  AlignedVec<S> input_;          // HWC observations, n_in per episode and step
+  std::vector<uint8_t> starts_;  // per episode and step: its state was reset there
   std::vector<AlignedVec<S>> enc_out_, enc_cache_, body_out_;
   AlignedVec<S> onehot_, embed_, sum_;               // tracker action path
   AlignedVec<S> xh_, cs_, gates_, tanh_c_, h_, dz_;  // LSTM; cs_ has capacity + 1 columns
@@ -123,10 +163,13 @@ class Network {
   std::string summary() const;
   // Encoder layers, body layers, tracker_action.fc, lstm, then "heads" (policy, value,
   // trp together), with the products of one step forward and of backward over T steps.
-  std::vector<LayerCost> layer_costs(int T) const;
+  // batch: episodes per step.
+  std::vector<LayerCost> layer_costs(int T, int batch = 1) const;
 
-  LstmState<S> make_state() const;  // zeros
-  Rollout<S> make_rollout(int max_steps) const;
+  LstmState<S> make_state() const;                  // zeros
+  BatchState<S> make_batch_state(int batch) const;  // zeros
+  // batch: episodes per step (step() needs 1, step_batch() the state's batch).
+  Rollout<S> make_rollout(int max_steps, int batch = 1) const;
 
   // Acts for one step and records it in ro (slot ro.size(), then ro.size() grows by one);
   // advances state. Throws std::length_error if ro is full. No allocation.
@@ -137,16 +180,30 @@ class Network {
   StepOutput<S> infer(const S* params, const StepInput<S>& in, LstmState<S>& state,
                       Rollout<S>& scratch) const;
 
-  // BPTT over the ro.size() recorded steps, the state before the first step a constant.
-  // d_logits: num_actions x size() column-major, d_values, d_trp: size() (d_trp may be null
+  // Acts for B = ro.batch() episodes, one matrix product per layer, and records the step;
+  // advances state (B columns). With B = 1 it gives step()'s bits. Throws
+  // std::length_error if ro is full, std::invalid_argument on a batch mismatch.
+  BatchOutput<S> step_batch(const S* params, const BatchInput<S>& in, BatchState<S>& state,
+                            Rollout<S>& ro) const;
+  // Evaluation of B episodes: records nothing for backward; scratch is a Rollout of the
+  // state's batch (capacity 1 is enough) and is cleared.
+  BatchOutput<S> infer_batch(const S* params, const BatchInput<S>& in, BatchState<S>& state,
+                             Rollout<S>& scratch) const;
+
+  // BPTT over the ro.size() recorded steps of ro.batch() episodes, the state before the
+  // first step (and at every recorded episode start) a constant. d_logits: num_actions x
+  // (size() batch()) column-major, d_values, d_trp: size() batch() (d_trp may be null
   // without a TRP head). ADDS dL/dparams into grads (num_params() scalars).
   void backward(const S* params, Rollout<S>& ro, const S* d_logits, const S* d_values,
                 const S* d_trp, S* grads) const;
 
  private:
+  // Step t of ro.batch() episodes; h, c: the LSTM state, H x batch (null without LSTM).
   // record: keep what backward needs (step), not only what forward uses (infer).
-  StepOutput<S> forward_at(const S* params, const StepInput<S>& in, LstmState<S>& state,
-                           Rollout<S>& ro, int t, bool record) const;
+  BatchOutput<S> forward_at(const S* params, const BatchInput<S>& in, S* h, S* c, Rollout<S>& ro,
+                            int t, bool record) const;
+  StepOutput<S> forward_one(const S* params, const StepInput<S>& in, LstmState<S>& state,
+                            Rollout<S>& ro, int t, bool record) const;
   void copy_observation(const S* chw, S* hwc) const;
   const S* lstm_input(const Rollout<S>& ro) const;  // column 0 of what feeds the LSTM
 
