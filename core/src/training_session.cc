@@ -78,12 +78,14 @@ void TrainingSession::add_statistic(const std::string& column, double value) {
   statistics_[column].add(value);
 }
 
+void TrainingSession::count_episode(const EpisodeStats& finished_episode) {
+  std::lock_guard<std::mutex> lock(stats_mutex_);
+  train_tracker_return_.add(finished_episode.tracker_return);
+  train_target_return_.add(finished_episode.target_return);
+}
+
 void TrainingSession::finish_update(int64_t update, const EpisodeStats* finished_episode) {
-  if (finished_episode) {
-    std::lock_guard<std::mutex> lock(stats_mutex_);
-    train_tracker_return_.add(finished_episode->tracker_return);
-    train_target_return_.add(finished_episode->target_return);
-  }
+  if (finished_episode) count_episode(*finished_episode);
   const int64_t every = run_.validation_every;
   if ((every > 0 && update % every == 0) || update == run_.global_updates) validate(update);
   if (run_.snapshot_every > 0 && update % run_.snapshot_every == 0) keep_snapshot(update);

@@ -79,6 +79,9 @@ class TrainingSession {
   // After update `update` is applied: counts the episode that just ended (if any), then
   // validates and rotates checkpoints when one is due, and keeps a snapshot when one is.
   void finish_update(int64_t update, const EpisodeStats* finished_episode);
+  // Counts an episode that ended during the coming update, for a learner whose update
+  // spans many episodes (a batched learner); then finish_update(update, nullptr).
+  void count_episode(const EpisodeStats& finished_episode);
   // A learner statistic of this update (a metrics_columns() name), averaged into the next
   // metrics row; columns nobody fills are nan.
   void add_statistic(const std::string& column, double value);

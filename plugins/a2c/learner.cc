@@ -1,0 +1,551 @@
+// The A2C learner: synchronous advantage actor-critic next to A3C. B episodes (the core's
+// VectorEnv) play T-step rollouts through the batched networks (one matrix product per
+// layer over the episodes); the loss is A3C's (GAE, entropy bonus, critic, TRP) per
+// episode segment, averaged over the B episodes; one Adam step per rollout. W threads
+// (`learner.workers`) each step a fixed shard of the episodes and compute its gradient;
+// thread 0 sums the shards' gradients in shard order and takes the Adam step while the
+// others wait, so a run is bit-identical for the same seed, B and W (no Hogwild). It trains
+// the same `a3c` agents as the a3c learner (which roles learn, frozen opponents, validated
+// role: the same rules) and writes a3c checkpoints, so its runs play through eval and
+// crossplay as `policy: a3c, checkpoint: RUN/best.ckpt`. A global update is one rollout
+// of all B episodes (B x T env steps).
+#include "advat/learner.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/Core>
+#include <atomic>
+#include <barrier>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "a3c/agent.h"
+#include "a3c/checkpoint.h"
+#include "a3c/nn/a3c_loss.h"
+#include "a3c/shared_adam.h"
+#include "advat/error.h"
+#include "advat/registry.h"
+#include "advat/training_session.h"
+#include "advat/vector_env.h"
+
+namespace advat::a2c {
+namespace {
+
+namespace fs = std::filesystem;
+using a3c::FloatVec;
+using a3c::Net;
+
+// Seed streams: network init as a3c's (the same seed starts both learners from the same
+// weights), the shards' episodes and action draws (the session validates on stream 2).
+constexpr uint64_t kInitStream = 3, kEpisodeStream = 11, kActionStream = 12;
+static_assert(kValidationSeedStream != kEpisodeStream && kValidationSeedStream != kActionStream);
+
+// The registered policy the vector env holds in the learning roles; it is never asked (the
+// learner's networks choose those actions).
+constexpr const char* kStandIn = "random";
+
+struct LearnerConfig {
+  int rollout_steps = 20, num_envs = 64;
+  a3c::nn::A3cLossConfig loss;
+  a3c::AdamConfig adam;
+  double grad_clip = 0;
+
+  static LearnerConfig from(const Params& p) {
+    LearnerConfig c;
+    c.rollout_steps = int(p.get_int("rollout_steps"));
+    c.num_envs = int(p.get_int("num_envs"));
+    c.loss.gamma = p.get_double("gamma");
+    c.loss.tau = p.get_double("tau");
+    c.loss.value_weight = p.get_double("value_weight");
+    c.adam.beta1 = p.get_double("adam_beta1");
+    c.adam.beta2 = p.get_double("adam_beta2");
+    c.adam.eps = p.get_double("adam_eps");
+    c.adam.amsgrad = p.get_bool("amsgrad");
+    c.grad_clip = p.get_double("grad_clip");
+    return c;
+  }
+};
+
+ParamSpecs learner_params() {
+  return {
+      ParamSpec::Int("num_envs", 64, 1, 65536,
+                     "B: episodes played side by side, one matrix product per layer over them"),
+      ParamSpec::Int("rollout_steps", 20, 1, 10000, "T: steps per rollout (paper: n = 20)"),
+      ParamSpec::Double("gamma", 0.9, 0, 1, "discount factor"),
+      ParamSpec::Double("tau", 1.0, 0, 1, "GAE parameter"),
+      ParamSpec::Double("value_weight", 0.5, 0, 1e9,
+                        "weight of the critic loss sum 0.5 * adv^2 (reference: 0.5)"),
+      ParamSpec::Double("adam_beta1", 0.9, 0, 1, "Adam beta1"),
+      ParamSpec::Double("adam_beta2", 0.999, 0, 1, "Adam beta2"),
+      ParamSpec::Double("adam_eps", 1e-3, 0, 1, "Adam epsilon (reference: 1e-3)"),
+      ParamSpec::Bool("amsgrad", true, "AMSGrad variant of Adam (reference: on)"),
+      ParamSpec::Double("grad_clip", 0, 0, 1e9,
+                        "clip each agent's (episode-averaged) gradient to this L2 norm; 0: off"),
+  };
+}
+
+// A learning agent: its network and its weights with their Adam moments. Only thread 0
+// writes the weights, between rollouts.
+struct LearningAgent {
+  a3c::AgentSetup setup;
+  std::shared_ptr<const Net> net;
+  std::unique_ptr<a3c::SharedParams> shared;
+  a3c::AdamConfig adam;
+};
+
+// What one agent's network keeps for one shard's rollout.
+struct ShardAgent {
+  LearningAgent* agent = nullptr;
+  a3c::nn::Rollout<float> rollout, scratch;
+  a3c::nn::BatchState<float> state, bootstrap_state;
+  FloatVec grads;
+  std::vector<int> actions;                 // T x n, column t * n + j
+  std::vector<int32_t> now;                 // this step's actions, n
+  std::vector<float> rewards, trp_targets;  // T x n
+  // One episode segment, gathered contiguous for a3c_loss, and its output gradients.
+  std::vector<float> seg_logits, seg_values, seg_rewards, seg_trp, seg_trp_target;
+  std::vector<float> seg_d_logits, seg_d_values, seg_d_trp;
+  std::vector<int> seg_actions;
+  a3c::nn::A3cLossTerms terms;  // summed over this rollout's segments
+};
+
+// A fixed slice of the B episodes, stepped and differentiated by one thread.
+struct Shard {
+  std::unique_ptr<VectorEnv> env;
+  Rng rng;
+  std::vector<ShardAgent> agents;  // tracker first
+  std::vector<uint8_t> starts;     // n: an episode starts at the coming step
+  std::vector<uint8_t> dones;      // T x n: the episode ended at that step
+  std::vector<int64_t> env_actions;
+  std::vector<int32_t> tracker_acted;                 // n: the tracker's action at the latest step
+  std::vector<double> tracker_return, target_return;  // of the running episodes
+  std::vector<EpisodeStats> finished;                 // during this rollout
+  bool finite = true;
+  int n() const { return env->num_envs(); }
+};
+
+// The weights (and Adam moments) of every learning agent at one moment.
+class A2cSnapshot : public TrainingSnapshot {
+ public:
+  A2cSnapshot(a3c::Checkpoint c, PerRole<std::shared_ptr<const Net>> nets)
+      : c_(std::move(c)), nets_(std::move(nets)) {}
+  std::unique_ptr<Policy> tracker_policy() const override { return policy(Role::kTracker); }
+  std::unique_ptr<Policy> target_policy() const override { return policy(Role::kTarget); }
+  void save(const std::string& path, const TrainingProgress& p) const override {
+    a3c::Checkpoint c = c_;
+    c.global_updates = p.global_updates;
+    c.env_steps = p.env_steps;
+    c.wall_seconds = p.wall_seconds;
+    c.best_validation_ar = p.best_validation_ar;
+    c.validations = p.validations;
+    a3c::save_checkpoint(path, c);
+  }
+
+ private:
+  std::unique_ptr<Policy> policy(Role r) const {
+    const a3c::AgentCheckpoint* a = c_.find(role_name(r));
+    if (!a)
+      throw Error(fmt::format("this run's {} does not learn; it has no snapshot", role_name(r)));
+    return std::make_unique<a3c::NetPolicy>(nets_[r], a->params, true);
+  }
+  a3c::Checkpoint c_;
+  PerRole<std::shared_ptr<const Net>> nets_;
+};
+
+class A2cLearner : public Learner {
+ public:
+  explicit A2cLearner(const Params& p) : cfg_(LearnerConfig::from(p)) {}
+  void train(const TrainRun& run) override;
+  Role validated_role(const TrainRun& run) const override;
+
+ private:
+  TrainingProgress setup(const TrainRun& run);
+  Shard make_shard(int w, int count) const;
+  void rollout(Shard& s) const;
+  void gradients(Shard& s) const;
+  void segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const;
+  // Thread 0, between the shards' rollouts: the summed gradient's Adam step and the
+  // session's bookkeeping. Returns false when training ends.
+  bool update(TrainingSession& session);
+  void worker(TrainingSession& session, int w);
+  std::unique_ptr<TrainingSnapshot> snapshot() const;
+
+  const TrainRun* run_ = nullptr;
+  LearnerConfig cfg_;
+  std::vector<std::unique_ptr<LearningAgent>> agents_;  // tracker first
+  LearningAgent* tracker_ = nullptr;
+  LearningAgent* target_ = nullptr;
+  std::optional<Role> only_learner_;  // unset: both roles learn
+  int64_t start_updates_ = 0;
+  std::vector<Shard> shards_;
+  std::unique_ptr<std::barrier<>> sync_;
+  std::atomic<bool> go_on_{true};  // thread 0's verdict between the barriers
+};
+
+Role A2cLearner::validated_role(const TrainRun& run) const {
+  const Scenario& s = run.train;
+  if (a3c::learns(s.agent.tracker)) return Role::kTracker;
+  if (!a3c::learns(s.agent.target))
+    throw Error(fmt::format(
+        "{}: nothing to train: neither the tracker ('{}') nor the target ('{}') is an a3c "
+        "agent without a checkpoint",
+        s.source, s.agent.tracker.name, s.agent.target.name));
+  if (!run.validate_against_training_opponent)
+    throw Error(fmt::format(
+        "{}: the tracker is frozen ('{}' does not learn) and only the target learns; validate "
+        "the target against that tracker with validation.opponent=training",
+        s.source, s.agent.tracker.name));
+  return Role::kTarget;
+}
+
+TrainingProgress A2cLearner::setup(const TrainRun& run) {
+  run_ = &run;
+  const Scenario& s = run.train;
+  validated_role(run);
+  if (run.workers > cfg_.num_envs)
+    throw Error(fmt::format(
+        "{}: learner.workers={} exceeds learner.num_envs={}: each worker steps a share of "
+        "the episodes",
+        run.config_path, run.workers, cfg_.num_envs));
+  for (Role r : kRoles) {
+    if (!a3c::learns(s.agent[r])) continue;
+    auto a = std::make_unique<LearningAgent>();
+    a->setup = a3c::agent_setup(s.agent[r], r, s.world_spec);
+    a->net = a3c::build_network(a->setup);
+    a->shared = std::make_unique<a3c::SharedParams>(a->net->num_params());
+    Rng init(derive_seed(run.seed, kInitStream, uint64_t(index(r))));
+    a->net->init_params(a->shared->params.data(), init);
+    a->adam = cfg_.adam;
+    a->adam.lr = a->setup.lr;
+    (r == Role::kTracker ? tracker_ : target_) = a.get();
+    agents_.push_back(std::move(a));
+  }
+  if (agents_.size() == 1) only_learner_ = agents_[0]->setup.role;
+  TrainingProgress progress;
+  if (!run.resume) return progress;
+  const std::string path = (fs::path(run.out_dir) / "last.ckpt").string();
+  a3c::Checkpoint c = a3c::load_checkpoint(path);
+  for (auto& a : agents_) {
+    const a3c::AgentCheckpoint* ac = c.find(role_name(a->setup.role));
+    if (!ac || ac->params.size() != a->shared->params.size())
+      throw Error(
+          fmt::format("{}: does not match this run's {} network; resume needs the same config",
+                      path, role_name(a->setup.role)));
+    a->shared->params = ac->params, a->shared->m = ac->m, a->shared->v = ac->v,
+    a->shared->vmax = ac->vmax;
+    a->shared->step = ac->adam_step;
+  }
+  progress.global_updates = c.global_updates;
+  progress.env_steps = c.env_steps;
+  progress.wall_seconds = c.wall_seconds;
+  progress.best_validation_ar = c.best_validation_ar;
+  progress.validations = c.validations;
+  return progress;
+}
+
+Shard A2cLearner::make_shard(int w, int count) const {
+  Shard s;
+  s.env = std::make_unique<VectorEnv>(run_->train, count, 1, only_learner_, kStandIn);
+  // A resumed run plays new episodes rather than the first ones again.
+  const uint64_t round = uint64_t(start_updates_);
+  s.env->reset(derive_seed(run_->seed, kEpisodeStream, uint64_t(w), round));
+  s.rng.reseed(derive_seed(run_->seed, kActionStream, uint64_t(w), round));
+  const size_t n = size_t(count), cols = n * cfg_.rollout_steps;
+  for (const auto& a : agents_) {
+    ShardAgent sa;
+    sa.agent = a.get();
+    sa.rollout = a->net->make_rollout(cfg_.rollout_steps, count);
+    sa.scratch = a->net->make_rollout(1, count);
+    sa.state = a->net->make_batch_state(count);
+    sa.bootstrap_state = sa.state;
+    sa.grads.assign(a->net->num_params(), 0.f);
+    sa.actions.assign(cols, 0);
+    sa.now.assign(n, 0);
+    sa.rewards.assign(cols, 0.f);
+    sa.trp_targets.assign(cols, 0.f);
+    const size_t A = size_t(a->net->num_actions()), T = size_t(cfg_.rollout_steps);
+    for (auto* v : {&sa.seg_values, &sa.seg_rewards, &sa.seg_trp, &sa.seg_trp_target,
+                    &sa.seg_d_values, &sa.seg_d_trp})
+      v->assign(T, 0.f);
+    sa.seg_logits.assign(A * T, 0.f);
+    sa.seg_d_logits.assign(A * T, 0.f);
+    sa.seg_actions.assign(T, 0);
+    s.agents.push_back(std::move(sa));
+  }
+  s.starts.assign(n, 1);
+  s.dones.assign(cols, 0);
+  s.env_actions.assign(only_learner_ ? n : 2 * n, 0);
+  s.tracker_acted.assign(n, 0);
+  s.tracker_return.assign(n, 0.0);
+  s.target_return.assign(n, 0.0);
+  return s;
+}
+
+// T steps of the shard's episodes: each learning network acts on all of them at once (the
+// tracker first, so that a tracker-aware target sees the tracker's action of the step).
+void A2cLearner::rollout(Shard& s) const {
+  const int n = s.n(), T = cfg_.rollout_steps;
+  VectorEnv& env = *s.env;
+  s.finished.clear();
+  for (ShardAgent& sa : s.agents) sa.rollout.clear();
+  for (int t = 0; t < T; ++t) {
+    for (ShardAgent& sa : s.agents) {
+      const Net& net = *sa.agent->net;
+      const Role role = sa.agent->setup.role;
+      a3c::nn::BatchInput<float> in{env.obs[role].data(), nullptr, nullptr, s.starts.data()};
+      if (net.tracker_aware()) {
+        in.tracker_observation = env.obs[Role::kTracker].data();
+        in.tracker_action = tracker_ ? s.agents[0].now.data() : env.tracker_action.data();
+      }
+      const auto out = net.step_batch(sa.agent->shared->params.data(), in, sa.state, sa.rollout);
+      const int A = net.num_actions();
+      for (int j = 0; j < n; ++j) {
+        sa.now[j] = a3c::sample_action(out.logits + size_t(j) * A, A, s.rng);
+        sa.actions[size_t(t) * n + j] = sa.now[j];
+      }
+    }
+    const int32_t* tracker_now = tracker_ ? s.agents[0].now.data() : env.tracker_action.data();
+    std::copy(tracker_now, tracker_now + n, s.tracker_acted.begin());
+    for (int j = 0; j < n; ++j) {
+      if (only_learner_) {
+        s.env_actions[j] = s.agents[0].now[j];
+      } else {
+        s.env_actions[2 * j] = s.agents[0].now[j];
+        s.env_actions[2 * j + 1] = s.agents[1].now[j];
+      }
+    }
+    env.step(s.env_actions.data());
+    for (int j = 0; j < n; ++j) {
+      const size_t k = size_t(t) * n + j;
+      const float r_tracker = env.reward[2 * j], r_target = env.reward[2 * j + 1];
+      for (ShardAgent& sa : s.agents) {
+        sa.rewards[k] = sa.agent->setup.role == Role::kTracker ? r_tracker : r_target;
+        sa.trp_targets[k] = r_tracker;
+      }
+      s.tracker_return[j] += r_tracker;
+      s.target_return[j] += r_target;
+      const bool done = env.terminated[j] || env.truncated[j];
+      s.dones[k] = done;
+      s.starts[j] = done;
+      if (!done) continue;
+      EpisodeStats e;
+      e.tracker_return = s.tracker_return[j];
+      e.target_return = s.target_return[j];
+      e.length = env.episode_length[j];
+      e.terminated = env.terminated[j];
+      e.truncated = env.truncated[j];
+      s.finished.push_back(e);
+      s.tracker_return[j] = s.target_return[j] = 0;
+    }
+  }
+}
+
+// A3C's loss of episode j's steps [t0, t1) of the rollout (one segment: the rollout's
+// steps of one episode), its output gradients scattered back into the rollout's columns,
+// scaled by 1/B so that the shards' sum is the mean over the B episodes.
+void A2cLearner::segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const {
+  const Net& net = *sa.agent->net;
+  const int A = net.num_actions(), len = t1 - t0;
+  const bool trp = net.has_trp();
+  auto& ro = sa.rollout;
+  for (int t = t0; t < t1; ++t) {
+    const size_t k = size_t(t) * n + j, s = size_t(t - t0);
+    std::memcpy(sa.seg_logits.data() + s * A, ro.logits() + k * A, sizeof(float) * A);
+    sa.seg_values[s] = ro.values()[k];
+    sa.seg_rewards[s] = sa.rewards[k];
+    sa.seg_actions[s] = sa.actions[k];
+    if (trp) {
+      sa.seg_trp[s] = ro.trp()[k];
+      sa.seg_trp_target[s] = sa.trp_targets[k];
+    }
+  }
+  a3c::nn::A3cLossConfig lc = cfg_.loss;
+  lc.entropy_weight = sa.agent->setup.entropy;
+  lc.trp_weight = sa.agent->setup.trp_weight;
+  const a3c::nn::A3cLossTerms terms = a3c::nn::a3c_loss<float>(
+      lc, len, A, sa.seg_logits.data(), sa.seg_actions.data(), sa.seg_values.data(),
+      sa.seg_rewards.data(), bootstrap, trp ? sa.seg_trp.data() : nullptr,
+      trp ? sa.seg_trp_target.data() : nullptr, sa.seg_d_logits.data(), sa.seg_d_values.data(),
+      trp ? sa.seg_d_trp.data() : nullptr);
+  sa.terms.policy_loss += terms.policy_loss;
+  sa.terms.value_loss += terms.value_loss;
+  sa.terms.entropy += terms.entropy;
+  sa.terms.trp_loss += terms.trp_loss;
+  sa.terms.total += terms.total;
+  const float scale = 1.0f / float(cfg_.num_envs);
+  for (int t = t0; t < t1; ++t) {
+    const size_t k = size_t(t) * n + j, s = size_t(t - t0);
+    for (int a = 0; a < A; ++a) ro.d_logits()[k * A + a] = scale * sa.seg_d_logits[s * A + a];
+    ro.d_values()[k] = scale * sa.seg_d_values[s];
+    if (trp) ro.d_trp()[k] = scale * sa.seg_d_trp[s];
+  }
+}
+
+// The shard's loss (segment by segment) and its gradient into each agent's grads.
+void A2cLearner::gradients(Shard& s) const {
+  const int n = s.n(), T = cfg_.rollout_steps;
+  VectorEnv& env = *s.env;
+  for (ShardAgent& sa : s.agents) {
+    const Net& net = *sa.agent->net;
+    const float* params = sa.agent->shared->params.data();
+    // V of the observation each running episode acts on next, from a copy of the state.
+    sa.bootstrap_state.h = sa.state.h;
+    sa.bootstrap_state.c = sa.state.c;
+    const Role role = sa.agent->setup.role;
+    a3c::nn::BatchInput<float> in{env.obs[role].data(), nullptr, nullptr, s.starts.data()};
+    if (net.tracker_aware()) {
+      // With the tracker's action of the last step, as the a3c learner bootstraps.
+      in.tracker_observation = env.obs[Role::kTracker].data();
+      in.tracker_action = s.tracker_acted.data();
+    }
+    const auto boot = net.infer_batch(params, in, sa.bootstrap_state, sa.scratch);
+    sa.terms = {};
+    for (int j = 0; j < n; ++j) {
+      int t0 = 0;
+      for (int t = 0; t < T; ++t) {
+        const bool done = s.dones[size_t(t) * n + j];
+        if (!done && t + 1 < T) continue;
+        segment_loss(sa, n, j, t0, t + 1, done ? 0.f : boot.values[j]);
+        t0 = t + 1;
+      }
+    }
+    std::fill(sa.grads.begin(), sa.grads.end(), 0.f);
+    net.backward(params, sa.rollout, sa.rollout.d_logits(), sa.rollout.d_values(),
+                 net.has_trp() ? sa.rollout.d_trp() : nullptr, sa.grads.data());
+  }
+}
+
+bool A2cLearner::update(TrainingSession& session) {
+  if (session.stopping()) return false;
+  const int B = cfg_.num_envs, T = cfg_.rollout_steps;
+  const int64_t update = session.claim_update(B * T);
+  if (update == 0) return false;
+  for (size_t a = 0; a < agents_.size(); ++a) {
+    LearningAgent& agent = *agents_[a];
+    // Shard 0's buffer takes the sum, in shard order.
+    using Map = Eigen::Map<Eigen::VectorXf>;
+    FloatVec& g = shards_[0].agents[a].grads;
+    Map sum(g.data(), Eigen::Index(g.size()));
+    a3c::nn::A3cLossTerms terms = shards_[0].agents[a].terms;
+    for (size_t w = 1; w < shards_.size(); ++w) {
+      const ShardAgent& sa = shards_[w].agents[a];
+      sum += Map(const_cast<float*>(sa.grads.data()), Eigen::Index(sa.grads.size()));
+      terms.total += sa.terms.total;
+      terms.entropy += sa.terms.entropy;
+      terms.value_loss += sa.terms.value_loss;
+      terms.trp_loss += sa.terms.trp_loss;
+    }
+    const double norm2 = double(sum.cast<double>().squaredNorm());
+    const Role role = agent.setup.role;
+    if (!std::isfinite(terms.total) || !std::isfinite(norm2)) {
+      session.fail(fmt::format(
+          "the {}'s {} became {} at global update {}; stopped. The last good checkpoint is "
+          "{}/last.ckpt and every finished row of metrics.csv is kept",
+          role_name(role), std::isfinite(terms.total) ? "gradient" : "loss",
+          std::isnan(terms.total) || std::isnan(norm2) ? "NaN" : "inf", update, run_->out_dir));
+      return false;
+    }
+    const float clip = cfg_.grad_clip > 0 && norm2 > cfg_.grad_clip * cfg_.grad_clip
+                           ? float(cfg_.grad_clip / std::sqrt(norm2))
+                           : 1.f;
+    agent.shared->adam_update(g.data(), agent.adam, clip);
+    const double steps = double(B) * T;
+    const std::string r = role_name(role);
+    if (agent.net->has_trp()) session.add_statistic("target_trp_loss", terms.trp_loss / steps);
+    session.add_statistic(r + "_entropy", terms.entropy / steps);
+    session.add_statistic(r + "_value_loss", terms.value_loss / steps);
+  }
+  for (const Shard& s : shards_)
+    for (const EpisodeStats& e : s.finished) session.count_episode(e);
+  session.finish_update(update, nullptr);
+  return !session.stopping();
+}
+
+void A2cLearner::worker(TrainingSession& session, int w) {
+  try {
+    for (;;) {
+      rollout(shards_[w]);
+      gradients(shards_[w]);
+      sync_->arrive_and_wait();
+      if (w == 0) go_on_ = update(session);
+      sync_->arrive_and_wait();
+      if (!go_on_ || session.stopping()) return;
+    }
+  } catch (...) {
+    // Leave the barrier so that the other threads end too instead of waiting for this one.
+    try {
+      throw;
+    } catch (const std::exception& e) {
+      session.fail(fmt::format("worker {}: {}", w, e.what()));
+    }
+    go_on_ = false;
+    sync_->arrive_and_drop();
+  }
+}
+
+std::unique_ptr<TrainingSnapshot> A2cLearner::snapshot() const {
+  a3c::Checkpoint c;
+  c.config = run_->resolved;
+  for (const auto& a : agents_) {
+    a3c::AgentCheckpoint ac;
+    ac.role = role_name(a->setup.role);
+    ac.network_yaml = a->setup.network_yaml;
+    ac.observation = a->setup.io.observation;
+    ac.num_actions = a->setup.io.num_actions;
+    ac.tracker_aware = a->setup.spec.tracker_aware;
+    ac.trp = a->setup.spec.trp;
+    ac.params = a->shared->params, ac.m = a->shared->m, ac.v = a->shared->v,
+    ac.vmax = a->shared->vmax;
+    ac.adam_step = a->shared->step.load();
+    for (float x : ac.params)
+      if (!std::isfinite(x))
+        throw Error(fmt::format("the {}'s weights hold NaN or inf; not saved", ac.role));
+    c.agents.push_back(std::move(ac));
+  }
+  return std::make_unique<A2cSnapshot>(
+      std::move(c), PerRole<std::shared_ptr<const Net>>{tracker_ ? tracker_->net : nullptr,
+                                                        target_ ? target_->net : nullptr});
+}
+
+void A2cLearner::train(const TrainRun& run) {
+  const TrainingProgress progress = setup(run);
+  start_updates_ = progress.global_updates;
+  const int W = run.workers, B = cfg_.num_envs;
+  for (int w = 0; w < W; ++w) shards_.push_back(make_shard(w, B / W + (w < B % W ? 1 : 0)));
+  sync_ = std::make_unique<std::barrier<>>(W);
+  fmt::print(stderr,
+             "training {} with a2c: {} episodes x {} steps per update on {} thread(s), {} "
+             "global updates; tracker: {}{}\n",
+             run.train.source, B, cfg_.rollout_steps, W, run.global_updates,
+             tracker_ ? fmt::format("{} ({} weights)", tracker_->setup.network,
+                                    tracker_->net->num_params())
+                      : fmt::format("{} (frozen)", run.train.agent.tracker.name),
+             target_ ? fmt::format("; target learns: {} ({} weights, tracker_aware={}, trp={})",
+                                   target_->setup.network, target_->net->num_params(),
+                                   target_->setup.spec.tracker_aware, target_->setup.spec.trp)
+                     : fmt::format("; target: {} (scripted)", run.train.agent.target.name));
+  TrainingSession session(
+      run, [this] { return snapshot(); }, validated_role(run));
+  session.resume_from(progress);
+  session.run_workers([this, &session](int w) { worker(session, w); });
+}
+
+LearnerEntry a2c_learner_entry() {
+  LearnerEntry e;
+  e.name = "a2c";
+  e.summary =
+      "synchronous advantage actor-critic: B episodes through batched networks, A3C's loss "
+      "(GAE, entropy, TRP), one Adam step per rollout, bit-identical for a seed, B and W";
+  e.params = learner_params();
+  e.make = [](const Params& p) { return std::make_unique<A2cLearner>(p); };
+  return e;
+}
+
+}  // namespace
+
+ADVAT_REGISTER_LEARNER(a2c_learner_entry());
+
+}  // namespace advat::a2c
