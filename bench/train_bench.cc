@@ -1,9 +1,11 @@
-// Whole-training throughput of the A3C learner, 2D grid and 3D DR room: env steps per
-// second of wall time with 1 and 2 workers, for AD-VAT (both agents learn) and for a
-// tracker that learns against the scripted Nav target. Validation runs once, at the end
-// (one episode). Run from the source root:
+// Whole-training throughput of the learners, 2D grid and 3D DR room: env steps per second
+// of wall time with 1 and 2 workers (threads), for AD-VAT (both agents learn) and for a
+// tracker that learns against the scripted Nav target; advat_2d_a2c is AD-VAT by the
+// batched a2c learner, right after advat_2d by a3c. Validation runs once, at the end (one
+// episode). Run from the source root:
 //   ./build/bench/train_bench                          # all, about 4 minutes
 //   ./build/bench/train_bench --benchmark_filter=3d    # the 3D ones
+//   ./build/bench/train_bench --benchmark_filter='advat_2d(_a2c)?/2'   # a2c vs a3c
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -46,6 +48,8 @@ struct TrainCase {
 };
 constexpr TrainCase kCases[] = {
     {"advat_2d", "configs/advat_2d.yaml", "../scenarios/grid_block_ram.yaml", 3000},
+    // 24 rollouts of 128 x 20 steps: about the 60k env steps of the a3c case.
+    {"advat_2d_a2c", "configs/advat_2d_a2c.yaml", "../scenarios/grid_block_ram.yaml", 24},
     {"tracker_vs_nav_2d", "configs/nav_2d.yaml", "../scenarios/grid_block_ram.yaml", 3000},
     {"advat_3d", "configs/advat_3d.yaml", "../scenarios/ode_dr_room.yaml", 150},
     {"tracker_vs_nav_3d", "configs/nav_3d.yaml", "../scenarios/ode_dr_room.yaml", 300},
