@@ -94,6 +94,27 @@ TEST(A2cTraining, SameSeedBatchAndThreadsGiveIdenticalRuns) {
   fs::remove_all(dir);
 }
 
+TEST(A2cTraining, PpoWithOneEpochIsA2cAndMoreEpochsAreDeterministic) {
+  // At epoch 0 the ratio is 1, so PPO's surrogate gradient is A3C's policy gradient: one
+  // epoch must give a2c's weights bit for bit.
+  auto dir = temp_dir("ppo");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 4);
+  train_into(cfg, dir / "a2c");
+  train_into(cfg, dir / "ppo1", false, {"learner.algorithm=ppo", "learner.ppo_epochs=1"});
+  for (const char* role : {"tracker", "target"})
+    EXPECT_EQ(weights(dir / "ppo1", role), weights(dir / "a2c", role)) << role;
+  train_into(cfg, dir / "ppo3", false, {"learner.algorithm=ppo", "learner.ppo_epochs=3"});
+  train_into(cfg, dir / "ppo3b", false, {"learner.algorithm=ppo", "learner.ppo_epochs=3"});
+  for (const char* role : {"tracker", "target"}) {
+    EXPECT_EQ(weights(dir / "ppo3", role), weights(dir / "ppo3b", role)) << role;
+    EXPECT_NE(weights(dir / "ppo3", role), weights(dir / "a2c", role)) << role;
+  }
+  const a3c::Checkpoint last = a3c::load_checkpoint((dir / "ppo3" / "last.ckpt").string());
+  EXPECT_EQ(last.global_updates, 4);
+  EXPECT_EQ(last.find("tracker")->adam_step, 4 * 3) << "one Adam step per epoch";
+  fs::remove_all(dir);
+}
+
 TEST(A2cTraining, MetricsHoldEntropiesValueLossesAndTrainingReturns) {
   auto dir = temp_dir("metrics");
   train_into(write_config(dir, "{policy: a3c}", 8), dir / "run");
@@ -133,18 +154,27 @@ TEST(A2cTraining, StopsCleanlyAndResumes) {
   auto dir = temp_dir("resume");
   const std::string cfg = write_config(dir, "{policy: navigator}", 4);
   train_into(cfg, dir / "run");
-  // A stop requested before the next update: last.ckpt keeps update 4, nothing is lost.
+  // A stop requested as the resumed run starts: the session sees it within 20 ms, so an
+  // update may finish first (slow ones here, 64 x 20 steps, so that 4 cannot), and
+  // last.ckpt holds the update it stopped at.
   request_training_stop();
-  EXPECT_THROW(train_into(cfg, dir / "run", true, {"learner.global_updates=8"}), TrainingStopped);
+  EXPECT_THROW(
+      train_into(cfg, dir / "run", true,
+                 {"learner.global_updates=8", "learner.num_envs=64", "learner.rollout_steps=20"}),
+      TrainingStopped);
   clear_training_stop();
-  EXPECT_EQ(a3c::load_checkpoint((dir / "run" / "last.ckpt").string()).global_updates, 4);
+  const a3c::Checkpoint stopped = a3c::load_checkpoint((dir / "run" / "last.ckpt").string());
+  const int64_t at = stopped.global_updates;
+  EXPECT_GE(at, 4);
+  EXPECT_LT(at, 8);
+  EXPECT_EQ(stopped.env_steps, 4 * 8 * 10 + (at - 4) * 64 * 20);
   train_into(cfg, dir / "run", true, {"learner.global_updates=8"});
   const auto rows = read_csv((dir / "run" / "metrics.csv").string());
   ASSERT_EQ(rows.size(), 3u);  // header + 4, then 8 appended
   EXPECT_EQ(rows[2][0], "8");
   const a3c::Checkpoint last = a3c::load_checkpoint((dir / "run" / "last.ckpt").string());
   EXPECT_EQ(last.global_updates, 8);
-  EXPECT_EQ(last.env_steps, 8 * 8 * 10);
+  EXPECT_EQ(last.env_steps, stopped.env_steps + (8 - at) * 8 * 10);
   fs::remove_all(dir);
 }
 

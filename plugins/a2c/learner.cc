@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <atomic>
 #include <barrier>
 #include <cmath>
@@ -49,6 +50,9 @@ constexpr const char* kStandIn = "random";
 
 struct LearnerConfig {
   int rollout_steps = 20, num_envs = 64;
+  bool ppo = false;  // learner.algorithm: ppo
+  int ppo_epochs = 1;
+  double ppo_clip = 0.2;
   a3c::nn::A3cLossConfig loss;
   a3c::AdamConfig adam;
   double grad_clip = 0;
@@ -57,6 +61,9 @@ struct LearnerConfig {
     LearnerConfig c;
     c.rollout_steps = int(p.get_int("rollout_steps"));
     c.num_envs = int(p.get_int("num_envs"));
+    c.ppo = p.get_string("algorithm") == "ppo";
+    c.ppo_epochs = c.ppo ? int(p.get_int("ppo_epochs")) : 1;
+    c.ppo_clip = p.get_double("ppo_clip");
     c.loss.gamma = p.get_double("gamma");
     c.loss.tau = p.get_double("tau");
     c.loss.value_weight = p.get_double("value_weight");
@@ -71,6 +78,11 @@ struct LearnerConfig {
 
 ParamSpecs learner_params() {
   return {
+      ParamSpec::Choice("algorithm", "a2c", {"a2c", "ppo"},
+                        "a2c: one Adam step per rollout; ppo: ppo_epochs steps on the clipped "
+                        "surrogate of the same rollout"),
+      ParamSpec::Int("ppo_epochs", 4, 1, 100, "ppo: Adam steps (epochs) per rollout"),
+      ParamSpec::Double("ppo_clip", 0.2, 0, 10, "ppo: the ratio's clip range epsilon"),
       ParamSpec::Int("num_envs", 64, 1, 65536,
                      "B: episodes played side by side, one matrix product per layer over them"),
       ParamSpec::Int("rollout_steps", 20, 1, 10000, "T: steps per rollout (paper: n = 20)"),
@@ -110,6 +122,11 @@ struct ShardAgent {
   std::vector<float> seg_d_logits, seg_d_values, seg_d_trp;
   std::vector<int> seg_actions;
   a3c::nn::A3cLossTerms terms;  // summed over this rollout's segments
+  // ppo: the state before the rollout (each epoch replays it from there), the action's
+  // log-probability when it was drawn, GAE advantages and n-step returns (T x n).
+  a3c::nn::BatchState<float> state0, replay_state;
+  std::vector<float> old_logp;
+  std::vector<double> advantages, returns;
 };
 
 // A fixed slice of the B episodes, stepped and differentiated by one thread.
@@ -120,10 +137,13 @@ struct Shard {
   std::vector<uint8_t> starts;     // n: an episode starts at the coming step
   std::vector<uint8_t> dones;      // T x n: the episode ended at that step
   std::vector<int64_t> env_actions;
-  std::vector<int32_t> tracker_acted;                 // n: the tracker's action at the latest step
+  std::vector<int32_t> tracker_acted;  // n: the tracker's action at the latest step
+  // ppo: each step's inputs, to replay the rollout (observations T x n x size per role).
+  PerRole<std::vector<float>> saved_obs;
+  std::vector<int32_t> saved_tracker_action;          // T x n
+  std::vector<uint8_t> saved_starts;                  // T x n
   std::vector<double> tracker_return, target_return;  // of the running episodes
   std::vector<EpisodeStats> finished;                 // during this rollout
-  bool finite = true;
   int n() const { return env->num_envs(); }
 };
 
@@ -165,11 +185,16 @@ class A2cLearner : public Learner {
   TrainingProgress setup(const TrainRun& run);
   Shard make_shard(int w, int count) const;
   void rollout(Shard& s) const;
-  void gradients(Shard& s) const;
+  void gradients(Shard& s, int epoch) const;
   void segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const;
-  // Thread 0, between the shards' rollouts: the summed gradient's Adam step and the
-  // session's bookkeeping. Returns false when training ends.
-  bool update(TrainingSession& session);
+  // ppo: the rollout's advantages and returns (a3c's GAE and n-step returns per segment).
+  void segment_targets(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const;
+  void ppo_loss(ShardAgent& sa, int n) const;
+  void replay(Shard& s) const;
+  // Thread 0, between the shards' passes: the summed gradient's Adam step and, around
+  // them, the session's bookkeeping (claim at epoch 0, finish at the last). Returns false
+  // when training ends.
+  bool update(TrainingSession& session, int epoch);
   void worker(TrainingSession& session, int w);
   std::unique_ptr<TrainingSnapshot> snapshot() const;
 
@@ -182,7 +207,9 @@ class A2cLearner : public Learner {
   int64_t start_updates_ = 0;
   std::vector<Shard> shards_;
   std::unique_ptr<std::barrier<>> sync_;
-  std::atomic<bool> go_on_{true};  // thread 0's verdict between the barriers
+  std::atomic<bool> go_on_{true};    // thread 0's verdict between the barriers
+  std::atomic<bool> failed_{false};  // a worker threw
+  int64_t update_ = 0;               // the global update being applied
 };
 
 Role A2cLearner::validated_role(const TrainRun& run) const {
@@ -273,12 +300,24 @@ Shard A2cLearner::make_shard(int w, int count) const {
     sa.seg_logits.assign(A * T, 0.f);
     sa.seg_d_logits.assign(A * T, 0.f);
     sa.seg_actions.assign(T, 0);
+    if (cfg_.ppo) {
+      sa.state0 = sa.replay_state = sa.state;
+      sa.old_logp.assign(cols, 0.f);
+      sa.advantages.assign(cols, 0.0);
+      sa.returns.assign(cols, 0.0);
+    }
     s.agents.push_back(std::move(sa));
   }
   s.starts.assign(n, 1);
   s.dones.assign(cols, 0);
   s.env_actions.assign(only_learner_ ? n : 2 * n, 0);
   s.tracker_acted.assign(n, 0);
+  if (cfg_.ppo) {
+    for (Role r : kRoles)
+      s.saved_obs[r].assign(cols * run_->train.world_spec.observation[r].size(), 0.f);
+    s.saved_tracker_action.assign(cols, 0);
+    s.saved_starts.assign(cols, 0);
+  }
   s.tracker_return.assign(n, 0.0);
   s.target_return.assign(n, 0.0);
   return s;
@@ -290,8 +329,17 @@ void A2cLearner::rollout(Shard& s) const {
   const int n = s.n(), T = cfg_.rollout_steps;
   VectorEnv& env = *s.env;
   s.finished.clear();
-  for (ShardAgent& sa : s.agents) sa.rollout.clear();
+  for (ShardAgent& sa : s.agents) {
+    sa.rollout.clear();
+    if (cfg_.ppo) sa.state0.h = sa.state.h, sa.state0.c = sa.state.c;
+  }
   for (int t = 0; t < T; ++t) {
+    if (cfg_.ppo) {
+      for (Role r : kRoles)
+        std::copy(env.obs[r].begin(), env.obs[r].end(),
+                  s.saved_obs[r].begin() + ptrdiff_t(t) * ptrdiff_t(env.obs[r].size()));
+      std::copy(s.starts.begin(), s.starts.end(), s.saved_starts.begin() + ptrdiff_t(t) * n);
+    }
     for (ShardAgent& sa : s.agents) {
       const Net& net = *sa.agent->net;
       const Role role = sa.agent->setup.role;
@@ -309,6 +357,8 @@ void A2cLearner::rollout(Shard& s) const {
     }
     const int32_t* tracker_now = tracker_ ? s.agents[0].now.data() : env.tracker_action.data();
     std::copy(tracker_now, tracker_now + n, s.tracker_acted.begin());
+    if (cfg_.ppo)
+      std::copy(tracker_now, tracker_now + n, s.saved_tracker_action.begin() + ptrdiff_t(t) * n);
     for (int j = 0; j < n; ++j) {
       if (only_learner_) {
         s.env_actions[j] = s.agents[0].now[j];
@@ -384,13 +434,22 @@ void A2cLearner::segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, floa
   }
 }
 
-// The shard's loss (segment by segment) and its gradient into each agent's grads.
-void A2cLearner::gradients(Shard& s) const {
+// The shard's loss (segment by segment) and its gradient into each agent's grads. ppo:
+// epoch 0 also fixes the advantages and returns for the later epochs.
+void A2cLearner::gradients(Shard& s, int epoch) const {
   const int n = s.n(), T = cfg_.rollout_steps;
   VectorEnv& env = *s.env;
   for (ShardAgent& sa : s.agents) {
     const Net& net = *sa.agent->net;
     const float* params = sa.agent->shared->params.data();
+    sa.terms = {};
+    if (epoch > 0) {
+      ppo_loss(sa, n);
+      std::fill(sa.grads.begin(), sa.grads.end(), 0.f);
+      net.backward(params, sa.rollout, sa.rollout.d_logits(), sa.rollout.d_values(),
+                   net.has_trp() ? sa.rollout.d_trp() : nullptr, sa.grads.data());
+      continue;
+    }
     // V of the observation each running episode acts on next, from a copy of the state.
     sa.bootstrap_state.h = sa.state.h;
     sa.bootstrap_state.c = sa.state.c;
@@ -402,27 +461,126 @@ void A2cLearner::gradients(Shard& s) const {
       in.tracker_action = s.tracker_acted.data();
     }
     const auto boot = net.infer_batch(params, in, sa.bootstrap_state, sa.scratch);
-    sa.terms = {};
     for (int j = 0; j < n; ++j) {
       int t0 = 0;
       for (int t = 0; t < T; ++t) {
         const bool done = s.dones[size_t(t) * n + j];
         if (!done && t + 1 < T) continue;
-        segment_loss(sa, n, j, t0, t + 1, done ? 0.f : boot.values[j]);
+        const float bootstrap = done ? 0.f : boot.values[j];
+        if (cfg_.ppo) {
+          segment_targets(sa, n, j, t0, t + 1, bootstrap);
+        } else {
+          segment_loss(sa, n, j, t0, t + 1, bootstrap);
+        }
         t0 = t + 1;
       }
     }
+    if (cfg_.ppo) ppo_loss(sa, n);
     std::fill(sa.grads.begin(), sa.grads.end(), 0.f);
     net.backward(params, sa.rollout, sa.rollout.d_logits(), sa.rollout.d_values(),
                  net.has_trp() ? sa.rollout.d_trp() : nullptr, sa.grads.data());
   }
 }
 
-bool A2cLearner::update(TrainingSession& session) {
-  if (session.stopping()) return false;
+// a3c_loss's targets for one segment: GAE advantages from the values when acting and
+// n-step returns; the log-probability of each drawn action.
+void A2cLearner::segment_targets(ShardAgent& sa, int n, int j, int t0, int t1,
+                                 float bootstrap) const {
+  const a3c::nn::A3cLossConfig& c = cfg_.loss;
+  const auto& ro = sa.rollout;
+  const int A = sa.agent->net->num_actions();
+  double ret = bootstrap, gae = 0, next_value = bootstrap;
+  float logp[a3c::nn::kMaxActions];
+  for (int t = t1 - 1; t >= t0; --t) {
+    const size_t k = size_t(t) * n + j;
+    const double v = double(ro.values()[k]), r = double(sa.rewards[k]);
+    ret = c.gamma * ret + r;
+    gae = gae * c.gamma * c.tau + (r + c.gamma * next_value - v);
+    next_value = ro.values()[k];
+    sa.returns[k] = ret;
+    sa.advantages[k] = gae;
+    a3c::nn::log_softmax(ro.logits() + k * A, A, logp);
+    sa.old_logp[k] = logp[sa.actions[k]];
+  }
+}
+
+// PPO's clipped surrogate, critic and TRP losses of every column of the rollout as it
+// stands (epoch 0: as acted, ratio 1: a3c's policy gradient), output gradients scaled by
+// 1/B.
+void A2cLearner::ppo_loss(ShardAgent& sa, int n) const {
+  const Net& net = *sa.agent->net;
+  auto& ro = sa.rollout;
+  const int A = net.num_actions();
+  const size_t cols = size_t(cfg_.rollout_steps) * n;
+  const double ew = sa.agent->setup.entropy, vw = cfg_.loss.value_weight, eps = cfg_.ppo_clip;
+  const double tw = sa.agent->setup.trp_weight;
+  const float scale = 1.0f / float(cfg_.num_envs);
+  float logp[a3c::nn::kMaxActions], dent[a3c::nn::kMaxActions];
+  for (size_t k = 0; k < cols; ++k) {
+    const float* z = ro.logits() + k * A;
+    const int a = sa.actions[k];
+    a3c::nn::log_softmax(z, A, logp);
+    const double h = a3c::nn::softmax_entropy(z, A, dent);
+    const double adv = sa.advantages[k];
+    const double ratio = std::exp(double(logp[a]) - double(sa.old_logp[k]));
+    const double clipped = std::clamp(ratio, 1 - eps, 1 + eps);
+    // min(ratio A, clipped A): where the clipped term is the smaller it has no gradient.
+    const bool open = ratio * adv <= clipped * adv;
+    const double coef = open ? adv * ratio : 0.0;
+    sa.terms.policy_loss -= std::min(ratio * adv, clipped * adv) + ew * h;
+    sa.terms.entropy += h;
+    for (int i = 0; i < A; ++i) {
+      const double p = std::exp(double(logp[i]));
+      ro.d_logits()[k * A + i] = scale * float(coef * (p - (i == a ? 1.0 : 0.0)) - ew * dent[i]);
+    }
+    const double critic = sa.returns[k] - double(ro.values()[k]);
+    sa.terms.value_loss += 0.5 * critic * critic;
+    ro.d_values()[k] = scale * float(vw * -critic);
+    if (net.has_trp()) {
+      const double diff = double(ro.trp()[k]) - double(sa.trp_targets[k]);
+      sa.terms.trp_loss += std::abs(diff);
+      ro.d_trp()[k] = scale * float(tw * (diff > 0 ? 1.0 : diff < 0 ? -1.0 : 0.0));
+    }
+  }
+  sa.terms.total = sa.terms.policy_loss + vw * sa.terms.value_loss + tw * sa.terms.trp_loss;
+}
+
+// ppo: the rollout's forward again with the updated weights, from the state before it and
+// on the same inputs and actions.
+void A2cLearner::replay(Shard& s) const {
+  const int n = s.n(), T = cfg_.rollout_steps;
+  const PerRole<Shape>& shapes = run_->train.world_spec.observation;
+  for (ShardAgent& sa : s.agents) {
+    sa.rollout.clear();
+    sa.replay_state.h = sa.state0.h;
+    sa.replay_state.c = sa.state0.c;
+  }
+  for (int t = 0; t < T; ++t) {
+    const size_t col = size_t(t) * n;
+    for (ShardAgent& sa : s.agents) {
+      const Net& net = *sa.agent->net;
+      const Role role = sa.agent->setup.role;
+      a3c::nn::BatchInput<float> in{s.saved_obs[role].data() + col * shapes[role].size(), nullptr,
+                                    nullptr, s.saved_starts.data() + col};
+      if (net.tracker_aware()) {
+        in.tracker_observation =
+            s.saved_obs[Role::kTracker].data() + col * shapes[Role::kTracker].size();
+        in.tracker_action = s.saved_tracker_action.data() + col;
+      }
+      net.step_batch(sa.agent->shared->params.data(), in, sa.replay_state, sa.rollout);
+    }
+  }
+}
+
+bool A2cLearner::update(TrainingSession& session, int epoch) {
   const int B = cfg_.num_envs, T = cfg_.rollout_steps;
-  const int64_t update = session.claim_update(B * T);
-  if (update == 0) return false;
+  if (failed_) return false;
+  if (epoch == 0) {
+    if (session.stopping()) return false;
+    update_ = session.claim_update(B * T);
+    if (update_ == 0) return false;
+  }
+  const int64_t update = update_;
   for (size_t a = 0; a < agents_.size(); ++a) {
     LearningAgent& agent = *agents_[a];
     // Shard 0's buffer takes the sum, in shard order.
@@ -452,12 +610,15 @@ bool A2cLearner::update(TrainingSession& session) {
                            ? float(cfg_.grad_clip / std::sqrt(norm2))
                            : 1.f;
     agent.shared->adam_update(g.data(), agent.adam, clip);
+    if (epoch > 0) continue;  // the statistics of the rollout as acted
     const double steps = double(B) * T;
     const std::string r = role_name(role);
     if (agent.net->has_trp()) session.add_statistic("target_trp_loss", terms.trp_loss / steps);
     session.add_statistic(r + "_entropy", terms.entropy / steps);
     session.add_statistic(r + "_value_loss", terms.value_loss / steps);
   }
+  // The epochs of an update run whole, whatever stop is requested meanwhile.
+  if (epoch + 1 < cfg_.ppo_epochs) return true;
   for (const Shard& s : shards_)
     for (const EpisodeStats& e : s.finished) session.count_episode(e);
   session.finish_update(update, nullptr);
@@ -468,11 +629,14 @@ void A2cLearner::worker(TrainingSession& session, int w) {
   try {
     for (;;) {
       rollout(shards_[w]);
-      gradients(shards_[w]);
-      sync_->arrive_and_wait();
-      if (w == 0) go_on_ = update(session);
-      sync_->arrive_and_wait();
-      if (!go_on_ || session.stopping()) return;
+      for (int epoch = 0; epoch < cfg_.ppo_epochs; ++epoch) {
+        if (epoch > 0) replay(shards_[w]);
+        gradients(shards_[w], epoch);
+        sync_->arrive_and_wait();
+        if (w == 0) go_on_ = update(session, epoch);
+        sync_->arrive_and_wait();
+        if (!go_on_) return;
+      }
     }
   } catch (...) {
     // Leave the barrier so that the other threads end too instead of waiting for this one.
@@ -481,6 +645,7 @@ void A2cLearner::worker(TrainingSession& session, int w) {
     } catch (const std::exception& e) {
       session.fail(fmt::format("worker {}: {}", w, e.what()));
     }
+    failed_ = true;
     go_on_ = false;
     sync_->arrive_and_drop();
   }
