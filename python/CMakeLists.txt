@@ -1,3 +1,63 @@
+# The Python package `advat` (docs/python.md). Its pure-Python half, with advat.results (the
+# plots and notebooks of run directories, which need no compiled code), is always built and
+# installed: the advat program draws its plots with it. With ADVAT_BUILD_PYTHON the pybind11
+# extension _advat, linked with the core and every in-tree plugin, joins it. Both go to
+# ${PROJECT_BINARY_DIR}/python (PYTHONPATH=build/python imports it; the advat program in the
+# build tree finds it there) and, installed, to <prefix>/lib/advat/python (the installed
+# program finds it there, cli/exporter.cc) and with `--component python` to site-packages.
+set(python_sources advat/__init__.py advat/spaces.py advat/envs.py advat/results/__init__.py
+                   advat/results/sweep.py advat/results/population.py advat/results/export.py)
+foreach(f ${python_sources})
+  configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
+endforeach()
+
+# Beside the program, in the default installation: a prefix is complete and can be moved.
+set(ADVAT_PROGRAM_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/advat/python)
+foreach(f ${python_sources})
+  get_filename_component(d ${f} DIRECTORY)
+  install(FILES ${f} DESTINATION ${ADVAT_PROGRAM_PYTHON_DIR}/${d})
+endforeach()
+
+# Default of --component python: where pip would install for this Python (Debian:
+# /usr/local/lib/python3.X/dist-packages, on sys.path), else its site-packages; when that is
+# not writable (an ordinary user), the user's site-packages (~/.local/lib/python3.X/
+# site-packages, on the user's sys.path), as pip falls back to --user.
+execute_process(
+  COMMAND ${Python3_EXECUTABLE} -c [=[
+import os, site, sysconfig
+platlib = sysconfig.get_path("platlib")
+parent = platlib
+while not os.path.exists(parent):
+    parent = os.path.dirname(parent)
+print(platlib if os.access(parent, os.W_OK) else site.getusersitepackages())]=]
+  OUTPUT_VARIABLE advat_platlib OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR advat_platlib STREQUAL "")
+  set(advat_platlib "${Python3_SITEARCH}")
+endif()
+set(ADVAT_PYTHON_INSTALL_DIR "${advat_platlib}" CACHE PATH
+    "where `cmake --install --component python` puts the advat Python package (directory on the Python's sys.path)")
+# Only with --component python: a plain `cmake --install build --prefix P` writes into P alone.
+foreach(f ${python_sources})
+  get_filename_component(d ${f} DIRECTORY)
+  install(FILES ${f} DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/${d} COMPONENT python
+          EXCLUDE_FROM_ALL)
+endforeach()
+
+if(ADVAT_BUILD_TESTS)
+  # The plots with the source tree's pure-Python package alone: no extension on the path.
+  add_test(NAME python_results
+           COMMAND ${Python3_EXECUTABLE} -m unittest discover -s
+                   ${CMAKE_CURRENT_SOURCE_DIR}/tests/results -t ${CMAKE_CURRENT_SOURCE_DIR}/tests/results
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # No __pycache__ in the source tree; MPLBACKEND keeps matplotlib off any display.
+  set_tests_properties(python_results PROPERTIES TIMEOUT 600
+                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+endif()
+
+if(NOT ADVAT_BUILD_PYTHON)
+  return()
+endif()
+
 pybind11_add_module(_advat src/module.cc)
 target_link_libraries(_advat PRIVATE advat_core ${CMAKE_DL_LIBS})
 advat_link_all_plugins(_advat)
