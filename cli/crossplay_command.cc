@@ -27,8 +27,10 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::vector<std::string> kEpisodeHeader = {
-    "tracker",       "target",  "scenario", "episode", "tracker_return",
-    "target_return", "penalty", "el",       "success"};
+    "tracker", "target", "scenario", "episode", "tracker_return", "target_return", "penalty", "el",
+    "success",
+    // What played the episode for a mixture agent (Policy::played), else empty.
+    "tracker_member", "target_member"};
 // The per-episode numbers averaged into payoff.csv, in its column order.
 constexpr const char* kCellMetrics[] = {"tracker_return", "target_return", "penalty", "el"};
 
@@ -137,9 +139,10 @@ void play_cell(const Cell& c, const std::vector<std::string>& labels, int episod
   make_dirs(c.dir);
   {
     CsvWriter w(cell_rows_path(c), kEpisodeHeader);
-    play_episodes(c.scenario, episodes, seed, [&](int ep, const Match&, const EpisodeStats& e) {
+    play_episodes(c.scenario, episodes, seed, [&](int ep, const Match& m, const EpisodeStats& e) {
       w.row() << labels[0] << labels[1] << labels[2] << ep << e.tracker_return << e.target_return
-              << e.penalty << e.length << e.success;
+              << e.penalty << e.length << e.success << m.policy(Role::kTracker).played()
+              << m.policy(Role::kTarget).played();
     });
   }
   write_file_atomic(cell_done_path(c), "done\n");

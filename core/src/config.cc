@@ -14,6 +14,7 @@
 
 #include "advat/csv.h"
 #include "advat/error.h"
+#include "advat/evaluate.h"
 #include "advat/plugin.h"
 #include "advat/registry.h"
 
@@ -104,6 +105,19 @@ std::string convert(const ParamSpec& spec, const YAML::Node& v, ParamValue& out)
       if (!scalar) return "must be " + spec.expected() + ", got " + got;
       out = text;
       break;
+    case ParamType::kNumbers: {
+      if (!v.IsSequence()) return "must be " + spec.expected() + ", got " + got;
+      std::vector<double> list;
+      for (const YAML::Node& x : v) {
+        double d;
+        if (!x.IsScalar() || !parse_double(x.Scalar(), d) || std::isnan(d))
+          return "must be " + spec.expected() + ", got " + kind_of(x) + " in the list";
+        list.push_back(d);
+      }
+      out = std::move(list);
+      const std::string complaint = spec.check(out);
+      return complaint.empty() ? "" : "must be " + complaint + ", got " + format_param_value(out);
+    }
   }
   if (spec.check(out).empty()) return "";
   if (spec.type == ParamType::kChoice)
@@ -178,32 +192,54 @@ std::vector<std::string> load_plugins(const ConfigDoc& doc, const YAML::Node& li
   return paths;
 }
 
-// Resolves one agent block: tracker: {policy: name, ...params}.
-Component resolve_agent(const ConfigDoc& doc, Role role, const WorldSpec& world_spec,
-                        const std::string& profile) {
-  const std::string path = role_name(role);
-  const YAML::Node block = doc.root()[path];
+// Resolves one agent block, tracker: {policy: name, ...params} (at `path`: "tracker", or
+// "tracker.members.1" for a member of a mixture), and its members.
+Component resolve_agent(const ConfigDoc& doc, const YAML::Node& block, const std::string& path,
+                        Role role, const WorldSpec& world_spec, const std::string& profile) {
   check_map(doc, block, path, "policy: <name> plus its parameters");
   const PolicyEntry& e = lookup(doc, Registry::global().policies, block, path, "policy");
   const bool allowed = role == Role::kTracker ? e.for_tracker : e.for_target;
+  const std::string role_path = role_name(role);
   if (!allowed) {
     std::vector<std::string> can;
     for (const auto& n : Registry::global().policies.names()) {
       const PolicyEntry& o = Registry::global().policies.get(n);
       if (role == Role::kTracker ? o.for_tracker : o.for_target) can.push_back(n);
     }
-    throw Error(fmt::format("{}policy '{}' cannot play the {}; policies that can: {}",
-                            doc.where(block["policy"], path + ".policy"), e.name, path, join(can)));
+    throw Error(fmt::format("{}{}policy '{}' cannot play the {}; policies that can: {}",
+                            doc.where(block["policy"], path + ".policy"),
+                            path == role_path ? "" : path + ": ", e.name, role_path, join(can)));
   }
   ParamSpecs specs = e.params;
   if (e.adapt_defaults) e.adapt_defaults(world_spec, specs);
   if (e.adapt_role_defaults) e.adapt_role_defaults(role, world_spec, specs);
   const std::string owner = fmt::format("{} policy '{}'", path, e.name);
-  return {e.name, resolve_params(doc, block, path, specs, owner, {"policy"}, profile)};
+  std::vector<std::string> reserved = {"policy"};
+  if (e.has_members) reserved.push_back("members");
+  Component c{e.name, resolve_params(doc, block, path, specs, owner, reserved, profile), {}};
+  if (e.has_members) {
+    const std::string members_path = child_path(path, "members");
+    const YAML::Node list = block["members"];
+    if (!list.IsDefined() || !list.IsSequence() || list.size() == 0)
+      throw Error(fmt::format("{}{} needs 'members:', a non-empty list of policy blocks, got {}",
+                              doc.where(list.IsDefined() ? list : block, members_path), owner,
+                              kind_of(list)));
+    for (size_t i = 0; i < list.size(); ++i)
+      c.members.push_back(resolve_agent(doc, list[i], child_path(members_path, std::to_string(i)),
+                                        role, world_spec, profile));
+  }
+  if (e.check) guarded(doc, block, path, owner, [&] { e.check(c.params, c.members.size()); });
+  return c;
 }
 
 YAML::Node emit_value(const ParamValue& v) {
   if (auto* d = std::get_if<double>(&v)) return YAML::Node(format_number(*d));
+  if (auto* list = std::get_if<std::vector<double>>(&v)) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (double x : *list) out.push_back(format_number(x));
+    out.SetStyle(YAML::EmitterStyle::Flow);
+    return out;
+  }
   return YAML::Node(format_param_value(v));
 }
 
@@ -482,7 +518,8 @@ Scenario resolve_scenario(const ConfigDoc& doc) {
   s.reward = {re.name, resolve_params(doc, reward, "reward", reward_specs,
                                       "reward '" + re.name + "'", {"name"}, s.profile)};
 
-  for (Role r : kRoles) s.agent[r] = resolve_agent(doc, r, s.world_spec, s.profile);
+  for (Role r : kRoles)
+    s.agent[r] = resolve_agent(doc, root[role_name(r)], role_name(r), r, s.world_spec, s.profile);
 
   s.episode = {
       "", resolve_params(doc, root["episode"], "episode", EpisodeRules::specs(s.world_spec.family),
@@ -501,6 +538,22 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 // ---------------------------------------------------------------------------------------------
 // Output
 
+namespace {
+
+YAML::Node emit_agent(const Component& c) {
+  YAML::Node agent(YAML::NodeType::Map);
+  agent["policy"] = c.name;
+  emit_params(agent, c.params, specs_of(Registry::global().policies, c.name));
+  if (!c.members.empty()) {
+    YAML::Node members(YAML::NodeType::Sequence);
+    for (const Component& m : c.members) members.push_back(emit_agent(m));
+    agent["members"] = members;
+  }
+  return agent;
+}
+
+}  // namespace
+
 YAML::Node to_yaml(const Scenario& s) {
   Registry& reg = Registry::global();
   YAML::Node root(YAML::NodeType::Map);
@@ -515,12 +568,7 @@ YAML::Node to_yaml(const Scenario& s) {
   emit_params(reward, s.reward.params, specs_of(reg.rewards, s.reward.name));
   root["reward"] = reward;
 
-  for (Role r : kRoles) {
-    YAML::Node agent(YAML::NodeType::Map);
-    agent["policy"] = s.agent[r].name;
-    emit_params(agent, s.agent[r].params, specs_of(reg.policies, s.agent[r].name));
-    root[role_name(r)] = agent;
-  }
+  for (Role r : kRoles) root[role_name(r)] = emit_agent(s.agent[r]);
 
   YAML::Node episode(YAML::NodeType::Map);
   const ParamSpecs episode_specs = EpisodeRules::specs(s.world_spec.family);
@@ -552,22 +600,34 @@ void write_resolved(const Scenario& s, const std::string& path) {
 
 namespace {
 
-std::unique_ptr<Policy> build_policy(const Scenario& s, Role role, const WorldSpec* spec) {
-  const Component& c = s.agent[role];
+// `path` names the agent in messages: "tracker", "tracker.members.1".
+std::unique_ptr<Policy> build_agent(const Component& c, Role role, const WorldSpec* spec,
+                                    const std::string& source, const std::string& path) {
   const PolicyEntry& e = Registry::global().policies.get(c.name);
+  const std::string who = path + " policy";
+  PolicyContext ctx{spec, role};
+  if (e.has_members) {
+    for (const Component& m : c.members) ctx.member_labels.push_back(agent_label(m));
+    ctx.make_member = [&c, role, spec, &source, &path](size_t i) {
+      return build_agent(c.members.at(i), role, spec, source,
+                         path + ".members." + std::to_string(i));
+    };
+  }
   std::unique_ptr<Policy> p;
   try {
-    p = e.make(c.params, PolicyContext{spec, role});
+    p = e.make(c.params, ctx);
   } catch (const Error& err) {
     // Say which agent of which scenario, unless the message already does.
-    const std::string msg = err.what(), who = std::string(role_name(role)) + " policy";
-    if (msg.find(who) != std::string::npos) throw;
-    throw Error(fmt::format("{}: {} '{}': {}", s.source, who, c.name, msg));
+    const std::string msg = err.what();
+    if (msg.find(who) != std::string::npos || msg.rfind(source + ": ", 0) == 0) throw;
+    throw Error(fmt::format("{}: {} '{}': {}", source, who, c.name, msg));
   }
-  if (!p)
-    throw Error(fmt::format("policy '{}' for the {}: its factory returned nothing", c.name,
-                            role_name(role)));
+  if (!p) throw Error(fmt::format("{} '{}': its factory returned nothing", who, c.name));
   return p;
+}
+
+std::unique_ptr<Policy> build_policy(const Scenario& s, Role role, const WorldSpec* spec) {
+  return build_agent(s.agent[role], role, spec, s.source, role_name(role));
 }
 
 }  // namespace
@@ -601,9 +661,10 @@ std::string checkpoint_policy(const std::string& checkpoint_path) {
     if (e.reads_checkpoint(checkpoint_path)) return name;
     readers.push_back(name);
   }
-  throw Error(fmt::format("{}: no registered policy reads this file (policies that play "
-                          "checkpoints: {}); load the plugin that wrote it with --plugin",
-                          checkpoint_path, readers.empty() ? "none" : join(readers)));
+  throw Error(
+      fmt::format("{}: no registered policy reads this file (policies that play "
+                  "checkpoints: {}); load the plugin that wrote it with --plugin",
+                  checkpoint_path, readers.empty() ? "none" : join(readers)));
 }
 
 std::vector<std::string> with_checkpoint_policies(std::vector<std::string> overrides) {

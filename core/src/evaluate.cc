@@ -52,8 +52,10 @@ bool play_episodes(const Scenario& s, int episodes, uint64_t seed,
 namespace {
 
 const std::vector<std::string> kEvalColumns = {
-    "scenario", "world", "map_kind",   "tracker",   "target",  "seed",          "episode",
-    "ar",       "el",    "terminated", "truncated", "success", "target_return", "penalty"};
+    "scenario", "world", "map_kind", "tracker", "target", "seed", "episode", "ar", "el",
+    "terminated", "truncated", "success", "target_return", "penalty",
+    // What played the episode for a mixture agent (Policy::played), else empty.
+    "tracker_member", "target_member"};
 
 size_t eval_column(const char* name) {
   return size_t(std::find(kEvalColumns.begin(), kEvalColumns.end(), name) - kEvalColumns.begin());
@@ -72,11 +74,15 @@ std::string file_digest(const std::string& path) {
 std::string setting_inputs(const Scenario& s, int episodes, uint64_t seed) {
   const BuildInfo build = build_info();
   YAML::Node files(YAML::NodeType::Map);
-  for (const Component* c : {&s.world, &s.reward, &s.agent.tracker, &s.agent.target, &s.episode})
-    for (const auto& [name, value] : c->params.values())
+  std::vector<const Component*> parts = {&s.world, &s.reward, &s.agent.tracker, &s.agent.target,
+                                         &s.episode};
+  for (size_t i = 0; i < parts.size(); ++i) {  // a mixture's members' files too
+    for (const Component& m : parts[i]->members) parts.push_back(&m);
+    for (const auto& [name, value] : parts[i]->params.values())
       if (const auto* path = std::get_if<std::string>(&value);
           path && !path->empty() && fs::is_regular_file(*path))
         files[*path] = file_digest(*path);
+  }
   YAML::Emitter y;
   y << YAML::BeginMap << YAML::Key << "episodes" << YAML::Value << episodes << YAML::Key << "seed"
     << YAML::Value << seed << YAML::Key << "build" << YAML::Value
@@ -107,7 +113,8 @@ bool play_setting(const Scenario& s, int episodes, uint64_t seed, const SettingD
       [&](int ep, const Match& match, const EpisodeStats& e) {
         rows.row() << label << s.world.name << match.world().map_kind() << tracker << target
                    << static_cast<long long>(seed) << ep << e.tracker_return << e.length
-                   << e.terminated << e.truncated << e.success << e.target_return << e.penalty;
+                   << e.terminated << e.truncated << e.success << e.target_return << e.penalty
+                   << match.policy(Role::kTracker).played() << match.policy(Role::kTarget).played();
       },
       [stoppable] { return stoppable && training_stop_requested(); });
   if (all) write_file_atomic(d.done(), "done\n");

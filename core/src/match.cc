@@ -53,8 +53,11 @@ void Match::reset(uint64_t episode_seed) {
   rng_.tracker.reseed(derive_seed(episode_seed, 1));
   rng_.target.reseed(derive_seed(episode_seed, 2));
   world_->reset(world_rng_);
-  tracker_->reset();
-  target_->reset();
+  // Streams 3 and 4: once-per-episode choices of each role's policy (a mixture's member).
+  for (Role r : kRoles) {
+    Rng episode_rng(derive_seed(episode_seed, 3 + uint64_t(index(r))));
+    policy(r).start_episode(episode_rng);
+  }
   t_ = 0;
   last_ = Transition{};
   last_.relation = world_->relation();

@@ -21,6 +21,8 @@ const char* param_type_name(ParamType t) {
       return "string";
     case ParamType::kChoice:
       return "choice";
+    case ParamType::kNumbers:
+      return "numbers";
   }
   return "?";
 }
@@ -29,6 +31,11 @@ std::string format_param_value(const ParamValue& v) {
   if (auto* i = std::get_if<int64_t>(&v)) return std::to_string(*i);
   if (auto* d = std::get_if<double>(&v)) return format_number(*d);
   if (auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (auto* list = std::get_if<std::vector<double>>(&v)) {
+    std::vector<std::string> parts;
+    for (double x : *list) parts.push_back(format_number(x));
+    return fmt::format("[{}]", fmt::join(parts, ", "));
+  }
   return std::get<std::string>(v);
 }
 
@@ -60,6 +67,17 @@ ParamSpec ParamSpec::Choice(std::string name, std::string def, std::vector<std::
           {}};
 }
 
+ParamSpec ParamSpec::Numbers(std::string name, double min, double max, std::string help) {
+  return {std::move(name),
+          ParamType::kNumbers,
+          std::vector<double>{},
+          min,
+          max,
+          {},
+          std::move(help),
+          {}};
+}
+
 ParamSpec& ParamSpec::profile(const std::string& profile_name, ParamValue value) {
   profile_defaults[profile_name] = std::move(value);
   return *this;
@@ -82,6 +100,8 @@ std::string ParamSpec::expected() const {
       return "a string";
     case ParamType::kChoice:
       return "one of " + fmt::format("{}", fmt::join(choices, ", "));
+    case ParamType::kNumbers:
+      return fmt::format("a list of numbers in [{}, {}]", format_number(min), format_number(max));
   }
   return "?";
 }
@@ -114,6 +134,13 @@ std::string ParamSpec::check(const ParamValue& v) const {
       for (const auto& c : choices)
         if (c == *s) return "";
       return expected() + did_you_mean(*s, choices);
+    }
+    case ParamType::kNumbers: {
+      auto* list = std::get_if<std::vector<double>>(&v);
+      if (!list) return expected();
+      for (double d : *list)
+        if (!std::isfinite(d) || d < min || d > max) return expected();
+      return "";
     }
   }
   return "?";
@@ -175,6 +202,11 @@ bool Params::get_bool(const std::string& name) const {
 const std::string& Params::get_string(const std::string& name) const {
   if (auto* s = std::get_if<std::string>(&find(name))) return *s;
   throw Error(fmt::format("{}: parameter '{}' is not a string", owner_, name));
+}
+
+const std::vector<double>& Params::get_numbers(const std::string& name) const {
+  if (auto* list = std::get_if<std::vector<double>>(&find(name))) return *list;
+  throw Error(fmt::format("{}: parameter '{}' is not a list of numbers", owner_, name));
 }
 
 }  // namespace advat

@@ -29,6 +29,9 @@ namespace advat {
 struct Component {
   std::string name;  // registry name
   Params params;     // every declared parameter, defaults filled in
+  // A policy made of policies (PolicyEntry::has_members, e.g. a mixture): its `members:`,
+  // each resolved as an agent block of the same role.
+  std::vector<Component> members = {};
 };
 
 struct Scenario {

@@ -61,7 +61,8 @@ class Match {
         std::unique_ptr<Policy> tracker, std::unique_ptr<Policy> target, EpisodeRules rules);
 
   // Starts an episode. The world, tracker and target draw from separate streams derived from
-  // episode_seed, so one agent's randomness never shifts another's.
+  // episode_seed, so one agent's randomness never shifts another's; each policy's
+  // once-per-episode choices (Policy::start_episode) from yet another.
   void reset(uint64_t episode_seed);
   // Plays one step with the scenario's policies choosing; call only while !done().
   const Transition& step();
@@ -84,6 +85,7 @@ class Match {
   const EpisodeStats& stats() const { return stats_; }
   const Transition& last() const { return last_; }
   Policy& policy(Role r) { return r == Role::kTracker ? *tracker_ : *target_; }
+  const Policy& policy(Role r) const { return r == Role::kTracker ? *tracker_ : *target_; }
   // The observation the agent will act on in the next step.
   const float* observation(Role r) const { return obs_[r].data(); }
 

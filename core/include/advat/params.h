@@ -11,9 +11,10 @@
 
 namespace advat {
 
-using ParamValue = std::variant<int64_t, double, bool, std::string>;
+// kNumbers holds a list of numbers (a mixture's weights), each within [min, max].
+using ParamValue = std::variant<int64_t, double, bool, std::string, std::vector<double>>;
 
-enum class ParamType { kInt, kDouble, kBool, kString, kChoice };
+enum class ParamType { kInt, kDouble, kBool, kString, kChoice, kNumbers };
 
 const char* param_type_name(ParamType t);
 std::string format_param_value(const ParamValue& v);
@@ -35,6 +36,8 @@ struct ParamSpec {
   static ParamSpec String(std::string name, std::string def, std::string help);
   static ParamSpec Choice(std::string name, std::string def, std::vector<std::string> choices,
                           std::string help);
+  // A list of numbers, each in [min, max]; the default is the empty list.
+  static ParamSpec Numbers(std::string name, double min, double max, std::string help);
 
   // Declares the default under `profile_name`; returns *this so declarations chain.
   ParamSpec& profile(const std::string& profile_name, ParamValue value);
@@ -75,6 +78,7 @@ class Params {
   double get_double(const std::string& name) const;  // also accepts an int value
   bool get_bool(const std::string& name) const;
   const std::string& get_string(const std::string& name) const;  // kString and kChoice
+  const std::vector<double>& get_numbers(const std::string& name) const;
 
   const std::map<std::string, ParamValue>& values() const { return values_; }
   const std::string& owner() const { return owner_; }

@@ -15,8 +15,9 @@
 namespace advat {
 
 // Bump whenever a public header changes in a way that breaks binary compatibility.
-// v2: PluginInfo carries learner_entry_size.
-inline constexpr uint32_t kPluginApiVersion = 2;
+// v2: PluginInfo carries learner_entry_size. v3: Policy::start_episode and played(),
+// policies with members (PolicyEntry::has_members, PolicyContext::make_member).
+inline constexpr uint32_t kPluginApiVersion = 3;
 
 struct PluginInfo {
   uint32_t api_version;

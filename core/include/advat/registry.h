@@ -47,6 +47,14 @@ struct PolicyEntry {
   // tracker.checkpoint=PATH`, the test phase of `advat train` and `advat experiment` find
   // the policy for a checkpoint this way, so they work for every learner.
   std::function<bool(const std::string& path)> reads_checkpoint;
+  // Optional, for a policy made of policies (a mixture): its block has `members:`, a
+  // non-empty list of agent blocks, each resolved like the same role's block, and make()
+  // builds them with PolicyContext::make_member.
+  bool has_members = false;
+  // Optional: checks the resolved parameters (and the number of members) as the scenario is
+  // read, so that a bad combination is reported at the block's file:line. Throws
+  // advat::Error saying what is wrong.
+  std::function<void(const Params&, size_t members)> check;
 };
 
 struct LearnerEntry {
