@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -14,9 +15,11 @@ namespace advat::testing {
 
 // The backticked names in the first cell of each row of the first table under the heading
 // "## <file>..." (or "### <file>..."), in order. A name with "<...>" in it
-// (`ar_mean_<run>`) is a pattern.
+// (`ar_mean_<run>`) is a pattern. With `optional_only`, only the names of rows whose first
+// cell also says "(optional)": columns a writer adds only in some runs.
 inline std::vector<std::string> documented_columns(const std::string& file,
-                                                   const std::string& doc = "docs/csv.md") {
+                                                   const std::string& doc = "docs/csv.md",
+                                                   bool optional_only = false) {
   std::ifstream in(doc);
   std::string line;
   bool in_section = false, in_table = false;
@@ -26,8 +29,8 @@ inline std::vector<std::string> documented_columns(const std::string& file,
     if (line.rfind("##", 0) == 0) {
       if (in_section) break;
       const size_t title = line.find_first_not_of('#');
-      in_section = title != std::string::npos && line.compare(title, file.size() + 1,
-                                                              " " + file) == 0;
+      in_section =
+          title != std::string::npos && line.compare(title, file.size() + 1, " " + file) == 0;
       continue;
     }
     if (!in_section) continue;
@@ -41,6 +44,7 @@ inline std::vector<std::string> documented_columns(const std::string& file,
       continue;
     }
     const std::string first = line.substr(1, line.find('|', 1) - 1);
+    if (optional_only && first.find("(optional)") == std::string::npos) continue;
     for (std::sregex_iterator it(first.begin(), first.end(), name), end; it != end; ++it)
       columns.push_back((*it)[1]);
   }
@@ -64,11 +68,16 @@ inline bool matches_documented(const std::string& column, const std::string& doc
 }
 
 // Every column of `header` is documented for `file`, and, where the document names exact
-// columns, in the document's order and all of them.
+// columns, in the document's order and all of them but the optional ones it lacks.
 inline void expect_documented_header(const std::string& file,
                                      const std::vector<std::string>& header,
                                      const std::string& doc_file = "docs/csv.md") {
-  const std::vector<std::string> doc = documented_columns(file, doc_file);
+  const std::vector<std::string> optional = documented_columns(file, doc_file, true);
+  std::vector<std::string> doc;
+  for (const auto& d : documented_columns(file, doc_file))
+    if (std::find(optional.begin(), optional.end(), d) == optional.end() ||
+        std::find(header.begin(), header.end(), d) != header.end())
+      doc.push_back(d);
   ASSERT_FALSE(doc.empty()) << doc_file << " has no column table under '## " << file << "'";
   bool patterns = false;
   for (const auto& d : doc) patterns |= d.find('<') != std::string::npos;

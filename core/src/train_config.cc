@@ -5,6 +5,7 @@
 #include <map>
 
 #include "advat/build.h"
+#include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/learner.h"
 #include "advat/registry.h"
@@ -49,6 +50,17 @@ ParamSpecs learner_common_params() {
       ParamSpec::Double("progress_seconds", 2, 0.05, 3600, "seconds between progress lines"),
       ParamSpec::Int("snapshot_every", 0, 0, int64_t(1) << 50,
                      "keep the weights every N global updates in RUN/snapshots/; 0: off"),
+  };
+}
+
+ParamSpecs learner_opponent_pool_params() {
+  return {
+      ParamSpec::Int("size", 8, 1, 100000, "frozen snapshots kept in the pool"),
+      ParamSpec::Int("every", 1000, 1, int64_t(1) << 50,
+                     "global updates between snapshots entering the pool"),
+      ParamSpec::Double("latest_share", 0.5, 0, 1,
+                        "share of episodes against the opponent's live weights; the others "
+                        "meet a pool snapshot"),
   };
 }
 
@@ -98,7 +110,15 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   ParamSpecs learner_specs = learner_common_params();
   for (const auto& spec : learners.get(run.learner_name).params) learner_specs.push_back(spec);
   run.learner = resolve_params(doc, learner, "learner", learner_specs,
-                               "learner '" + run.learner_name + "'", {"name"});
+                               "learner '" + run.learner_name + "'", {"name", "opponent_pool"});
+  const YAML::Node pool = learner["opponent_pool"];
+  if (pool.IsDefined() && !pool.IsNull()) {
+    const Params p = resolve_params(doc, pool, "learner.opponent_pool",
+                                    learner_opponent_pool_params(), "learner.opponent_pool", {});
+    run.opponent_pool.size = int(p.get_int("size"));
+    run.opponent_pool.every = p.get_int("every");
+    run.opponent_pool.latest_share = p.get_double("latest_share");
+  }
   run.workers = int(run.learner.get_int("workers"));
   run.global_updates = run.learner.get_int("global_updates");
   run.seed = uint64_t(run.learner.get_int("seed"));
@@ -157,6 +177,13 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   r["scenario_source"] = run.train.source;
   r["learner"]["name"] = run.learner_name;
   for (const auto& [k, val] : run.learner.values()) r["learner"][k] = format_param_value(val);
+  if (run.opponent_pool.on()) {  // absent stays absent: the resolved config of a run without
+    YAML::Node pool_node;        // a pool is what it was before pools existed
+    pool_node["size"] = run.opponent_pool.size;
+    pool_node["every"] = run.opponent_pool.every;
+    pool_node["latest_share"] = format_number(run.opponent_pool.latest_share);
+    r["learner"]["opponent_pool"] = pool_node;
+  }
   r["validation"]["scenario"] = to_yaml(run.validation);
   r["validation"]["scenario_source"] = run.validation.source;
   r["validation"]["episodes"] = run.validation_episodes;

@@ -4,10 +4,12 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cinttypes>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
+#include <utility>
 
 #include "advat/error.h"
 #include "advat/rng.h"
@@ -34,7 +36,7 @@ double mean_or_nan(const RunningStat& s) { return s.count() ? s.mean() : NAN; }
 
 }  // namespace
 
-const std::vector<std::string>& metrics_columns() {
+std::vector<std::string> metrics_columns(bool opponent_pool) {
   static const std::vector<std::string> columns = [] {
     std::vector<std::string> c = {"global_updates",       "env_steps",           "wall_seconds",
                                   "train_tracker_return", "train_target_return", "train_episodes",
@@ -45,15 +47,26 @@ const std::vector<std::string>& metrics_columns() {
     c.insert(c.end(), {"physics_warnings", "best"});
     return c;
   }();
-  return columns;
+  if (!opponent_pool) return columns;
+  std::vector<std::string> with_pool = columns;
+  with_pool.push_back("pool_episodes");
+  return with_pool;
 }
 
 std::unique_ptr<Policy> TrainingSnapshot::target_policy() const {
   throw Error("this learner's snapshots hold no learned target to validate");
 }
 
+std::unique_ptr<Policy> TrainingSnapshot::opponent_policy(Role role) const {
+  return role == Role::kTracker ? tracker_policy() : target_policy();
+}
+
 std::string snapshot_path(const std::string& out_dir, int64_t update) {
   return (fs::path(out_dir) / "snapshots" / fmt::format("u{:010d}.ckpt", update)).string();
+}
+
+std::string pool_path(const std::string& out_dir, int64_t update) {
+  return (fs::path(out_dir) / "pool" / fmt::format("u{:010d}.ckpt", update)).string();
 }
 
 TrainingSession::TrainingSession(const TrainRun& run, SnapshotFn snapshot, Role validated)
@@ -78,15 +91,88 @@ void TrainingSession::add_statistic(const std::string& column, double value) {
   statistics_[column].add(value);
 }
 
-void TrainingSession::finish_update(int64_t update, const EpisodeStats* finished_episode) {
+void TrainingSession::use_opponent_pool(LoadFn load, PerRole<bool> learns) {
+  if (!run_.opponent_pool.on()) return;
+  if (!learns.tracker || !learns.target)
+    throw Error(fmt::format(
+        "{}: learner.opponent_pool needs both agents learning (it holds past selves of a "
+        "learning opponent), but the {} does not learn",
+        run_.train.source, learns.tracker ? "target" : "tracker"));
+  load_ = std::move(load);
+}
+
+void TrainingSession::finish_update(int64_t update, const EpisodeStats* finished_episode,
+                                    bool met_pool) {
   if (finished_episode) {
     std::lock_guard<std::mutex> lock(stats_mutex_);
     train_tracker_return_.add(finished_episode->tracker_return);
     train_target_return_.add(finished_episode->target_return);
+    if (met_pool) ++pool_episodes_;
   }
   const int64_t every = run_.validation_every;
   if ((every > 0 && update % every == 0) || update == run_.global_updates) validate(update);
   if (run_.snapshot_every > 0 && update % run_.snapshot_every == 0) keep_snapshot(update);
+  if (load_ && update % run_.opponent_pool.every == 0) add_to_pool(update);
+}
+
+// Under the validation lock, as keep_snapshot. The pool holds what was read back from the
+// file, so a run and its resumed continuation draw from the same kind of entry.
+void TrainingSession::add_to_pool(int64_t update) {
+  std::lock_guard<std::mutex> lock(validation_mutex_);
+  const std::string path = pool_path(run_.out_dir, update);
+  snapshot_()->save(path, progress_at(update));
+  std::shared_ptr<const TrainingSnapshot> entry = load_(path);
+  std::lock_guard<std::mutex> pool_lock(pool_mutex_);
+  pool_.emplace_back(update, std::move(entry));
+  while (int(pool_.size()) > run_.opponent_pool.size) {
+    std::error_code ec;
+    fs::remove(pool_path(run_.out_dir, pool_.front().first), ec);
+    pool_.erase(pool_.begin());
+  }
+}
+
+// The pool of a fresh run starts empty; a resumed run's is the newest files up to the update
+// it resumes from (a file after it was written after last.ckpt, by the stopped sitting).
+void TrainingSession::load_pool() {
+  const fs::path dir = fs::path(run_.out_dir) / "pool";
+  std::error_code ec;
+  if (!run_.resume) fs::remove_all(dir, ec);
+  fs::create_directories(dir, ec);
+  if (ec) throw Error(fmt::format("{}: cannot create directory: {}", dir.string(), ec.message()));
+  if (!run_.resume) return;
+  std::vector<std::pair<int64_t, std::string>> files;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    const std::string name = f.path().filename().string();
+    int64_t update = 0;
+    if (std::sscanf(name.c_str(), "u%10" SCNd64 ".ckpt", &update) != 1) continue;
+    if (update <= start_.global_updates && update % run_.opponent_pool.every == 0)
+      files.emplace_back(update, f.path().string());
+    else
+      fs::remove(f.path(), ec);
+  }
+  std::sort(files.begin(), files.end());
+  const size_t keep = size_t(run_.opponent_pool.size);
+  for (size_t i = 0; i < files.size(); ++i) {
+    if (i + keep < files.size())
+      fs::remove(files[i].second, ec);
+    else
+      pool_.emplace_back(files[i].first, load_(files[i].second));
+  }
+}
+
+PoolOpponent TrainingSession::draw_opponent(uint64_t episode_seed) {
+  PoolOpponent out;
+  if (!load_) return out;
+  Rng rng(derive_seed(episode_seed, kPoolDrawStream));
+  std::shared_ptr<const TrainingSnapshot> snap;
+  {
+    std::lock_guard<std::mutex> lock(pool_mutex_);
+    if (pool_.empty() || rng.uniform01() < run_.opponent_pool.latest_share) return out;
+    out.role = rng.bernoulli(0.5) ? Role::kTracker : Role::kTarget;
+    snap = pool_[rng.uniform_int(uint64_t(pool_.size()))].second;
+  }
+  out.policy = snap->opponent_policy(out.role);
+  return out;
 }
 
 // Under the validation lock, as validation takes its snapshot, so that a snapshot and a
@@ -149,11 +235,13 @@ void TrainingSession::validate(int64_t update) {
 
   RunningStat tracker_return, target_return;
   std::map<std::string, RunningStat> statistics;
+  int64_t pool_episodes = 0;
   {
     std::lock_guard<std::mutex> s(stats_mutex_);
     std::swap(tracker_return, train_tracker_return_);
     std::swap(target_return, train_target_return_);
     std::swap(statistics, statistics_);
+    pool_episodes = std::exchange(pool_episodes_, 0);  // counted with the same episodes
   }
   const std::map<std::string, double> values = {
       {"global_updates", double(update)},
@@ -170,10 +258,14 @@ void TrainingSession::validate(int64_t update) {
       {"physics_warnings", double(physics_warnings_.exchange(0))},
       {"best", best ? 1.0 : 0.0},
   };
+  std::map<std::string, double> pool_values;
+  if (load_) pool_values["pool_episodes"] = double(pool_episodes);
   std::vector<std::string> row;
-  for (const std::string& column : metrics_columns()) {
+  for (const std::string& column : metrics_columns(load_ != nullptr)) {
     if (auto it = values.find(column); it != values.end()) {
       row.push_back(format_number(it->second));
+    } else if (auto p = pool_values.find(column); p != pool_values.end()) {
+      row.push_back(format_number(p->second));
     } else {
       auto st = statistics.find(column);
       row.push_back(format_number(st == statistics.end() ? NAN : mean_or_nan(st->second)));
@@ -205,7 +297,8 @@ void TrainingSession::progress_line(bool final) {
 
 void TrainingSession::run_workers(const std::function<void(int)>& worker) {
   const std::string metrics_path = (fs::path(run_.out_dir) / "metrics.csv").string();
-  metrics_ = std::make_unique<CsvWriter>(metrics_path, metrics_columns(), run_.resume);
+  metrics_ =
+      std::make_unique<CsvWriter>(metrics_path, metrics_columns(load_ != nullptr), run_.resume);
   if (run_.resume) {
     const auto rows = read_csv(metrics_path);
     if (rows.size() > 1) last_validated_ = std::stoll(rows.back()[0]);
@@ -219,6 +312,7 @@ void TrainingSession::run_workers(const std::function<void(int)>& worker) {
       throw Error(
           fmt::format("{}/snapshots: cannot create directory: {}", run_.out_dir, ec.message()));
   }
+  if (load_) load_pool();
   tty_ = ::isatty(2);
   started_ = Clock::now();
   const int64_t budget = run_.global_updates;

@@ -1,5 +1,6 @@
 // The A3C learner end to end on the 2D grid: shared Adam, checkpoints (round trip and every
 // kind of damage), determinism of a 1-worker training, divergence handling, resume.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,11 +10,13 @@
 
 #include "a3c/checkpoint.h"
 #include "a3c/shared_adam.h"
+#include "advat/build.h"
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/learner.h"
 #include "advat/registry.h"
+#include "csv_docs.h"
 
 namespace advat::a3c {
 namespace {
@@ -413,6 +416,117 @@ TEST_F(FrozenTrackerTraining, NeedsValidationAgainstTheFrozenTracker) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("nothing to train"), std::string::npos) << e.what();
   }
+}
+
+// Without learner.opponent_pool a training is what it was before pools existed: this run's
+// metrics were recorded by the build before them (commit 66554bb, x86-64-v4), with
+// write_config(dir, "{policy: a3c}", 60) and the wall-clock column dropped.
+TEST(A3cTraining, WithoutAPoolMetricsAreThoseOfTheBuildBeforePools) {
+  if (std::string(build_info().isa) != "x86-64-v4")
+    GTEST_SKIP() << "the recorded metrics are of an x86-64-v4 build; this one is "
+                 << build_info().isa;
+  auto dir = temp_dir("prepool");
+  train_into(write_config(dir, "{policy: a3c}", 60), dir / "a");
+  EXPECT_EQ(metrics_without_time(dir / "a"),
+            read_csv("plugins/a3c/testdata/advat_seed7_u60_metrics.csv"));
+  EXPECT_FALSE(fs::exists(dir / "a" / "pool"));
+  fs::remove_all(dir);
+}
+
+std::string pool_override(int size, int every, double latest_share) {
+  return fmt::format("learner.opponent_pool={{size: {}, every: {}, latest_share: {}}}", size, every,
+                     latest_share);
+}
+
+int64_t sum_from(const std::vector<double>& v, size_t from) {
+  double s = 0;
+  for (size_t i = from; i < v.size(); ++i) s += v[i];
+  return int64_t(s);
+}
+
+// Pool files of a run directory, sorted.
+std::vector<std::string> pool_files(const fs::path& run) {
+  std::vector<std::string> out;
+  for (const auto& f : fs::directory_iterator(run / "pool")) out.push_back(f.path().filename());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(OpponentPool, EpisodesMeetPoolSnapshotsInTheShareAsked) {
+  auto dir = temp_dir("pool_share");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 300);
+  // latest_share 0: every episode that starts once the pool has a snapshot meets one. The
+  // first snapshot enters at update 20, after the first row.
+  train_into(cfg, dir / "all", false, {pool_override(2, 20, 0)});
+  const auto pool = metrics_column(dir / "all", "pool_episodes");
+  const auto episodes = metrics_column(dir / "all", "train_episodes");
+  ASSERT_EQ(pool.size(), 15u);
+  EXPECT_EQ(pool[0], 0);
+  for (size_t i = 2; i < pool.size(); ++i) EXPECT_EQ(pool[i], episodes[i]) << "row " << i;
+  EXPECT_EQ(pool_files(dir / "all"),
+            (std::vector<std::string>{"u0000000280.ckpt", "u0000000300.ckpt"}));
+  advat::testing::expect_documented_header("metrics.csv",
+                                           read_csv((dir / "all" / "metrics.csv").string())[0]);
+
+  // latest_share 0.5: about half, counted over the rows whose episodes all began after the
+  // pool had a snapshot.
+  train_into(cfg, dir / "half", false, {pool_override(3, 20, 0.5)});
+  const int64_t met = sum_from(metrics_column(dir / "half", "pool_episodes"), 2),
+                all = sum_from(metrics_column(dir / "half", "train_episodes"), 2);
+  ASSERT_GT(all, 60);
+  EXPECT_GT(double(met) / double(all), 0.3) << met << " of " << all;
+  EXPECT_LT(double(met) / double(all), 0.7) << met << " of " << all;
+
+  // latest_share 1: never a snapshot, and the run is the run without a pool.
+  train_into(cfg, dir / "live", false, {pool_override(3, 20, 1)});
+  train_into(cfg, dir / "none");
+  for (double x : metrics_column(dir / "live", "pool_episodes")) EXPECT_EQ(x, 0);
+  auto live = metrics_without_time(dir / "live");
+  for (auto& row : live) row.pop_back();  // pool_episodes
+  EXPECT_EQ(live, metrics_without_time(dir / "none"));
+  fs::remove_all(dir);
+}
+
+TEST(OpponentPool, ResumedRunHasItsPoolAgain) {
+  auto dir = temp_dir("pool_resume");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 60);
+  train_into(cfg, dir / "run", false, {pool_override(8, 20, 0)});
+  train_into(cfg, dir / "run", true, {pool_override(8, 20, 0), "learner.global_updates=120"});
+  const auto pool = metrics_column(dir / "run", "pool_episodes");
+  const auto episodes = metrics_column(dir / "run", "train_episodes");
+  ASSERT_EQ(pool.size(), 6u);
+  // Every episode after the resume starts with the pool of updates 20-60 loaded.
+  for (size_t i = 3; i < pool.size(); ++i) {
+    EXPECT_GT(episodes[i], 0) << "row " << i;
+    EXPECT_EQ(pool[i], episodes[i]) << "row " << i;
+  }
+  EXPECT_EQ(pool_files(dir / "run").size(), 6u);
+  EXPECT_EQ(load_checkpoint((dir / "run" / "last.ckpt").string()).global_updates, 120);
+  fs::remove_all(dir);
+}
+
+TEST(OpponentPool, ErrorsAreOneLine) {
+  auto dir = temp_dir("pool_errors");
+  auto message = [&](const std::string& target, const std::string& pool) -> std::string {
+    try {
+      train_into(write_config(dir, target, 20), dir / "run", false, {pool});
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "(no error)";
+  };
+  std::string m = message("{policy: navigator}", pool_override(2, 10, 0.5));
+  EXPECT_NE(m.find("learner.opponent_pool needs both agents learning"), std::string::npos) << m;
+  EXPECT_NE(m.find("the target does not learn"), std::string::npos) << m;
+  m = message("{policy: a3c}", "learner.opponent_pool={size: 0}");
+  EXPECT_NE(m.find("command line 'learner.opponent_pool={size: 0}'"), std::string::npos) << m;
+  EXPECT_NE(m.find("key 'size' must be an integer in [1,"), std::string::npos) << m;
+  m = message("{policy: a3c}", "learner.opponent_pool={sise: 3}");
+  EXPECT_NE(m.find("unknown key 'sise'"), std::string::npos) << m;
+  m = message("{policy: a3c}", "learner.opponent_pool={latest_share: 1.5}");
+  EXPECT_NE(m.find("key 'latest_share' must be a number in [0, 1]"), std::string::npos) << m;
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  fs::remove_all(dir);
 }
 
 // `profile=code` on a training's command line reaches its validation and test scenarios too.

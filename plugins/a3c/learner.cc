@@ -91,6 +91,8 @@ class A3cSnapshot : public TrainingSnapshot {
       : c_(std::move(c)), nets_(std::move(nets)) {}
   std::unique_ptr<Policy> tracker_policy() const override { return policy(Role::kTracker); }
   std::unique_ptr<Policy> target_policy() const override { return policy(Role::kTarget); }
+  // Sampling, as the agent played while it learned.
+  std::unique_ptr<Policy> opponent_policy(Role r) const override { return policy(r, false); }
   void save(const std::string& path, const TrainingProgress& p) const override {
     Checkpoint c = c_;
     c.global_updates = p.global_updates;
@@ -102,11 +104,11 @@ class A3cSnapshot : public TrainingSnapshot {
   }
 
  private:
-  std::unique_ptr<Policy> policy(Role r) const {
+  std::unique_ptr<Policy> policy(Role r, bool greedy = true) const {
     const AgentCheckpoint* a = c_.find(role_name(r));
     if (!a)
       throw Error(fmt::format("this run's {} does not learn; it has no snapshot", role_name(r)));
-    return std::make_unique<NetPolicy>(nets_[r], a->params, true);
+    return std::make_unique<NetPolicy>(nets_[r], a->params, greedy);
   }
 
   Checkpoint c_;
@@ -125,6 +127,7 @@ class A3cLearner : public Learner {
   bool update_agent(TrainingSession& session, WorkerAgent& wa, bool done, const Match& match, int w,
                     int64_t update);
   std::unique_ptr<TrainingSnapshot> snapshot() const;
+  std::unique_ptr<TrainingSnapshot> load_pool_entry(const std::string& path) const;
 
   const TrainRun* run_ = nullptr;
   LearnerConfig cfg_;
@@ -234,6 +237,24 @@ std::unique_ptr<TrainingSnapshot> A3cLearner::snapshot() const {
                                                         target_ ? target_->net : nullptr});
 }
 
+// An opponent-pool snapshot read back: only the weights (the pool plays them, never
+// resumes their training), checked against this run's networks.
+std::unique_ptr<TrainingSnapshot> A3cLearner::load_pool_entry(const std::string& path) const {
+  Checkpoint c = load_checkpoint(path);
+  for (const auto& a : agents_) {
+    AgentCheckpoint* ac = nullptr;
+    for (auto& x : c.agents)
+      if (x.role == role_name(a->setup.role)) ac = &x;
+    if (!ac || ac->params.size() != a->shared->params.size())
+      throw Error(
+          fmt::format("{}: does not match this run's {} network", path, role_name(a->setup.role)));
+    FloatVec().swap(ac->m), FloatVec().swap(ac->v), FloatVec().swap(ac->vmax);
+  }
+  return std::make_unique<A3cSnapshot>(
+      std::move(c), PerRole<std::shared_ptr<const Net>>{tracker_ ? tracker_->net : nullptr,
+                                                        target_ ? target_->net : nullptr});
+}
+
 // One agent's A3C update from the rollout its policy just recorded. Returns false (after
 // session.fail()) on a non-finite loss or gradient.
 bool A3cLearner::update_agent(TrainingSession& session, WorkerAgent& wa, bool done,
@@ -285,6 +306,7 @@ bool A3cLearner::update_agent(TrainingSession& session, WorkerAgent& wa, bool do
 void A3cLearner::worker_loop(TrainingSession& session, int w) {
   std::vector<WorkerAgent> was;
   PerRole<std::unique_ptr<Policy>> policies;
+  PerRole<SeatPolicy*> seats;  // with an opponent pool: where a snapshot may sit
   for (auto& a : agents_) {
     WorkerAgent wa;
     wa.agent = a.get();
@@ -295,16 +317,30 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
     // The local weights' buffer stays put when wa moves, so the policy may point at it.
     auto p = std::make_unique<LearningPolicy>(a->net, wa.local.data(), cfg_.rollout_steps);
     wa.policy = p.get();
-    policies[a->setup.role] = std::move(p);
+    const Role r = a->setup.role;
+    if (run_->opponent_pool.on()) {
+      auto seat = std::make_unique<SeatPolicy>(std::move(p));
+      seats[r] = seat.get();
+      policies[r] = std::move(seat);
+    } else {
+      policies[r] = std::move(p);
+    }
     was.push_back(std::move(wa));
   }
   auto match = make_match(run_->train, std::move(policies));
 
   uint64_t episode = 0;
   const uint64_t resume_round = uint64_t(start_updates_);
+  bool met_pool = false;  // this episode, one agent is a pool snapshot (and does not learn)
   auto next_episode = [&] {
-    match->reset(
-        derive_seed(run_->seed, kWorkerStream, uint64_t(w) * 1000003 + resume_round, episode++));
+    const uint64_t seed =
+        derive_seed(run_->seed, kWorkerStream, uint64_t(w) * 1000003 + resume_round, episode++);
+    if (run_->opponent_pool.on()) {
+      PoolOpponent o = session.draw_opponent(seed);
+      met_pool = o.policy != nullptr;
+      for (Role r : kRoles) seats[r]->seat(r == o.role ? std::move(o.policy) : nullptr);
+    }
+    match->reset(seed);
   };
   next_episode();
   int64_t physics_warnings = 0;  // of this worker's world, counted into metrics.csv
@@ -333,11 +369,12 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
     for (auto& wa : was)
       if (!update_agent(session, wa, done, *match, w, update)) return;
     EpisodeStats finished;
+    const bool finished_met_pool = done && met_pool;
     if (done) {
       finished = match->stats();
       next_episode();
     }
-    session.finish_update(update, done ? &finished : nullptr);
+    session.finish_update(update, done ? &finished : nullptr, finished_met_pool);
   }
 }
 
@@ -357,6 +394,8 @@ void A3cLearner::train(const TrainRun& run) {
   TrainingSession session(
       run, [this] { return snapshot(); }, validated);
   session.resume_from(progress);
+  session.use_opponent_pool([this](const std::string& path) { return load_pool_entry(path); },
+                            {tracker_ != nullptr, target_ != nullptr});
   session.run_workers([this, &session](int w) { worker_loop(session, w); });
 }
 

@@ -14,6 +14,16 @@
 
 namespace advat {
 
+// learner.opponent_pool: a learning agent meets, in a share of its episodes, a frozen earlier
+// snapshot of its learning opponent instead of the opponent's live weights (AD-VAT's two
+// learners then face past selves too, against cycling). Off when `size` is 0 (absent).
+struct OpponentPoolConfig {
+  int size = 0;               // snapshots kept (the oldest leaves first)
+  int64_t every = 1000;       // global updates between snapshots entering the pool
+  double latest_share = 0.5;  // share of episodes against the live weights
+  bool on() const { return size > 0; }
+};
+
 struct TrainRun {
   std::string config_path;  // the training config as given
   Scenario train;           // where the agents learn
@@ -32,6 +42,7 @@ struct TrainRun {
   uint64_t seed = 1;
   double progress_seconds = 2;
   int64_t snapshot_every = 0;  // global updates between RUN/snapshots/ checkpoints; 0: none
+  OpponentPoolConfig opponent_pool;
   std::string out_dir;
   bool resume = false;  // continue from out_dir's last checkpoint
   // After training: the best tracker is evaluated in these scenarios (their trackers are
@@ -45,9 +56,10 @@ struct TrainRun {
 
 // The `learner:` parameters every learner has, declared by the core so that `--workers`,
 // `--budget` and the seeds of sweeps mean the same for every learner: workers,
-// global_updates, seed, progress_seconds, snapshot_every. A learner entry declares only its
-// own.
+// global_updates, seed, progress_seconds, snapshot_every; and the map `opponent_pool`
+// (learner_opponent_pool_params()). A learner entry declares only its own.
 ParamSpecs learner_common_params();
+ParamSpecs learner_opponent_pool_params();
 
 class Learner {
  public:

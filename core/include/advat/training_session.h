@@ -32,8 +32,9 @@ struct TrainingProgress {
 
 // metrics.csv, one row per validation: the columns, declared once. A learner fills the
 // learner-statistics columns by name (TrainingSession::add_statistic); the others are the
-// session's. docs/csv.md documents them and a test checks that the two agree.
-const std::vector<std::string>& metrics_columns();
+// session's. docs/csv.md documents them and a test checks that the two agree. A run with an
+// opponent pool has one more, pool_episodes (so a run without one writes what it always did).
+std::vector<std::string> metrics_columns(bool opponent_pool = false);
 
 // The learner's weights at one moment: validated, then saved as best/last checkpoint, so a
 // checkpoint always holds exactly the weights its validation row describes.
@@ -47,6 +48,33 @@ class TrainingSnapshot {
   virtual std::unique_ptr<Policy> target_policy() const;
   // Writes the learner's checkpoint (weights, optimiser state, progress) atomically.
   virtual void save(const std::string& path, const TrainingProgress& progress) const = 0;
+  // The agent of `role` as a frozen opponent in training (learner.opponent_pool): acting as
+  // it did while it learned (sampling, not greedy). By default the greedy policy.
+  virtual std::unique_ptr<Policy> opponent_policy(Role role) const;
+};
+
+// A learning agent's seat in a worker's match: its live policy, or, for an episode the
+// opponent pool gives it, a frozen snapshot in its place (TrainingSession::draw_opponent).
+class SeatPolicy : public Policy {
+ public:
+  explicit SeatPolicy(std::unique_ptr<Policy> live) : live_(std::move(live)) {}
+  // Null: the live policy plays from the next episode on.
+  void seat(std::unique_ptr<Policy> frozen) { frozen_ = std::move(frozen); }
+  bool frozen() const { return frozen_ != nullptr; }
+  void start_episode(Rng& episode_rng) override { current().start_episode(episode_rng); }
+  void reset() override { current().reset(); }
+  int act(const PolicyInput& in, Rng& rng) override { return current().act(in, rng); }
+
+ private:
+  Policy& current() { return frozen_ ? *frozen_ : *live_; }
+  std::unique_ptr<Policy> live_, frozen_;
+};
+
+// One frozen opponent for one episode: which role it plays, and as what (null: none, both
+// learning agents play live).
+struct PoolOpponent {
+  Role role = Role::kTarget;
+  std::unique_ptr<Policy> policy;
 };
 
 // RUN/snapshots/uNNNNNNNNNN.ckpt: the checkpoint of global update `update`, zero-padded to
@@ -55,6 +83,11 @@ std::string snapshot_path(const std::string& out_dir, int64_t update);
 
 // The seed streams the session uses; learners derive theirs from other stream numbers.
 inline constexpr uint64_t kValidationSeedStream = 2;
+// The stream of a worker's episode seed that the opponent pool draws from (Match uses 0-4).
+inline constexpr uint64_t kPoolDrawStream = 5;
+
+// RUN/pool/uNNNNNNNNNN.ckpt: the opponent pool's snapshot of global update `update`.
+std::string pool_path(const std::string& out_dir, int64_t update);
 
 class TrainingSession {
  public:
@@ -71,14 +104,28 @@ class TrainingSession {
   // Where training continues from: zeros, or the counters of RUN/last.ckpt (resume).
   void resume_from(const TrainingProgress& p);
   const TrainingProgress& start() const { return start_; }
+  // For learner.opponent_pool (a no-op without one): `load` reads back a snapshot this
+  // learner saved, `learns` says which roles learn. The pool's snapshots are files
+  // RUN/pool/u<update>.ckpt, so a resumed run has its pool again. Throws advat::Error
+  // unless both roles learn (a pool holds the learning opponent's past selves).
+  using LoadFn = std::function<std::unique_ptr<TrainingSnapshot>(const std::string& path)>;
+  void use_opponent_pool(LoadFn load, PerRole<bool> learns);
 
   // --- Called from worker threads ---
   // Counts a rollout of `env_steps` steps and claims the next global update: returns its
   // number (from 1), or 0 when the budget is spent (the rollout is then discarded).
   int64_t claim_update(int env_steps);
-  // After update `update` is applied: counts the episode that just ended (if any), then
-  // validates and rotates checkpoints when one is due, and keeps a snapshot when one is.
-  void finish_update(int64_t update, const EpisodeStats* finished_episode);
+  // After update `update` is applied: counts the episode that just ended (if any; with
+  // `met_pool` when one of its agents was a pool snapshot), then validates and rotates
+  // checkpoints when one is due, keeps a snapshot when one is, and puts one in the
+  // opponent pool when one is.
+  void finish_update(int64_t update, const EpisodeStats* finished_episode, bool met_pool = false);
+  // At the start of a worker's episode with seed `episode_seed`: with a non-empty opponent
+  // pool, a share 1 - latest_share of episodes (drawn from the episode seed's stream
+  // kPoolDrawStream) gives one learning role, drawn evenly, a snapshot drawn evenly from the
+  // pool in the place of its live weights; every other episode, and always without a pool,
+  // the result has no policy.
+  PoolOpponent draw_opponent(uint64_t episode_seed);
   // A learner statistic of this update (a metrics_columns() name), averaged into the next
   // metrics row; columns nobody fills are nan.
   void add_statistic(const std::string& column, double value);
@@ -99,6 +146,8 @@ class TrainingSession {
  private:
   void validate(int64_t update);
   void keep_snapshot(int64_t update);
+  void add_to_pool(int64_t update);
+  void load_pool();
   void progress_line(bool final);
   double wall_seconds() const;
   TrainingProgress progress_at(int64_t update) const;
@@ -117,6 +166,11 @@ class TrainingSession {
   std::mutex stats_mutex_;  // training returns and learner statistics since the last row
   RunningStat train_tracker_return_, train_target_return_;
   std::map<std::string, RunningStat> statistics_;
+
+  LoadFn load_;  // set by use_opponent_pool
+  std::mutex pool_mutex_;
+  std::vector<std::pair<int64_t, std::shared_ptr<const TrainingSnapshot>>> pool_;  // oldest first
+  int64_t pool_episodes_ = 0;  // since the last row, under stats_mutex_
 
   std::mutex validation_mutex_;
   int64_t validations_ = 0, last_validated_ = -1;
