@@ -16,6 +16,7 @@
 #include "advat/error.h"
 #include "advat/learner.h"
 #include "advat/registry.h"
+#include "advat/rng.h"
 #include "csv_docs.h"
 
 namespace advat::a3c {
@@ -526,6 +527,48 @@ TEST(OpponentPool, ErrorsAreOneLine) {
   m = message("{policy: a3c}", "learner.opponent_pool={latest_share: 1.5}");
   EXPECT_NE(m.find("key 'latest_share' must be a number in [0, 1]"), std::string::npos) << m;
   EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  fs::remove_all(dir);
+}
+
+// A mixture of trained agents (a tracker-aware target among them) plays in evaluation, is the
+// frozen opponent a learner trains against, and is the frozen agent a best response attacks.
+TEST(Mixture, OfTrainedAgentsPlaysAndIsTrainedAgainst) {
+  auto dir = temp_dir("mixture");
+  train_into(write_config(dir, "{policy: a3c}", 20), dir / "advat");
+  const std::string ckpt = (dir / "advat" / "best.ckpt").string();
+  ASSERT_TRUE(load_checkpoint(ckpt).find("target")->tracker_aware);
+  const std::string learned_target = "{policy: a3c, checkpoint: " + ckpt + "}";
+  const std::string val = (dir / "val_scenario.yaml").string();
+
+  // A one-member mixture of the tracker-aware target plays its episodes exactly.
+  auto alone = make_match(load_scenario(val, {"target=" + learned_target}));
+  auto mixed = make_match(load_scenario(
+      val, {"target={policy: mixture, weights: [1], members: [" + learned_target + "]}"}));
+  for (uint64_t i = 0; i < 5; ++i) {
+    const EpisodeStats a = alone->play_episode(derive_seed(9, i));
+    const EpisodeStats m = mixed->play_episode(derive_seed(9, i));
+    EXPECT_EQ(a.tracker_return, m.tracker_return) << i;
+    EXPECT_EQ(a.length, m.length) << i;
+    EXPECT_EQ(mixed->policy(Role::kTarget).played(), "0:a3c");
+  }
+
+  // The learner's frozen opponent: a tracker learns against a mixture of targets.
+  const std::string target_mix = "target={policy: mixture, weights: [1, 1], members: [" +
+                                 learned_target + ", {policy: rambler}]}";
+  train_into(write_config(dir, "{policy: navigator}", 20), dir / "vs_mix", false, {target_mix});
+  const Checkpoint trained = load_checkpoint((dir / "vs_mix" / "last.ckpt").string());
+  EXPECT_EQ(trained.global_updates, 20);
+  EXPECT_EQ(trained.find("target"), nullptr) << "a mixture does not learn";
+
+  // A best response: the target learns against a frozen mixture of trackers.
+  const std::string tracker_mix =
+      "tracker={policy: mixture, weights: [3, 1], members: [{policy: a3c, checkpoint: " + ckpt +
+      "}, {policy: oracle}]}";
+  train_into(write_config(dir, "{policy: a3c}", 20), dir / "br", false,
+             {tracker_mix, "validation.opponent=training"});
+  const Checkpoint br = load_checkpoint((dir / "br" / "best.ckpt").string());
+  EXPECT_EQ(br.find("tracker"), nullptr);
+  EXPECT_NE(br.find("target"), nullptr);
   fs::remove_all(dir);
 }
 

@@ -47,6 +47,29 @@ TEST(Cli, UnknownKeyNamesFileLineAndSuggestion) {
                     {s.string() + ":4:3", "unknown key 'zeat'", "did you mean 'zeta'"});
 }
 
+TEST(Cli, BadMixturesAreOneLineAtTheirFilePositionAndExitTwo) {
+  const fs::path s = scratch() / "mixture.yaml";
+  const std::string head =
+      "world: {name: gridworld}\nreward: {name: pzr}\ntracker: {policy: oracle}\ntarget:\n"
+      "  policy: mixture\n";
+  write(s,
+        head + "  weights: [1, 1]\n  members:\n    - {policy: rambler}\n    - {policy: oracle}\n");
+  expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "m1").string()),
+                    {s.string() + ":9:16", "target.members.1: policy 'oracle' cannot play"});
+  write(s, head + "  weights: [1, 2]\n  members: [{policy: rambler}]\n");
+  expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "m2").string()),
+                    {s.string() + ":5:3", "weights has 2 number(s) for 1 member(s)"});
+  write(s, head + "  weights: [0]\n  members: [{policy: rambler}]\n");
+  expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "m3").string()),
+                    {s.string() + ":5:3", "weights sum to 0"});
+  write(s, head + "  weights: []\n  members: []\n");
+  expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "m4").string()),
+                    {s.string() + ":7:12", "non-empty list of policy blocks"});
+  write(s, head + "  weights: [1]\n  member: [{policy: rambler}]\n");
+  expect_user_error(advat("eval " + s.string() + " --out " + (scratch() / "m5").string()),
+                    {s.string() + ":7:3", "unknown key 'member'"});
+}
+
 TEST(Cli, MalformedYaml) {
   const fs::path s = scratch() / "bad.yaml";
   write(s, "world: {name: gridworld\nreward: [\n");
