@@ -296,6 +296,9 @@ void TrainingSession::progress_line(bool final) {
 }
 
 void TrainingSession::run_workers(const std::function<void(int)>& worker) {
+  if (run_.opponent_pool.on() && !load_)  // else the option would be silently ignored
+    throw Error(fmt::format("{}: learner '{}' does not support learner.opponent_pool",
+                            run_.config_path, run_.learner_name));
   const std::string metrics_path = (fs::path(run_.out_dir) / "metrics.csv").string();
   metrics_ =
       std::make_unique<CsvWriter>(metrics_path, metrics_columns(load_ != nullptr), run_.resume);

@@ -399,6 +399,11 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
   Result t = advat("train " + (dir / "train.yaml").string() + " tracker.policy=bandit --out " +
                    run.string() + plugin);  // --plugin after the subcommand
   ASSERT_EQ(t.code, 0) << t.err;
+  // A core option the learner does not implement is refused, not ignored.
+  expect_user_error(advat("train " + (dir / "train.yaml").string() +
+                          " tracker.policy=bandit 'learner.opponent_pool={size: 2}' --out " +
+                          (dir / "pool").string() + plugin),
+                    {"learner 'bandit' does not support learner.opponent_pool"});
   const auto metrics = advat::read_csv((run / "metrics.csv").string());
   ASSERT_EQ(metrics.size(), 4u);  // validations at 10, 20, 30
   advat::testing::expect_documented_header("metrics.csv", metrics[0]);

@@ -107,7 +107,8 @@ class TrainingSession {
   // For learner.opponent_pool (a no-op without one): `load` reads back a snapshot this
   // learner saved, `learns` says which roles learn. The pool's snapshots are files
   // RUN/pool/u<update>.ckpt, so a resumed run has its pool again. Throws advat::Error
-  // unless both roles learn (a pool holds the learning opponent's past selves).
+  // unless both roles learn (a pool holds the learning opponent's past selves). A learner
+  // that never calls it gets an error from run_workers when the config asks for a pool.
   using LoadFn = std::function<std::unique_ptr<TrainingSnapshot>(const std::string& path)>;
   void use_opponent_pool(LoadFn load, PerRole<bool> learns);
 
