@@ -15,7 +15,9 @@
 namespace advat {
 
 // Bump whenever a public header changes in a way that breaks binary compatibility.
-// v2: PluginInfo carries learner_entry_size. v3: World::render_view and WorldSpec::view.
+// v2: PluginInfo carries learner_entry_size. v3: World::render_view and WorldSpec::view;
+// Policy::start_episode and played(), policies with members (PolicyEntry::has_members,
+// PolicyContext::make_member).
 inline constexpr uint32_t kPluginApiVersion = 3;
 
 struct PluginInfo {
