@@ -45,8 +45,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
-# NLopt with its C++ API (Debian libnlopt-cxx-dev: nlopt.hpp and libnlopt_cxx), found once for
-# advat/tune.h (core) and the meta-game solvers (plugins/analysis). Its sibling libnlopt-dev
+# NLopt with its C++ API (Debian libnlopt-cxx-dev: nlopt.hpp and libnlopt_cxx), for the
+# experiment layer only (lab/: tune.h and the meta-game solvers). Its sibling libnlopt-dev
 # ships a CMake package of the same name for the C-only build; linking both would give two
 # copies of every nlopt_* symbol, so pkg-config names the one that matches the header.
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)
@@ -65,6 +65,7 @@ include(cmake/advat.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+add_subdirectory(lab)
 add_subdirectory(cli)
 if(ADVAT_BUILD_PYTHON)
   add_subdirectory(python)

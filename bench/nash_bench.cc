@@ -5,9 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include "advat/rng.h"
-#include "analysis/nash.h"
+#include "advat/lab/nash.h"
 
-namespace advat::analysis {
+namespace advat::lab {
 namespace {
 
 Eigen::MatrixXd random_game(Eigen::Index m, Eigen::Index n, uint64_t seed) {
@@ -37,6 +37,6 @@ void BM_GeneralSum(benchmark::State& state) {
 BENCHMARK(BM_GeneralSum)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-}  // namespace advat::analysis
+}  // namespace advat::lab
 
 BENCHMARK_MAIN();

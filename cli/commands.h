@@ -1,38 +1,96 @@
-// The `advat` subcommands. Each returns the process exit code; user errors are thrown as
-// advat::Error and turned into a one-line message by main().
+// The `advat` subcommands. cli/ only parses arguments and prints; the work is in the core and
+// the lab. Every subcommand lives in cli/<name>_command.cc with one registration function of
+// the shape `Command add_<name>_command(CLI::App&, Context&)`; main() registers them all and
+// runs the one that was parsed. User errors are thrown as advat::Error and turned into a
+// one-line message by run_advat().
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "advat/learner.h"
+#include "advat/lab/runner.h"
 
 namespace CLI {
 class App;
-}
+class Option;
+}  // namespace CLI
 
 namespace advat::cli {
 
-// Positional words of a subcommand, split into scenario paths and key.path=value overrides.
-// Installs `handler` for SIGINT and SIGTERM, once: after the first of them the default
-// action is back, so a second Ctrl-C kills the process.
-void on_first_stop_signal(void (*handler)(int));
+// What every subcommand may read after parsing: the --plugin libraries (passed on to child
+// trainings) and the shared --time-limit.
+struct Context {
+  std::vector<std::string> plugins;
+  double time_limit_minutes = 0;
+};
 
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;  // the exit code
+  bool trains = false;       // Ctrl-C / SIGTERM / --time-limit stop it cleanly
+};
+
+// The one app of `advat` with every subcommand registered (the test walks its options).
+struct Program {
+  std::unique_ptr<CLI::App> app;
+  std::unique_ptr<Context> context;
+  std::vector<Command> commands;
+};
+Program make_program();
+int run_advat(int argc, char** argv);
+
+// `advat X CONFIG key=value...`: one config file, then key.path=value overrides.
+struct ConfigWords {
+  std::string config;
+  std::vector<std::string> overrides;
+};
+ConfigWords config_then_overrides(const std::vector<std::string>& words, const std::string& what);
+
+// Numeric options, declared so that every bad value reads "--jobs: must be at least 1, got 0"
+// (CLI11's own ranges print their type's limits, up to 1.8e308).
+CLI::Option* add_integer(CLI::App* app, const std::string& name, int& value,
+                         const std::string& help, long long at_least);
+CLI::Option* add_integer(CLI::App* app, const std::string& name, int64_t& value,
+                         const std::string& help, long long at_least);
+CLI::Option* add_integer(CLI::App* app, const std::string& name, uint64_t& value,
+                         const std::string& help, long long at_least);
+CLI::Option* add_positive(CLI::App* app, const std::string& name, double& value,
+                          const std::string& help);
+// --time-limit MIN, shared by the commands that train.
+CLI::Option* add_time_limit(CLI::App* app, double& minutes, const std::string& help);
+// The ranks of `mpirun -n N advat ...`, or nullptr when not launched by mpirun.
+std::function<std::unique_ptr<lab::RankGroup>()> mpi_ranks();
+// The pool of child trainings (ours: this executable, with a progress line on a terminal).
+lab::PoolOptions pool_options(int jobs, int workers, int64_t budget, const Context& c);
+// Draws plots of `dir` with the Python exporter; says so (and how to retry) when it cannot,
+// since the tables are already written.
+void draw_exported_plots(const std::string& dir, const std::string& png,
+                         const std::string& notebook, const std::string& what);
+void draw_sweep_plots(const std::string& dir);
+
+Command add_list_command(CLI::App& app, Context& c);
+Command add_eval_command(CLI::App& app, Context& c);
+Command add_trace_command(CLI::App& app, Context& c);
+Command add_render_command(CLI::App& app, Context& c);
+Command add_train_command(CLI::App& app, Context& c);
+Command add_experiment_command(CLI::App& app, Context& c);
+Command add_paired_command(CLI::App& app, Context& c);
+Command add_combine_command(CLI::App& app, Context& c);
+Command add_tune_command(CLI::App& app, Context& c);
+Command add_exploit_command(CLI::App& app, Context& c);
+Command add_nash_command(CLI::App& app, Context& c);
+Command add_crossplay_command(CLI::App& app, Context& c);
+Command add_population_command(CLI::App& app, Context& c);
+
+// Positional words of a scenario command, split into scenario paths and overrides.
 struct Inputs {
   std::vector<std::string> files, overrides;
   static Inputs split(const std::vector<std::string>& words);
 };
-
-struct EvalOptions {
-  Inputs inputs;
-  int episodes = 100;
-  uint64_t seed = 1;
-  int jobs = 1;  // scenarios played at once
-  std::string out = "runs/eval";
-};
-int run_eval(const EvalOptions& o);
-
 // One episode for trace and render: episode `episode` of `advat eval --seed seed`, exactly.
 struct EpisodeOptions {
   Inputs inputs;
@@ -42,6 +100,15 @@ struct EpisodeOptions {
 };
 int run_trace(const EpisodeOptions& o);
 int run_render(const EpisodeOptions& o);
+
+struct EvalOptions {
+  Inputs inputs;
+  int episodes = 100;
+  uint64_t seed = 1;
+  int jobs = 1;  // scenarios played at once
+  std::string out = "runs/eval";
+};
+int run_eval(const EvalOptions& o);
 
 struct TrainOptions {
   Inputs inputs;  // one training config, then overrides
@@ -53,80 +120,5 @@ struct TrainOptions {
   int64_t budget = 0;                // > 0: overrides learner.global_updates
 };
 int run_train(TrainOptions o);
-// Trains without the config's test phase; returns the resolved run (out_dir filled in).
-TrainRun run_train_only(TrainOptions o);
-
-struct ExperimentOptions {
-  std::string config, out = "runs/experiment";
-  std::vector<std::string> overrides;
-  int workers = 0;
-  int64_t budget = 0;
-  int jobs = 1;                      // trials trained at once
-  std::string shard;                 // "K/N": train only that share of the trials
-  bool merge = false;                // train nothing; evaluate and write the tables
-  std::vector<std::string> only;     // run names: train and evaluate only these runs
-  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
-  double time_limit_minutes = 0;
-};
-int run_experiment(const ExperimentOptions& o);
-
-struct TuneCommandOptions {
-  std::string config, out = "runs/tune";
-  std::vector<std::string> overrides;
-  int workers = 0, jobs = 1;
-  int64_t budget = 0;
-  std::vector<std::string> plugins;
-  double time_limit_minutes = 0;
-};
-int run_tune(const TuneCommandOptions& o);
-
-int run_list(bool markdown);
-
-struct ExploitOptions {
-  std::vector<std::string> words;  // the config, then key.path=value overrides
-  std::string config;
-  std::vector<std::string> overrides;
-  std::string out = "runs/exploit";
-  bool target = false;  // exploit the targets (exploit=target)
-  int jobs = 1, workers = 0;
-  int64_t budget = 0;
-  std::vector<std::string> plugins;  // --plugin libraries, passed on to every trial
-  double time_limit_minutes = 0;
-};
-CLI::App* add_exploit_command(CLI::App& app, ExploitOptions& o);
-int run_exploit(ExploitOptions o);
-
-struct NashOptions {
-  std::string payoff, out = "runs/nash", metric = "ar", game = "zero-sum";
-  std::string target_metric = "target_return", episodes_csv;
-  std::vector<std::string> where;  // COLUMN=VALUE row filters
-  int bootstrap = 0;
-  uint64_t seed = 1;
-};
-// Declares the `nash` subcommand and its options on `app`.
-CLI::App* add_nash_command(CLI::App& app, NashOptions& o);
-int run_nash(const NashOptions& o);
-
-// `advat paired DIR`: evaluation_paired.csv of an experiment directory from its CSV files
-// (trials.csv, table.csv, evaluation.csv, eval.csv), also of one put together from parts.
-int run_paired(const std::string& dir);
-
-struct CrossplayOptions {
-  std::vector<std::string> words;  // the config, then key.path=value overrides
-  std::string out = "runs/crossplay";
-  int jobs = 1;
-};
-CLI::App* add_crossplay_command(CLI::App& app, CrossplayOptions& o);
-int run_crossplay(const CrossplayOptions& o);
-
-struct PopulationOptions {
-  std::string run_dir, out, scenario;  // out: default RUN/population
-  std::vector<std::string> overrides;  // key.path=value, applied to the scenario
-  int episodes = 20, jobs = 1, every = 1;
-  uint64_t seed = 1;
-  double z = 2;  // cycling threshold in standard errors
-};
-CLI::App* add_population_command(CLI::App& app, PopulationOptions& o);
-int run_population(const PopulationOptions& o);
 
 }  // namespace advat::cli

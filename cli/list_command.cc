@@ -7,6 +7,8 @@
 #include "advat/config.h"
 #include "advat/match.h"
 #include "advat/registry.h"
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 
 namespace advat::cli {
@@ -103,6 +105,13 @@ int run_list(bool md) {
                   "it does not set; \"(code: x)\" above is a default under `code`. Known: {}",
                   kDefaultProfile, fmt::join(known_profiles(), ", ")));
   return 0;
+}
+
+Command add_list_command(CLI::App& app, Context&) {
+  auto markdown = std::make_shared<bool>(false);
+  auto* list = app.add_subcommand("list", "show every registered world, reward, policy, learner");
+  list->add_flag("--markdown", *markdown, "print as Markdown tables");
+  return {list, [markdown] { return run_list(*markdown); }};
 }
 
 }  // namespace advat::cli

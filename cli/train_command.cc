@@ -11,6 +11,8 @@
 #include "advat/learner.h"
 #include "advat/plugin.h"
 #include "advat/registry.h"
+#include <CLI/CLI.hpp>
+
 #include "commands.h"
 
 namespace advat::cli {
@@ -64,6 +66,7 @@ void warn_if_built_differently(const std::string& out, const YAML::Node& resolve
 
 }  // namespace
 
+// Trains without the config's test phase; returns the resolved run (out_dir filled in).
 TrainRun run_train_only(TrainOptions o) {
   if (!o.resume.empty()) load_command(o);
   if (o.inputs.files.size() != 1)
@@ -131,6 +134,34 @@ int run_train(TrainOptions o) {
                test_dir, out);
   }
   return 0;
+}
+
+Command add_train_command(CLI::App& app, Context& c) {
+  struct State {
+    std::vector<std::string> words;
+    TrainOptions o;
+  };
+  auto s = std::make_shared<State>();
+  auto* tn = app.add_subcommand("train", "train the learning agents of a training config");
+  tn->add_option("CONFIG", s->words, "training config, then key.path=value overrides");
+  tn->add_option("--out,-o", s->o.out, "run directory");
+  tn->add_option("--resume", s->o.resume, "continue the run in this directory")->type_name("DIR");
+  tn->add_flag("--overwrite", s->o.overwrite,
+               "start afresh even if --out already holds a run (its files are replaced)");
+  add_integer(tn, "--workers", s->o.workers, "worker threads (overrides learner.workers)", 1);
+  add_integer(tn, "--budget", s->o.budget,
+              "global updates (overrides learner.global_updates), for a short run", 1);
+  add_time_limit(tn, c.time_limit_minutes,
+                 "stop cleanly after this many minutes (checkpoint kept, resumable; exit code 4)");
+  return {tn,
+          [s, &c] {
+            TrainOptions o = s->o;
+            for (const auto& w : s->words)
+              (w.find('=') != std::string::npos ? o.inputs.overrides : o.inputs.files).push_back(w);
+            o.plugins = c.plugins;
+            return run_train(o);
+          },
+          true};
 }
 
 }  // namespace advat::cli

@@ -14,8 +14,6 @@ add_library(advat_core SHARED
   src/train_config.cc
   src/training_stop.cc
   src/training_session.cc
-  src/stats.cc
-  src/tune.cc
 )
 target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -24,7 +22,7 @@ target_include_directories(advat_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_S
 # fmt and Eigen are handed on to in-tree code only, for convenience.
 target_link_libraries(advat_core PUBLIC yaml-cpp Threads::Threads
                                         $<BUILD_INTERFACE:fmt::fmt> $<BUILD_INTERFACE:Eigen3::Eigen>
-                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS} PkgConfig::NLOPT)
+                                 PRIVATE PNG::PNG ${CMAKE_DL_LIBS})
 # Which build made a run (resolved.yaml's build: block): the version, and the git commit,
 # refreshed at every build rather than at configure time so that it cannot go stale.
 set(advat_build_info_h ${CMAKE_CURRENT_BINARY_DIR}/generated/advat_build_info.h)

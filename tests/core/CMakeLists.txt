@@ -1,4 +1,2 @@
 advat_test(core_test SOURCES rng_test.cc params_test.cc csv_test.cc match_test.cc image_test.cc
                     occupancy_test.cc)
-advat_test(stats_test SOURCES stats_test.cc)
-advat_test(tune_test SOURCES tune_test.cc)

@@ -27,7 +27,7 @@ endif()
 
 # `advat nash` on the known-answer games of plugins/analysis, and `advat crossplay`, through
 # the program.
-advat_test(analysis_cli_test SOURCES analysis_cli_test.cc LIBS advat_analysis_testing)
+advat_test(analysis_cli_test SOURCES analysis_cli_test.cc LIBS advat_lab_testing)
 if(TARGET analysis_cli_test)
   add_dependencies(analysis_cli_test advat)
   target_compile_definitions(analysis_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")

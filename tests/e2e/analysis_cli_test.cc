@@ -16,11 +16,11 @@
 
 #include "advat/csv.h"
 #include "advat/rng.h"
-#include "analysis/analysis_testing.h"
+#include "advat/lab/nash_testing.h"
 #include "csv_docs.h"
 #include "e2e_support.h"
 
-namespace advat::analysis {
+namespace advat::lab {
 namespace {
 namespace fs = std::filesystem;
 using e2e::Result;
@@ -330,4 +330,4 @@ TEST_F(AnalysisCli, ExploitBadInputIsOneLine) {
 }
 
 }  // namespace
-}  // namespace advat::analysis
+}  // namespace advat::lab

@@ -1,0 +1,41 @@
+# The experiment layer (README.md): sweeps, the trial runner, the tables and their
+# statistics, cross-play, exploitability, meta-game solvers and tuning, as a library that
+# the advat program, Python and out-of-tree programs call. It depends on the core only and
+# reaches worlds, policies and learners through the core's registry; NLopt is linked here.
+add_library(advat_lab SHARED
+  src/stats.cc
+  src/trials.cc
+  src/runner.cc
+  src/report.cc
+  src/experiment.cc
+  src/paired.cc
+  src/combine.cc
+  src/crossplay.cc
+  src/exploit.cc
+  src/meta_game.cc
+  src/nash.cc
+  src/nash_bootstrap.cc
+  src/nash_report.cc
+  src/population.cc
+  src/population_report.cc
+  src/tune.cc
+  src/tune_search.cc
+)
+target_include_directories(advat_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# meta_game.h and nash.h take Eigen matrices, so Eigen is part of the interface.
+target_link_libraries(advat_lab PUBLIC advat_core Eigen3::Eigen PRIVATE PkgConfig::NLOPT fmt::fmt)
+set_target_properties(advat_lab PROPERTIES EXPORT_NAME lab)
+add_library(advat::lab ALIAS advat_lab)
+
+# Known-answer games and the certification checks every solver answer must pass, shared by
+# the tests here and the `advat nash` end-to-end test in tests/e2e.
+if(ADVAT_BUILD_TESTS)
+  add_library(advat_lab_testing STATIC src/nash_testing.cc)
+  target_link_libraries(advat_lab_testing PUBLIC advat_lab GTest::gtest)
+endif()
+advat_test(lab_test SOURCES stats_test.cc tune_test.cc trials_test.cc report_test.cc
+                            combine_test.cc population_test.cc
+           LIBS advat_lab)
+advat_test(nash_test SOURCES nash_test.cc LIBS advat_lab_testing)
+advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)
