@@ -11,7 +11,7 @@
 # or in parts on machines that share no disk, then put together (docs/cluster.md):
 #   advat experiment configs/paper_3d.yaml --only Ram,Nav --workers 2 --out runs/fig4_scripted
 #   advat experiment configs/paper_3d.yaml --only AD-VAT --workers 2 --out runs/fig4_advat
-#   /usr/bin/python3 notebooks_export/combine_experiments.py runs/fig4 runs/fig4_scripted runs/fig4_advat
+#   advat combine runs/fig4 runs/fig4_scripted runs/fig4_advat
 # The full-budget result and how it reads against the paper: docs/results.md, "Figure 4 (3D)
 # at the paper's budget" (its CSV in docs/data/figure4_150k/).
 description: figure 4, 3D

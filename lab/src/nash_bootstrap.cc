@@ -5,18 +5,10 @@
 #include <vector>
 
 #include "advat/error.h"
+#include "advat/lab/stats.h"
 #include "advat/rng.h"
 
 namespace advat::lab {
-
-namespace {
-// Linear interpolation between order statistics (the usual "type 7" percentile).
-double percentile(const std::vector<double>& sorted, double q) {
-  const double h = q * double(sorted.size() - 1);
-  const size_t lo = size_t(std::floor(h)), hi = std::min(lo + 1, sorted.size() - 1);
-  return sorted[lo] + (h - double(lo)) * (sorted[hi] - sorted[lo]);
-}
-}  // namespace
 
 BootstrapResult bootstrap_zero_sum(const EpisodeGame& g, int resamples, uint64_t seed,
                                    const SolverOptions& o, double confidence) {

@@ -188,6 +188,36 @@ void print_table1(const std::vector<std::string>& arms, const std::vector<Settin
 
 }  // namespace
 
+void write_learning_curves(const std::vector<Trial>& trials,
+                           const std::vector<std::vector<CurvePoint>>& curves,
+                           const BootstrapOptions& bo, const std::string& path) {
+  const ArmStats g = group_by_arm(trials);
+  CsvWriter csv(path, {"arm", "global_updates", "env_steps", "n", "val_ar_mean", "ci_lo", "ci_hi",
+                       "level", "bootstrap_samples", "bootstrap_seed"});
+  for (size_t a = 0; a < g.arms.size(); ++a) {
+    const std::vector<size_t>& members = g.members[a];
+    // The updates of the arm's first trial that every other trial validated at too.
+    for (const CurvePoint& first : curves[members[0]]) {
+      std::vector<double> ar, steps;
+      for (size_t t : members) {
+        const auto& c = curves[t];
+        const auto it = std::find_if(c.begin(), c.end(), [&](const CurvePoint& p) {
+          return p.global_updates == first.global_updates;
+        });
+        if (it == c.end()) break;
+        ar.push_back(it->ar);
+        steps.push_back(it->env_steps);
+      }
+      if (ar.size() != members.size()) continue;
+      double steps_sum = 0;
+      for (double x : steps) steps_sum += x;
+      const Interval iv = bootstrap_mean(ar, bo);
+      csv.row() << g.arms[a] << first.global_updates << steps_sum / double(steps.size()) << iv.n
+                << iv.mean << iv.lo << iv.hi << bo.level << bo.samples << bo.seed;
+    }
+  }
+}
+
 void write_evaluation_paired(const std::vector<ArmEpisodes>& arms,
                              const std::vector<SettingLabel>& settings, const BootstrapOptions& bo,
                              const std::string& path, std::ostream& out) {
@@ -270,6 +300,10 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   const fs::path dir(out_dir);
   write_table1_csv(g.arms, g, settings, results, (dir / "table.csv").string());
   write_trials_csv(trials, m, (dir / "trials.csv").string());
+  std::vector<std::vector<CurvePoint>> curves;
+  for (const auto& t : trials)
+    curves.push_back(read_validation_curve((fs::path(t.dir) / "metrics.csv").string()));
+  write_learning_curves(trials, curves, bo, (dir / "curves.csv").string());
 
   const std::vector<std::string> tail = {format_number(bo.level), std::to_string(bo.samples),
                                          std::to_string(bo.seed)};

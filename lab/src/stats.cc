@@ -24,14 +24,6 @@ double parse_number(const std::string& text, const std::string& where) {
   return v;
 }
 
-// Quantile q of sorted values, linear interpolation between order statistics.
-double quantile(const std::vector<double>& sorted, double q) {
-  const double pos = q * double(sorted.size() - 1);
-  const size_t i = size_t(std::floor(pos));
-  if (i + 1 >= sorted.size()) return sorted.back();
-  return sorted[i] + (pos - double(i)) * (sorted[i + 1] - sorted[i]);
-}
-
 Interval bootstrap_finite(const std::vector<double>& x, const BootstrapOptions& o) {
   Interval r;
   r.n = int(x.size());
@@ -51,12 +43,20 @@ Interval bootstrap_finite(const std::vector<double>& x, const BootstrapOptions& 
     m = s / double(x.size());
   }
   std::sort(means.begin(), means.end());
-  r.lo = quantile(means, (1 - o.level) / 2);
-  r.hi = quantile(means, (1 + o.level) / 2);
+  r.lo = percentile(means, (1 - o.level) / 2);
+  r.hi = percentile(means, (1 + o.level) / 2);
   return r;
 }
 
 }  // namespace
+
+double percentile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) throw Error("percentile of no values");
+  const double pos = q * double(sorted.size() - 1);
+  const size_t i = size_t(std::floor(pos));
+  if (i + 1 >= sorted.size()) return sorted.back();
+  return sorted[i] + (pos - double(i)) * (sorted[i + 1] - sorted[i]);
+}
 
 std::vector<CurvePoint> read_validation_curve(const std::string& metrics_csv) {
   const auto rows = read_csv(metrics_csv);

@@ -25,7 +25,7 @@ if(TARGET sweep_test)
   endif()
 endif()
 
-# `advat nash` on the known-answer games of plugins/analysis, and `advat crossplay`, through
+# `advat nash` on the known-answer games of lab/ (nash_testing.h), and `advat crossplay`, through
 # the program.
 advat_test(analysis_cli_test SOURCES analysis_cli_test.cc LIBS advat_lab_testing)
 if(TARGET analysis_cli_test)

@@ -101,8 +101,8 @@ TEST(Sweep, ShardsAndMpiRanksWriteTheTablesOfOneProcess) {
   ASSERT_EQ(sh(experiment(out, " --merge"), log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("paired differences"), std::string::npos);
   expect_same_tables(reference(), out);
-  for (const char* t : {"trials.csv", "arms.csv", "paired.csv", "table.csv", "evaluation.csv",
-                        "evaluation_paired.csv"})
+  for (const char* t : {"trials.csv", "arms.csv", "curves.csv", "paired.csv", "table.csv",
+                        "evaluation.csv", "evaluation_paired.csv"})
     advat::testing::expect_documented_header(t, advat::read_csv((out / t).string())[0]);
 #ifdef ADVAT_TEST_MPI
   // Under mpirun every rank takes its share by itself; rank 0 waits and writes the tables.
@@ -189,7 +189,7 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 }
 
 // Parts of an experiment trained and evaluated on their own (--only), then put together by
-// combine_experiments.py, give the tables of the whole: an experiment too long for one
+// `advat combine`, give the tables of the whole: an experiment too long for one
 // sitting can be run in parts, on machines that share no file system.
 TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
   const fs::path dir = scratch() / "parts", log = scratch() / "parts.log";
@@ -214,7 +214,7 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
   EXPECT_EQ(advat::read_csv((dir / "a" / "trials.csv").string()).size(), 3u);
   ASSERT_EQ(sh(experiment_of(dir / "b", " --only PZR"), log), 0) << slurp(log);
 
-  const std::string combine = "/usr/bin/python3 notebooks_export/combine_experiments.py ";
+  const std::string combine = std::string(ADVAT_BIN) + " combine ";
   const std::string parts = " " + (dir / "a").string() + " " + (dir / "b").string();
   ASSERT_EQ(sh(combine + (dir / "combined").string() + parts, log), 0) << slurp(log);
   for (const char* f :
@@ -233,9 +233,9 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
   EXPECT_GT(advat::read_csv((dir / "whole" / "paired.csv").string()).size(), 1u);
   EXPECT_GT(fs::file_size(dir / "combined" / "evaluation.png"), 10000u);
 
-  EXPECT_EQ(sh(combine + (dir / "combined").string() + parts, log), 1);
+  EXPECT_EQ(sh(combine + (dir / "combined").string() + parts, log), 2);
   EXPECT_NE(slurp(log).find("already holds an experiment"), std::string::npos) << slurp(log);
-  EXPECT_EQ(sh(combine + (dir / "twice").string() + " " + (dir / "a").string() + parts, log), 1);
+  EXPECT_EQ(sh(combine + (dir / "twice").string() + " " + (dir / "a").string() + parts, log), 2);
   EXPECT_NE(slurp(log).find("arm zero_sum is in both"), std::string::npos) << slurp(log);
   // A part evaluated with other episode seeds is not a part of the same experiment.
   fs::copy(dir / "b", dir / "b_other", fs::copy_options::recursive);
@@ -250,7 +250,7 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
   EXPECT_EQ(sh(combine + (dir / "other").string() + " " + (dir / "a").string() + " " +
                    (dir / "b_other").string(),
                log),
-            1);
+            2);
   EXPECT_NE(slurp(log).find("differ in the evaluation episodes and their seeds"),
             std::string::npos)
       << slurp(log);

@@ -34,6 +34,15 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
                         const std::vector<std::vector<SettingResult>>& results,
                         const StatsOptions& stats, const std::string& out_dir, std::ostream& out);
 
+// Writes curves.csv, the mean validation curve of every arm for the plots: one row per arm
+// and per global_updates value that every trial of the arm has (arm order, then update
+// order), with env_steps and val_ar_mean the means over the arm's trials and the same
+// percentile bootstrap interval over trials as arms.csv (NaN with fewer than 2 trials).
+// curves[t]: trial t's validation curve.
+void write_learning_curves(const std::vector<Trial>& trials,
+                           const std::vector<std::vector<CurvePoint>>& curves,
+                           const BootstrapOptions& bootstrap, const std::string& path);
+
 // One arm's test episodes, [setting][episode] in episode order: AR and EL.
 struct ArmEpisodes {
   std::string arm;

@@ -1,6 +1,7 @@
-// Statistics over repeated trainings: a summary of one trial's validation curve (best, final,
-// steps to a threshold, area under the curve) and percentile-bootstrap confidence intervals
-// over seeds, for one arm and for paired differences between arms on the same seeds.
+// The statistics of every lab table: a summary of one trial's validation curve (best, final,
+// steps to a threshold, area under the curve), the percentile of sorted values, and
+// percentile-bootstrap confidence intervals of a mean (over seeds, or over episodes) and of
+// paired differences (arms on the same seeds, or trackers on the same test episodes).
 #pragma once
 
 #include <cstdint>
@@ -56,6 +57,10 @@ struct Interval {
   double mean = 0, lo = 0, hi = 0;
   bool resolved() const { return n >= 2 && (lo > 0 || hi < 0); }  // excludes 0
 };
+
+// The q-quantile of sorted values, linear interpolation between order statistics (the usual
+// "type 7" percentile). Throws advat::Error on no values.
+double percentile(const std::vector<double>& sorted, double q);
 
 // Percentile bootstrap of the mean: B means of n values drawn with replacement, their
 // (1-level)/2 and (1+level)/2 quantiles (linear interpolation between order statistics).
