@@ -1,16 +1,10 @@
-add_executable(advat main.cc program.cc mpi_session.cc run_commands.cc render_frames.cc
+add_executable(advat main.cc program.cc run_commands.cc render_frames.cc
                list_command.cc eval_command.cc render_command.cc train_command.cc
                experiment_command.cc paired_command.cc combine_command.cc tune_command.cc
                exploit_command.cc nash_command.cc crossplay_command.cc population_command.cc)
 target_link_libraries(advat PRIVATE advat_core advat_lab CLI11::CLI11)
 advat_link_all_plugins(advat)
 set_target_properties(advat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# MPI is optional: with it, `mpirun -n N advat experiment` splits a sweep over the ranks.
-find_package(MPI COMPONENTS C)
-if(MPI_C_FOUND)
-  target_link_libraries(advat PRIVATE MPI::MPI_C)
-  target_compile_definitions(advat PRIVATE ADVAT_HAVE_MPI)
-endif()
 # The experiment summary draws its learning-curve PNG with the Python exporter.
 target_compile_definitions(advat PRIVATE
     ADVAT_EXPORTER="${PROJECT_SOURCE_DIR}/notebooks_export/export.py")

@@ -62,8 +62,6 @@ CLI::Option* add_positive(CLI::App* app, const std::string& name, double& value,
                           const std::string& help);
 // --time-limit MIN, shared by the commands that train.
 CLI::Option* add_time_limit(CLI::App* app, double& minutes, const std::string& help);
-// The ranks of `mpirun -n N advat ...`, or nullptr when not launched by mpirun.
-std::function<std::unique_ptr<lab::RankGroup>()> mpi_ranks();
 // The pool of child trainings (ours: this executable, with a progress line on a terminal).
 lab::PoolOptions pool_options(int jobs, int workers, int64_t budget, const Context& c);
 // Draws plots of `dir` with the Python exporter; says so (and how to retry) when it cannot,
@@ -110,15 +108,5 @@ struct EvalOptions {
 };
 int run_eval(const EvalOptions& o);
 
-struct TrainOptions {
-  Inputs inputs;  // one training config, then overrides
-  std::string out = "runs/train";
-  std::string resume;  // a run directory to continue
-  bool overwrite = false;
-  std::vector<std::string> plugins;  // --plugin libraries, recorded for --resume
-  int workers = 0;                   // > 0: overrides learner.workers
-  int64_t budget = 0;                // > 0: overrides learner.global_updates
-};
-int run_train(TrainOptions o);
 
 }  // namespace advat::cli

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "advat/lab/experiment.h"
+#include "advat/lab/mpi.h"
 #include "commands.h"
 
 namespace advat::cli {
@@ -44,7 +45,7 @@ Command add_experiment_command(CLI::App& app, Context& c) {
             lab::ExperimentOptions o = s->o;
             o.config = config, o.overrides = overrides;
             o.pool = pool_options(s->jobs, s->workers, s->budget, c);
-            o.join_ranks = mpi_ranks();
+            o.join_ranks = lab::join_mpi_ranks;
             o.draw_plots = draw_sweep_plots;
             lab::run_experiment(o, std::cout);
             return 0;

@@ -17,7 +17,7 @@
 #include "advat/error.h"
 #include "advat/plugin.h"
 #include "commands.h"
-#include "mpi_session.h"
+#include "advat/lab/mpi.h"
 
 namespace advat::cli {
 namespace {
@@ -127,13 +127,6 @@ ConfigWords config_then_overrides(const std::vector<std::string>& words, const s
   if (w.config.empty()) throw Error(fmt::format("advat {} needs {} {} config", what,
                                                 what == "exploit" ? "an" : "a", what));
   return w;
-}
-
-std::function<std::unique_ptr<lab::RankGroup>()> mpi_ranks() {
-  return []() -> std::unique_ptr<lab::RankGroup> {
-    if (!MpiSession::launched_by_mpirun()) return nullptr;
-    return std::make_unique<MpiSession>();
-  };
 }
 
 lab::PoolOptions pool_options(int jobs, int workers, int64_t budget, const Context& c) {

@@ -20,12 +20,20 @@ add_library(advat_lab SHARED
   src/population_report.cc
   src/tune.cc
   src/tune_search.cc
+  src/train.cc
+  src/mpi.cc
 )
 target_include_directories(advat_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # meta_game.h and nash.h take Eigen matrices, so Eigen is part of the interface.
 target_link_libraries(advat_lab PUBLIC advat_core Eigen3::Eigen PRIVATE PkgConfig::NLOPT fmt::fmt)
 set_target_properties(advat_lab PROPERTIES EXPORT_NAME lab)
+# MPI is optional: with it, `mpirun -n N advat experiment` splits a sweep over the ranks.
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  target_link_libraries(advat_lab PRIVATE MPI::MPI_C)
+  target_compile_definitions(advat_lab PRIVATE ADVAT_HAVE_MPI)
+endif()
 add_library(advat::lab ALIAS advat_lab)
 
 # Known-answer games and the certification checks every solver answer must pass, shared by

@@ -1,11 +1,14 @@
 // MPI for `mpirun -n N advat experiment ...`: every rank trains its share of the trials, then
-// rank 0 waits for all and writes the tables. Optional: without ADVAT_HAVE_MPI a launch by
-// mpirun is refused with a message instead of N processes each training everything.
+// rank 0 waits for all and writes the tables. Optional: libadvat_lab links MPI only when the
+// build finds it; without it a launch by mpirun is refused with a message instead of N
+// processes each training everything.
 #pragma once
+
+#include <memory>
 
 #include "advat/lab/runner.h"
 
-namespace advat::cli {
+namespace advat::lab {
 
 class MpiSession : public lab::RankGroup {
  public:
@@ -27,4 +30,8 @@ class MpiSession : public lab::RankGroup {
   int rank_ = 0, size_ = 1;
 };
 
-}  // namespace advat::cli
+// The ranks this process is one of (an MpiSession), or nullptr when it was not started by
+// mpirun: what ShareOptions::join_ranks wants.
+std::unique_ptr<RankGroup> join_mpi_ranks();
+
+}  // namespace advat::lab

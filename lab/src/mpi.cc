@@ -1,4 +1,4 @@
-#include "mpi_session.h"
+#include "advat/lab/mpi.h"
 
 #include <chrono>
 #include <cstdlib>
@@ -13,7 +13,7 @@
 #include <mpi.h>
 #endif
 
-namespace advat::cli {
+namespace advat::lab {
 
 bool MpiSession::launched_by_mpirun() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"})
@@ -55,4 +55,9 @@ void MpiSession::wait_for_all() {}
 
 #endif
 
-}  // namespace advat::cli
+std::unique_ptr<RankGroup> join_mpi_ranks() {
+  if (!MpiSession::launched_by_mpirun()) return nullptr;
+  return std::make_unique<MpiSession>();
+}
+
+}  // namespace advat::lab
