@@ -1,10 +1,15 @@
-add_executable(advat main.cc program.cc run_commands.cc render_frames.cc
-               list_command.cc eval_command.cc render_command.cc train_command.cc
-               experiment_command.cc paired_command.cc combine_command.cc tune_command.cc
-               exploit_command.cc nash_command.cc crossplay_command.cc population_command.cc)
-target_link_libraries(advat PRIVATE advat_core advat_lab CLI11::CLI11)
+# The argument parsing and printing of `advat`, as objects that the program and the option
+# test (tests/cli) share: the test walks the very app main() parses with.
+add_library(advat_cli OBJECT program.cc run_commands.cc render_frames.cc list_command.cc
+            eval_command.cc render_command.cc train_command.cc experiment_command.cc
+            paired_command.cc combine_command.cc tune_command.cc exploit_command.cc
+            nash_command.cc crossplay_command.cc population_command.cc)
+target_link_libraries(advat_cli PUBLIC advat_core advat_lab CLI11::CLI11)
+target_include_directories(advat_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The experiment summary draws its learning-curve PNG with the Python exporter.
+target_compile_definitions(advat_cli PRIVATE
+    ADVAT_EXPORTER="${PROJECT_SOURCE_DIR}/notebooks_export/export.py")
+add_executable(advat main.cc)
+target_link_libraries(advat PRIVATE advat_cli)
 advat_link_all_plugins(advat)
 set_target_properties(advat PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
-# The experiment summary draws its learning-curve PNG with the Python exporter.
-target_compile_definitions(advat PRIVATE
-    ADVAT_EXPORTER="${PROJECT_SOURCE_DIR}/notebooks_export/export.py")

@@ -17,8 +17,9 @@ Command add_combine_command(CLI::App& app, Context&) {
   };
   auto s = std::make_shared<State>();
   auto* c = app.add_subcommand(
-      "combine", "put the parts of one experiment (advat experiment ... --only RUN) together as "
-                 "one experiment directory with its tables and plots");
+      "combine",
+      "put the parts of one experiment (advat experiment ... --only RUN) together as "
+      "one experiment directory with its tables and plots");
   c->add_option("OUT", s->out, "new directory for the combined experiment")->required();
   c->add_option("PART", s->parts,
                 "experiment directories of the parts, in the order their arms are shown")

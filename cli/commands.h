@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "advat/learner.h"
 #include "advat/lab/runner.h"
+#include "advat/learner.h"
 
 namespace CLI {
 class App;
@@ -107,6 +107,5 @@ struct EvalOptions {
   std::string out = "runs/eval";
 };
 int run_eval(const EvalOptions& o);
-
 
 }  // namespace advat::cli

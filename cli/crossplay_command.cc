@@ -15,8 +15,7 @@ Command add_crossplay_command(CLI::App& app, Context&) {
   auto s = std::make_shared<State>();
   auto* cp = app.add_subcommand(
       "crossplay", "every tracker against every target in every scenario: payoff.csv for nash");
-  cp->add_option("CONFIG", s->words, "crossplay config, then key.path=value overrides")
-      ->required();
+  cp->add_option("CONFIG", s->words, "crossplay config, then key.path=value overrides")->required();
   cp->add_option("--out,-o", s->o.out, "output directory (resumable: cells already done are kept)");
   add_integer(cp, "--jobs,-j", s->o.jobs, "cells played in parallel", 1);
   return {cp, [s] {

@@ -12,8 +12,7 @@ Command add_eval_command(CLI::App& app, Context&) {
   };
   auto s = std::make_shared<State>();
   auto* ev = app.add_subcommand("eval", "play episodes and write eval.csv and summary.csv");
-  ev->add_option("SCENARIO", s->words, "scenario files, then key.path=value overrides")
-      ->required();
+  ev->add_option("SCENARIO", s->words, "scenario files, then key.path=value overrides")->required();
   add_integer(ev, "--episodes,-n", s->o.episodes, "episodes per scenario", 1);
   add_integer(ev, "--seed", s->o.seed, "base seed; episode i uses a seed derived from (seed, i)",
               0);

@@ -1,14 +1,13 @@
 // `advat list`: every registered name with its parameters and defaults.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <type_traits>
 
 #include "advat/config.h"
 #include "advat/match.h"
 #include "advat/registry.h"
-#include <CLI/CLI.hpp>
-
 #include "commands.h"
 
 namespace advat::cli {

@@ -19,8 +19,7 @@ Command add_nash_command(CLI::App& app, Context&) {
                 "general-sum: the target's payoff, column <name>_mean (default target_return)");
   c->add_option("--where", o->where, "keep only rows with COLUMN=VALUE (repeatable)")
       ->type_name("COLUMN=VALUE");
-  add_integer(c, "--bootstrap", o->bootstrap, "resamples of the episodes (needs --episodes-csv)",
-              1)
+  add_integer(c, "--bootstrap", o->bootstrap, "resamples of the episodes (needs --episodes-csv)", 1)
       ->type_name("B");
   c->add_option("--episodes-csv", o->episodes_csv,
                 "per-episode results of the same cells (crossplay.csv, eval.csv)")

@@ -13,7 +13,8 @@ Command add_population_command(CLI::App& app, Context&) {
       "population",
       "one AD-VAT run's snapshots against each other: snapshot x snapshot payoffs, the "
       "meta-Nash of the first k snapshots as k grows, and a test of cycling");
-  c->add_option("RUN", o->run_dir, "training run directory with snapshots/ (learner.snapshot_every)")
+  c->add_option("RUN", o->run_dir,
+                "training run directory with snapshots/ (learner.snapshot_every)")
       ->required();
   c->add_option("overrides", o->overrides,
                 "key.path=value overrides of the scenario the snapshots meet in "

@@ -15,9 +15,9 @@
 
 #include "advat/build.h"
 #include "advat/error.h"
+#include "advat/lab/mpi.h"
 #include "advat/plugin.h"
 #include "commands.h"
-#include "advat/lab/mpi.h"
 
 namespace advat::cli {
 namespace {
@@ -49,7 +49,8 @@ CLI::Validator integer_at_least(long long lo) {
             return fmt::format("must be at least {}, got {}", lo, text);
           return fmt::format("must be an integer of at least {}, got '{}'", lo, text);
         }
-        if (static_cast<long long>(x) < lo) return fmt::format("must be at least {}, got {}", lo, text);
+        if (static_cast<long long>(x) < lo)
+          return fmt::format("must be at least {}, got {}", lo, text);
         return "";
       },
       fmt::format("INT>={}", lo));
@@ -75,7 +76,8 @@ bool known_subcommand(const CLI::App& app, int argc, char** argv) {
     for (const auto* sub : app.get_subcommands({})) names.push_back(sub->get_name());
     if (std::find(names.begin(), names.end(), word) != names.end()) return true;
     std::fprintf(stderr, "advat: error: unknown subcommand '%s'%s; known: %s\n", word.c_str(),
-                 did_you_mean(word, names).c_str(), fmt::format("{}", fmt::join(names, ", ")).c_str());
+                 did_you_mean(word, names).c_str(),
+                 fmt::format("{}", fmt::join(names, ", ")).c_str());
     return false;
   }
   return true;
@@ -124,8 +126,9 @@ ConfigWords config_then_overrides(const std::vector<std::string>& words, const s
       w.config = word;
     else
       throw Error(fmt::format("advat {} takes one {} config", what, what));
-  if (w.config.empty()) throw Error(fmt::format("advat {} needs {} {} config", what,
-                                                what == "exploit" ? "an" : "a", what));
+  if (w.config.empty())
+    throw Error(
+        fmt::format("advat {} needs {} {} config", what, what == "exploit" ? "an" : "a", what));
   return w;
 }
 

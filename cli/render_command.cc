@@ -17,8 +17,7 @@ struct EpisodeState {
 CLI::App* add_episode(CLI::App& app, const char* name, const char* help, EpisodeState& s,
                       const char* out_help) {
   auto* sub = app.add_subcommand(name, help);
-  sub->add_option("SCENARIO", s.words, "scenario files, then key.path=value overrides")
-      ->required();
+  sub->add_option("SCENARIO", s.words, "scenario files, then key.path=value overrides")->required();
   add_integer(sub, "--seed", s.o.seed, "base seed, as in eval", 0);
   add_integer(sub, "--episode", s.o.episode, "which episode of `eval --seed` to replay", 0);
   sub->add_option("--out,-o", s.o.out, out_help);

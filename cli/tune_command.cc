@@ -27,9 +27,9 @@ Command add_tune_command(CLI::App& app, Context& c) {
   return {tu,
           [s, &c] {
             auto [config, overrides] = config_then_overrides(s->words, "tune");
-            lab::run_tune({config, overrides, s->out,
-                           pool_options(s->jobs, s->workers, s->budget, c)},
-                          std::cout);
+            lab::run_tune(
+                {config, overrides, s->out, pool_options(s->jobs, s->workers, s->budget, c)},
+                std::cout);
             return 0;
           },
           true};

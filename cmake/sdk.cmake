@@ -3,7 +3,8 @@
 # out-of-tree plugin builds with
 #   find_package(advat REQUIRED)
 #   target_link_libraries(myplugin PRIVATE advat::sdk)
-# (examples/plugin/ is one, built against an installed prefix by tests/sdk/).
+# (examples/plugin/ is one, built against an installed prefix by tests/sdk/). A program that
+# runs experiments links advat::lab (libadvat_lab, the experiment layer) instead.
 include(CMakePackageConfigHelpers)
 
 set(ADVAT_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/advat)
@@ -17,15 +18,17 @@ set_target_properties(advat_sdk PROPERTIES EXPORT_NAME sdk)
 add_library(advat::sdk ALIAS advat_sdk)
 
 set_target_properties(advat_core PROPERTIES EXPORT_NAME core)
+# libadvat_lab finds libadvat beside it wherever the prefix is moved.
+set_target_properties(advat_lab PROPERTIES INSTALL_RPATH "$ORIGIN")
 # The installed program finds the installed libadvat wherever the prefix is moved.
 file(RELATIVE_PATH advat_bin_to_lib ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_BINDIR}
      ${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR})
 set_target_properties(advat PROPERTIES INSTALL_RPATH "$ORIGIN/${advat_bin_to_lib}")
 
-install(TARGETS advat_core advat_sdk advat EXPORT advatTargets
+install(TARGETS advat_core advat_lab advat_sdk advat EXPORT advatTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY core/include/advat DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+install(DIRECTORY core/include/advat lab/include/advat DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.h")
 install(EXPORT advatTargets NAMESPACE advat:: DESTINATION ${ADVAT_CMAKE_INSTALL_DIR})
 

@@ -39,17 +39,16 @@ class Combine : public ::testing::Test {
                 const std::string& level = "0.95") {
     const fs::path d = root_ / name;
     write_rows(d / "trials.csv", {{"trial", "arm", "run", "seed"}, {arm, arm, arm, ""}});
-    write_rows(d / "arms.csv", {{"arm", "metric", "mean", "level", "bootstrap_samples",
-                                 "bootstrap_seed"},
-                                {arm, "best_val_ar", "1", level, "100", "1"}});
+    write_rows(d / "arms.csv",
+               {{"arm", "metric", "mean", "level", "bootstrap_samples", "bootstrap_seed"},
+                {arm, "best_val_ar", "1", level, "100", "1"}});
     write_rows(d / "paired.csv", {{"arm_a", "arm_b", "metric"}});
     write_rows(d / "evaluation.csv",
                {{"map", "target", "arm", "mean", "level", "bootstrap_samples", "bootstrap_seed"},
                 {"M", "A", arm, "1", level, "100", "1"},
                 {"M", "B", arm, "2", level, "100", "1"}});
-    write_rows(d / "summary.csv", {{"scenario", "ar_mean"},
-                                   {"M_A_" + arm, "1"},
-                                   {"M_B_" + arm, "2"}});
+    write_rows(d / "summary.csv",
+               {{"scenario", "ar_mean"}, {"M_A_" + arm, "1"}, {"M_B_" + arm, "2"}});
     write_rows(d / "eval.csv", {{"scenario", "episode", "seed", "ar"},
                                 {"M_A_" + arm, "0", seed, "1"},
                                 {"M_A_" + arm, "1", "8", "1"},
@@ -91,12 +90,11 @@ TEST_F(Combine, RowsAreSettingMajorThenPartByPart) {
   const Rows t = out("trials.csv");  // no setting: part by part
   EXPECT_EQ(t[1][0], "X");
   EXPECT_EQ(t[2][0], "Y");
-  EXPECT_EQ(out("table.csv")[0],
-            (std::vector<std::string>{"map", "target", "ar_mean_X", "ar_std_X", "ar_mean_Y",
-                                      "ar_std_Y", "el_mean_X", "el_std_X", "el_mean_Y",
-                                      "el_std_Y"}));
-  EXPECT_EQ(out("table.csv")[2], (std::vector<std::string>{"M", "B", "2", "0", "2", "0", "20",
-                                                           "0", "20", "0"}));
+  EXPECT_EQ(out("table.csv")[0], (std::vector<std::string>{"map", "target", "ar_mean_X", "ar_std_X",
+                                                           "ar_mean_Y", "ar_std_Y", "el_mean_X",
+                                                           "el_std_X", "el_mean_Y", "el_std_Y"}));
+  EXPECT_EQ(out("table.csv")[2],
+            (std::vector<std::string>{"M", "B", "2", "0", "2", "0", "20", "0", "20", "0"}));
   const Rows parts = out("parts.csv");
   EXPECT_EQ(parts[1], (std::vector<std::string>{"X", a.string()}));
   EXPECT_TRUE(fs::exists(root_ / "out" / "Y" / "metrics.csv"));
@@ -109,8 +107,9 @@ TEST_F(Combine, RefusesWhatIsNotOnePartsOfOneExperiment) {
   EXPECT_NE(fails({a, part("c", "Y", "9")})
                 .find("differ in the evaluation episodes and their seeds (eval.csv)"),
             std::string::npos);
-  EXPECT_NE(fails({a, part("d", "Y", "7", "0.9")}).find("differ in the bootstrap options of arms.csv"),
-            std::string::npos);
+  EXPECT_NE(
+      fails({a, part("d", "Y", "7", "0.9")}).find("differ in the bootstrap options of arms.csv"),
+      std::string::npos);
   const fs::path e = part("e", "Y");
   write_rows(e / "table.csv", {{"map", "target", "ar_mean_Y"}, {"M", "A", "1"}, {"N", "B", "1"}});
   EXPECT_NE(fails({a, e}).find("differ in the evaluation settings"), std::string::npos);

@@ -1,16 +1,17 @@
 // The meta-game solvers against games with known answers, their invariances, and the
 // payoff-table loader's errors.
+#include "advat/lab/nash.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "advat/error.h"
-#include "advat/rng.h"
-#include "advat/lab/nash_testing.h"
-#include "advat/lab/nash_bootstrap.h"
 #include "advat/lab/meta_game.h"
-#include "advat/lab/nash.h"
+#include "advat/lab/nash_bootstrap.h"
+#include "advat/lab/nash_testing.h"
+#include "advat/rng.h"
 
 namespace advat::lab {
 namespace {

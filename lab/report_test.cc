@@ -22,7 +22,7 @@ using Rows = std::vector<std::vector<std::string>>;
 
 // Rows of a CSV keyed by the values of `key` columns, as column -> field maps.
 std::map<std::string, std::map<std::string, std::string>> by_key(const Rows& rows,
-                                                                  std::vector<std::string> key) {
+                                                                 std::vector<std::string> key) {
   std::map<std::string, std::map<std::string, std::string>> out;
   for (size_t r = 1; r < rows.size(); ++r) {
     std::map<std::string, std::string> row;
@@ -68,7 +68,8 @@ class Report : public ::testing::Test {
     fs::create_directories(t.dir);
     std::ofstream f(fs::path(t.dir) / "metrics.csv");
     f << "global_updates,env_steps,wall_seconds,val_ar_mean,val_el_mean\n";
-    for (const auto& r : rows) f << r[0] << "," << r[1] << "," << r[0] << "," << r[2] << "," << r[3] << "\n";
+    for (const auto& r : rows)
+      f << r[0] << "," << r[1] << "," << r[0] << "," << r[2] << "," << r[3] << "\n";
   }
   Rows table(const std::string& name) { return read_csv((dir_ / name).string()); }
   void write() {
@@ -136,7 +137,7 @@ TEST_F(Report, EvaluationCsvIsOverSeedsAndTableCsvPoolsEpisodes) {
   EXPECT_EQ(e["a|ar"]["over"], "seeds");
   EXPECT_EQ(e["a|ar"]["n"], "2");
   EXPECT_EQ(e["a|ar"]["mean"], "1.5");  // trial means 1 and 2
-  EXPECT_EQ(e["b|el"]["mean"], "35");  // trial means 30 and 40
+  EXPECT_EQ(e["b|el"]["mean"], "35");   // trial means 30 and 40
   const Rows t = table("table.csv");
   ASSERT_EQ(t.size(), 2u);
   EXPECT_EQ(t[0][2], "ar_mean_a");
@@ -153,8 +154,8 @@ TEST_F(Report, CurvesCsvHasTheUpdatesEveryTrialOfTheArmHas) {
                                             "val_ar_mean", "ci_lo", "ci_hi", "level",
                                             "bootstrap_samples", "bootstrap_seed"}));
   ASSERT_EQ(c.size(), 5u);  // b's update 30 is in one trial only
-  EXPECT_EQ(c[1], (std::vector<std::string>{"a", "10", "110", "2", "2", "1", "3", "0.95", "2000",
-                                            "3"}));
+  EXPECT_EQ(c[1],
+            (std::vector<std::string>{"a", "10", "110", "2", "2", "1", "3", "0.95", "2000", "3"}));
   EXPECT_EQ(c[2][0], "a");
   EXPECT_EQ(c[2][1], "20");
   EXPECT_EQ(c[2][2], "210");
@@ -167,7 +168,8 @@ TEST_F(Report, CurvesCsvHasTheUpdatesEveryTrialOfTheArmHas) {
 
 TEST_F(Report, CurvesOfAnArmOfOneTrialHaveNoInterval) {
   const std::vector<Trial> one(trials_.begin(), trials_.begin() + 1);
-  write_learning_curves(one, {read_validation_curve((fs::path(one[0].dir) / "metrics.csv").string())},
+  write_learning_curves(one,
+                        {read_validation_curve((fs::path(one[0].dir) / "metrics.csv").string())},
                         stats_.bootstrap, (dir_ / "one.csv").string());
   const Rows c = table("one.csv");
   ASSERT_EQ(c.size(), 3u);
@@ -194,7 +196,8 @@ TEST_F(Report, EvaluationPairedComparesTheSameEpisodes) {
   EXPECT_NE(log.str().find("x - y  M/T: +2.0 [+2.0, +2.0], 3 episodes"), std::string::npos)
       << log.str();
   // Different episode counts cannot be paired.
-  const std::vector<ArmEpisodes> uneven = {{"x", {{3, 4}}, {{1, 1}}}, {"y", {{1, 2, 3}}, {{1, 1, 1}}}};
+  const std::vector<ArmEpisodes> uneven = {{"x", {{3, 4}}, {{1, 1}}},
+                                           {"y", {{1, 2, 3}}, {{1, 1, 1}}}};
   EXPECT_THROW(write_evaluation_paired(uneven, {{"M", "T"}}, stats_.bootstrap, path, log), Error);
 }
 

@@ -51,8 +51,8 @@ TEST(Trials, GridIsCartesianFirstAxisSlowestThenSeeds) {
   EXPECT_EQ(trials[1].name, "r@reward.mu=0,learner.lr=a/seed2");
   EXPECT_EQ(*trials[1].seed, 2u);
   // The run's overrides, then the grid point's, then the seed.
-  EXPECT_EQ(trials[7].overrides, (std::vector<std::string>{"base=1", "reward.mu=1", "learner.lr=b",
-                                                           "learner.seed=2"}));
+  EXPECT_EQ(trials[7].overrides,
+            (std::vector<std::string>{"base=1", "reward.mu=1", "learner.lr=b", "learner.seed=2"}));
   EXPECT_EQ(arm_names(trials),
             (std::vector<std::string>{"r@reward.mu=0,learner.lr=a", "r@reward.mu=0,learner.lr=b",
                                       "r@reward.mu=1,learner.lr=a", "r@reward.mu=1,learner.lr=b"}));
@@ -85,7 +85,8 @@ TEST(Shares, ShardKofNTakesEveryNthTrialFromTheKth) {
   EXPECT_EQ(mine, (std::vector<std::string>{"r/seed2", "r/seed5"}));
   // Every trial in exactly one share.
   size_t total = 0;
-  for (int k = 1; k <= 3; ++k) total += owned_trials(trials, parse_shard(std::to_string(k) + "/3")).size();
+  for (int k = 1; k <= 3; ++k)
+    total += owned_trials(trials, parse_shard(std::to_string(k) + "/3")).size();
   EXPECT_EQ(total, trials.size());
 }
 

@@ -117,7 +117,9 @@ std::vector<std::pair<std::string, std::string>> settings_of(const ExperimentPar
 Rows stacked(const std::vector<ExperimentPart>& parts, const std::string& name) {
   const auto settings = settings_of(parts[0]);
   const auto& header = table_of(parts[0], name)[0];
-  auto has = [&](const char* c) { return std::find(header.begin(), header.end(), c) != header.end(); };
+  auto has = [&](const char* c) {
+    return std::find(header.begin(), header.end(), c) != header.end();
+  };
   auto setting_of = [&](const ExperimentPart& p, const std::vector<std::string>& row) -> size_t {
     if (has("map") && has("target")) {
       const std::pair<std::string, std::string> s = {row.at(column({header}, "map", name)),
@@ -134,9 +136,10 @@ Rows stacked(const std::vector<ExperimentPart>& parts, const std::string& name) 
         for (const auto& trial : p.trials)
           if (label == fmt::format("{}_{}_{}", settings[k].first, settings[k].second, trial))
             return k;
-      throw Error(fmt::format("{}/{}: scenario {} is no setting of table.csv and trial of "
-                              "trials.csv",
-                              p.dir, name, label));
+      throw Error(
+          fmt::format("{}/{}: scenario {} is no setting of table.csv and trial of "
+                      "trials.csv",
+                      p.dir, name, label));
     }
     return 0;
   };

@@ -2,6 +2,8 @@
 // cell with common random numbers (episode i of every cell plays the same seed, hence the
 // same map and starts), cells in parallel and resumable one by one. The payoff table it
 // writes is what `advat nash` reads.
+#include "advat/lab/crossplay.h"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <fnmatch.h>
@@ -19,7 +21,6 @@
 #include "advat/evaluate.h"
 #include "advat/metrics.h"
 #include "advat/parallel.h"
-#include "advat/lab/crossplay.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -227,10 +228,10 @@ void run_crossplay(const CrossplayOptions& o, std::ostream& log) {
   const Params top = resolve_params(doc, doc.root(), "crossplay", crossplay_params(),
                                     "crossplay config", {"trackers", "targets", "scenarios"});
   run_crossplay_spec(read_crossplay_spec(doc, top), o.out, o.jobs, log);
-  fmt::print(
-      log, "\nresults in {0}/crossplay.csv (episodes) and {0}/payoff.csv (cells); "
-      "advat nash {0}/payoff.csv --where scenario=... solves the meta-game\n",
-      o.out);
+  fmt::print(log,
+             "\nresults in {0}/crossplay.csv (episodes) and {0}/payoff.csv (cells); "
+             "advat nash {0}/payoff.csv --where scenario=... solves the meta-game\n",
+             o.out);
 }
 
 std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const std::string& out,
@@ -262,11 +263,11 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
 
   size_t done = 0;
   for (const auto& c : cells) done += fs::exists(cell_done_path(c));
-  fmt::print(
-      log, "crossplay: {} trackers x {} targets x {} scenarios = {} cells of {} episodes; {} "
-      "done before, {} jobs\n",
-      spec.trackers.size(), spec.targets.size(), spec.settings.size(), cells.size(), episodes, done,
-      jobs);
+  fmt::print(log,
+             "crossplay: {} trackers x {} targets x {} scenarios = {} cells of {} episodes; {} "
+             "done before, {} jobs\n",
+             spec.trackers.size(), spec.targets.size(), spec.settings.size(), cells.size(),
+             episodes, done, jobs);
   log.flush();
   play_cells(cells, labels, episodes, seed, jobs, log);
 

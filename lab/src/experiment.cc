@@ -1,3 +1,5 @@
+#include "advat/lab/experiment.h"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
@@ -13,10 +15,9 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
-#include "advat/lab/experiment.h"
+#include "advat/lab/report.h"
 #include "advat/lab/runner.h"
 #include "advat/lab/trials.h"
-#include "advat/lab/report.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -218,7 +219,8 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
   write_sweep_report(trials, labels, by_setting, stats, o.out, log);
   if (o.draw_plots) o.draw_plots(o.out);
   fmt::print(
-      log, "\nresults: {0}/table.csv (Table 1 shape), {0}/trials.csv, {0}/arms.csv, {0}/paired.csv, "
+      log,
+      "\nresults: {0}/table.csv (Table 1 shape), {0}/trials.csv, {0}/arms.csv, {0}/paired.csv, "
       "{0}/evaluation_paired.csv, {0}/learning_curves.png, {0}/evaluation.png, {0}/summary.csv, "
       "{0}/eval.csv; training curves: {0}/<trial>/metrics.csv\n",
       o.out);

@@ -1,3 +1,5 @@
+#include "advat/lab/nash_report.h"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <yaml-cpp/yaml.h>
@@ -11,10 +13,9 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
-#include "advat/lab/nash_bootstrap.h"
 #include "advat/lab/meta_game.h"
 #include "advat/lab/nash.h"
-#include "advat/lab/nash_report.h"
+#include "advat/lab/nash_bootstrap.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -104,9 +105,9 @@ void write_results(const std::string& out, const std::vector<StrategyRow>& strat
 void print_results(const std::vector<StrategyRow>& strategies, const std::vector<ValueRow>& values,
                    int bootstrap, std::ostream& log) {
   for (const auto& v : values) {
-    fmt::print(log, "\n{} equilibrium {}: value {:.6g} (target {:.6g}), {} {:.3g}, {}, {}\n", v.game,
-               v.equilibrium, v.value, v.target_value, v.game == "zero-sum" ? "gap" : "NashConv",
-               v.gap, v.solver, v.status);
+    fmt::print(log, "\n{} equilibrium {}: value {:.6g} (target {:.6g}), {} {:.3g}, {}, {}\n",
+               v.game, v.equilibrium, v.value, v.target_value,
+               v.game == "zero-sum" ? "gap" : "NashConv", v.gap, v.solver, v.status);
     if (bootstrap)
       fmt::print(log, "95% bootstrap interval of the value [{:.6g}, {:.6g}] over {} resamples\n",
                  v.value_low, v.value_high, bootstrap);
@@ -171,8 +172,8 @@ bool run_nash(const NashOptions& o, std::ostream& log) {
   make_dirs(o.out);
   write_command(o);
   write_results(o.out, strategies, values);
-  fmt::print(log, "{} meta-game of {}: {} trackers x {} targets, tracker payoff {}\n", o.game, o.payoff,
-             g.trackers.size(), g.targets.size(), o.metric);
+  fmt::print(log, "{} meta-game of {}: {} trackers x {} targets, tracker payoff {}\n", o.game,
+             o.payoff, g.trackers.size(), g.targets.size(), o.metric);
   print_results(strategies, values, o.bootstrap, log);
   if (values.empty()) {
     fmt::print(log, "no certified equilibrium found; try another --seed\n");

@@ -1,3 +1,5 @@
+#include "advat/lab/paired.h"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 
@@ -6,7 +8,6 @@
 
 #include "advat/csv.h"
 #include "advat/error.h"
-#include "advat/lab/paired.h"
 #include "advat/lab/report.h"
 
 namespace advat::lab {

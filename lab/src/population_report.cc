@@ -1,3 +1,5 @@
+#include "advat/lab/population_report.h"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <yaml-cpp/yaml.h>
@@ -8,10 +10,9 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/crossplay.h"
 #include "advat/lab/meta_game.h"
 #include "advat/lab/population.h"
-#include "advat/lab/crossplay.h"
-#include "advat/lab/population_report.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -132,9 +133,10 @@ std::string write_cycling(const EpisodeGame& g, double z, const fs::path& out) {
 void run_population(const PopulationOptions& o, std::ostream& log) {
   for (const auto& w : o.overrides)
     if (w.find('=') == std::string::npos)
-      throw Error(fmt::format("'{}' is not a key.path=value override; advat population takes one "
-                              "run directory (see advat population --help)",
-                              w));
+      throw Error(
+          fmt::format("'{}' is not a key.path=value override; advat population takes one "
+                      "run directory (see advat population --help)",
+                      w));
   const fs::path run(o.run_dir);
   const fs::path out = o.out.empty() ? run / "population" : fs::path(o.out);
   const auto snapshots = list_snapshots(run, o.every);
@@ -161,7 +163,8 @@ void run_population(const PopulationOptions& o, std::ostream& log) {
     o.draw_plots(out.string(), png.string(), (out / "population.ipynb").string(),
                  "population plots");
   fmt::print(
-      log, "\nresults in {}: payoff.csv, crossplay.csv (snapshot x snapshot), nash_over_time.csv, "
+      log,
+      "\nresults in {}: payoff.csv, crossplay.csv (snapshot x snapshot), nash_over_time.csv, "
       "cycling.csv{}\n{}\n",
       out.string(), fs::exists(png) ? ", population.png, population.ipynb" : "", verdict);
 }

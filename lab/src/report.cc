@@ -249,7 +249,8 @@ void write_evaluation_paired(const std::vector<ArmEpisodes>& arms,
         }
   if (arms.size() < 2) return;
   fmt::print(
-      out, "\npaired differences of test AR (the same episodes: maps and starts), resolved: the {}% "
+      out,
+      "\npaired differences of test AR (the same episodes: maps and starts), resolved: the {}% "
       "interval excludes 0\n",
       int(std::lround(100 * bo.level)));
   if (resolved.empty()) fmt::print(out, "  none\n");
@@ -391,32 +392,34 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
         evaluation_csv.write(row);
       }
   const int level = int(std::lround(100 * bo.level));
-  fmt::print(
-      log, "\nTable 1: mean over each arm's trials of their evaluation means [{}% percentile "
-      "bootstrap interval over seeds, or over the episodes of an arm's one trial; B = {}, "
-      "seed {}]\n",
-      level, bo.samples, bo.seed);
+  fmt::print(log,
+             "\nTable 1: mean over each arm's trials of their evaluation means [{}% percentile "
+             "bootstrap interval over seeds, or over the episodes of an arm's one trial; B = {}, "
+             "seed {}]\n",
+             level, bo.samples, bo.seed);
   print_table1(g.arms, settings, ar, el, log);
 
   fmt::print(log, "\nper arm (validation curve; mean [{}% interval] over seeds):\n", level);
-  fmt::print(log, "  {:<24} {:>22} {:>22} {:>22}\n", "arm", "auc_val_ar", "best_val_ar", "final_val_ar");
+  fmt::print(log, "  {:<24} {:>22} {:>22} {:>22}\n", "arm", "auc_val_ar", "best_val_ar",
+             "final_val_ar");
   for (size_t a = 0; a < g.arms.size(); ++a) {
     fmt::print(log, "  {:<24}", g.arms[a]);
     for (const char* k : {"auc_val_ar", "best_val_ar", "final_val_ar"})
       fmt::print(log, " {:>22}", interval_text(bootstrap_mean(pick(m.get(k), g.members[a]), bo)));
     fmt::print(log, "\n");
   }
-  fmt::print(log, "\npaired differences (same seeds), resolved: the {}% interval excludes 0\n", level);
+  fmt::print(log, "\npaired differences (same seeds), resolved: the {}% interval excludes 0\n",
+             level);
   if (resolved.empty()) fmt::print(log, "  none\n");
   for (const auto& l : resolved) fmt::print(log, "{}\n", l);
   fmt::print(log, "not resolved (the interval contains 0):\n");
   if (unresolved.empty()) fmt::print(log, "  none\n");
   for (const auto& l : unresolved) fmt::print(log, "{}\n", l);
   if (untested > 0)
-    fmt::print(
-        log, "not tested: {} differences with fewer than 2 paired seeds (give the config "
-        "`seeds:` to compare arms over seeds; paired.csv has their means)\n",
-        untested);
+    fmt::print(log,
+               "not tested: {} differences with fewer than 2 paired seeds (give the config "
+               "`seeds:` to compare arms over seeds; paired.csv has their means)\n",
+               untested);
 
   // Arms of one trial are compared episode by episode (arms with seeds: over seeds, above).
   std::vector<ArmEpisodes> single;

@@ -1,3 +1,5 @@
+#include "advat/lab/runner.h"
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <fmt/ostream.h>
@@ -18,7 +20,6 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/learner.h"
-#include "advat/lab/runner.h"
 
 extern char** environ;
 
@@ -209,10 +210,10 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
   Progress progress(trials.size(), trials.size() - todo.size(), jobs, o.tty, log);
   if (todo.empty()) return result;
   if (jobs > 1 && o.workers == 0)
-    fmt::print(
-        log, "note: --jobs {} without --workers: every trial runs its config's learner.workers "
-        "threads\n",
-        jobs);
+    fmt::print(log,
+               "note: --jobs {} without --workers: every trial runs its config's learner.workers "
+               "threads\n",
+               jobs);
   install_pool_signals();
   const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
                                            std::chrono::duration<double>(60 * time_limit_minutes));
@@ -300,10 +301,10 @@ bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool, cons
   for (const auto& t : trials)
     if (!trial_done(t)) missing.push_back(t.name);
   if (sharded && !o.merge) {
-    fmt::print(
-        log, "this share is trained; {} trial(s) of the sweep are not done yet. When all are, "
-        "write the tables with: {} --merge\n",
-        missing.size(), o.command);
+    fmt::print(log,
+               "this share is trained; {} trial(s) of the sweep are not done yet. When all are, "
+               "write the tables with: {} --merge\n",
+               missing.size(), o.command);
     return false;
   }
   if (!missing.empty()) {

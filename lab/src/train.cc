@@ -70,8 +70,7 @@ TrainRun train_only(TrainOptions o, std::ostream& log, std::ostream& warnings) {
   if (o.config.empty() || o.more_configs)
     throw Error("advat train takes exactly one training config (then key.path=value overrides)");
   if (o.workers > 0) o.overrides.push_back(fmt::format("learner.workers={}", o.workers));
-  if (o.budget > 0)
-    o.overrides.push_back(fmt::format("learner.global_updates={}", o.budget));
+  if (o.budget > 0) o.overrides.push_back(fmt::format("learner.global_updates={}", o.budget));
 
   TrainRun run = load_train_config(o.config, o.overrides);
   run.out_dir = o.out;

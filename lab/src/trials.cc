@@ -11,7 +11,6 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/learner.h"
-#include "advat/evaluate.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;

@@ -1,3 +1,5 @@
+#include "advat/lab/tune_search.h"
+
 #include <fmt/format.h>
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
@@ -11,12 +13,11 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
-#include "advat/learner.h"
-#include "advat/lab/stats.h"
-#include "advat/lab/tune.h"
 #include "advat/lab/runner.h"
-#include "advat/lab/tune_search.h"
+#include "advat/lab/stats.h"
 #include "advat/lab/trials.h"
+#include "advat/lab/tune.h"
+#include "advat/learner.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -203,11 +204,11 @@ void run_tune(const TuneSearchOptions& o, std::ostream& log) {
     return v;
   };
 
-  fmt::print(
-      log, "tuning {} field(s) with {}, {} point(s) at most, {} seed(s) per point, objective "
-      "{} of {} (mean over seeds)\n",
-      c.fields.size(), c.options.algorithm, c.options.max_points, c.sweep.seeds.size(),
-      c.options.maximize ? "max" : "min", c.objective);
+  fmt::print(log,
+             "tuning {} field(s) with {}, {} point(s) at most, {} seed(s) per point, objective "
+             "{} of {} (mean over seeds)\n",
+             c.fields.size(), c.options.algorithm, c.options.max_points, c.sweep.seeds.size(),
+             c.options.maximize ? "max" : "min", c.objective);
   const TuneResult r = tune(c.fields, c.options, objective);
   fmt::print(log, "\nNLopt ended: {}{}; {} point(s) in {}/trials.csv\n", r.status,
              r.status == "roundoff_limited" ? " (converged as far as rounding allows: usable)" : "",

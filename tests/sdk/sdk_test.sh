@@ -14,7 +14,7 @@ prefix=$work/prefix advat=$work/prefix/bin/advat
 
 step "install this build into $prefix"
 "$cmake" --install "$build" --prefix "$prefix" >"$work/install.log" || fail "cmake --install (log: $work/install.log)"
-for f in bin/advat lib/libadvat.so lib/libadvat_conformance.a include/advat/plugin.h \
+for f in bin/advat lib/libadvat.so lib/libadvat_lab.so include/advat/lab/stats.h lib/libadvat_conformance.a include/advat/plugin.h \
          include/advat/testing/world_conformance.h lib/cmake/advat/advatConfig.cmake \
          lib/cmake/advat/advatConfigVersion.cmake; do
   [[ -e $prefix/$f ]] || fail "not installed: $f"
@@ -85,4 +85,28 @@ expect_refused() {
 }
 expect_refused "$want" --plugin "$bad/example_plugin.so" list
 expect_refused "advat: error: $bad/open_field.yaml:4:11: ${want#advat: error: }" eval "$bad/open_field.yaml" --episodes 1 --out "$work/eval_bad"
+step "a program outside the tree links advat::lab from the prefix: the shard rule and a bootstrap"
+lab=$work/labprog
+mkdir -p "$lab"
+cat >"$lab/CMakeLists.txt" <<'CM'
+cmake_minimum_required(VERSION 3.22)
+project(labprog CXX)
+find_package(advat REQUIRED)
+add_executable(labprog main.cc)
+target_link_libraries(labprog PRIVATE advat::lab)
+CM
+cat >"$lab/main.cc" <<'CC'
+#include <cstdio>
+#include "advat/lab/stats.h"
+#include "advat/lab/trials.h"
+int main() {
+  const advat::lab::Share s = advat::lab::parse_shard("2/4");
+  const advat::lab::Interval iv = advat::lab::bootstrap_mean({1, 2, 3}, {});
+  std::printf("%d %d %g\n", s.index, s.count, iv.mean);
+}
+CC
+"$cmake" -S "$lab" -B "$lab/build" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_CXX_COMPILER="$cxx" \
+  >"$lab.configure.log" 2>&1 || fail "configuring a program against advat::lab (log: $lab.configure.log)"
+"$cmake" --build "$lab/build" >"$lab.build.log" 2>&1 || fail "building it (log: $lab.build.log)"
+[[ $("$lab/build/labprog") == "1 4 2" ]] || fail "labprog printed '$("$lab/build/labprog")', expected '1 4 2'"
 echo "sdk test passed"

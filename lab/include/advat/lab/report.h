@@ -4,6 +4,7 @@
 // episodes of an arm's one trial), and a printed reading of which differences are resolved.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,6 @@
 #include "advat/evaluate.h"
 #include "advat/lab/stats.h"
 #include "advat/lab/trials.h"
-#include <ostream>
 
 namespace advat::lab {
 

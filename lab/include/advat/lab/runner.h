@@ -37,12 +37,12 @@ class TrialRunner {
 };
 
 struct PoolOptions {
-  int jobs = 1;                      // trials trained at once
-  int workers = 0;                   // > 0: --workers of every trial
-  int64_t budget = 0;                // > 0: --budget of every trial
-  std::vector<std::string> plugins;  // --plugin libraries, passed on
-  double time_limit_minutes = 0;     // > 0: no trial starts after it, running ones stop at it
-  bool tty = false;                  // progress redraws one line (a terminal) or adds lines
+  int jobs = 1;                            // trials trained at once
+  int workers = 0;                         // > 0: --workers of every trial
+  int64_t budget = 0;                      // > 0: --budget of every trial
+  std::vector<std::string> plugins;        // --plugin libraries, passed on
+  double time_limit_minutes = 0;           // > 0: no trial starts after it, running ones stop at it
+  bool tty = false;                        // progress redraws one line (a terminal) or adds lines
   std::string program = "/proc/self/exe";  // the advat program the child runner starts
 };
 
