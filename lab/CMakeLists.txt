@@ -27,6 +27,8 @@ target_include_directories(advat_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # meta_game.h and nash.h take Eigen matrices, so Eigen is part of the interface.
 target_link_libraries(advat_lab PUBLIC advat_core Eigen3::Eigen PRIVATE PkgConfig::NLOPT fmt::fmt)
+# The headers are C++20, for the programs that link it too.
+target_compile_features(advat_lab PUBLIC cxx_std_20)
 set_target_properties(advat_lab PROPERTIES EXPORT_NAME lab)
 # MPI is optional: with it, `mpirun -n N advat experiment` splits a sweep over the ranks.
 find_package(MPI COMPONENTS C)

@@ -19,6 +19,7 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/stats.h"
 #include "advat/metrics.h"
 #include "advat/parallel.h"
 
@@ -159,15 +160,6 @@ void play_cells(const std::vector<Cell>& cells, const std::vector<std::vector<st
   });
 }
 
-struct Moments {
-  RunningStat s;
-  double sd() const {
-    const double n = double(s.count());
-    return n > 1 ? s.std() * std::sqrt(n / (n - 1)) : std::nan("");
-  }
-  double se() const { return sd() / std::sqrt(double(s.count())); }
-};
-
 }  // namespace
 
 ParamSpecs crossplay_params() {
@@ -290,7 +282,7 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
     for (size_t k = 0; k < kMetrics; ++k)
       column[k] = size_t(std::find(kEpisodeHeader.begin(), kEpisodeHeader.end(), kCellMetrics[k]) -
                          kEpisodeHeader.begin());
-    Moments m[kMetrics];
+    SampleMoments m[kMetrics];
     for (size_t r = 1; r < rows.size(); ++r) {
       all.write(rows[r]);
       for (size_t k = 0; k < kMetrics; ++k) m[k].s.add(std::stod(rows[r][column[k]]));

@@ -4,9 +4,12 @@
 // paired differences (arms on the same seeds, or trackers on the same test episodes).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "advat/metrics.h"
 
 namespace advat::lab {
 
@@ -56,6 +59,17 @@ struct Interval {
   int n = 0;
   double mean = 0, lo = 0, hi = 0;
   bool resolved() const { return n >= 2 && (lo > 0 || hi < 0); }  // excludes 0
+};
+
+// The mean, sample standard deviation (n - 1) and standard error of values added one by one
+// (a cell of payoff.csv); sd and se are NaN below 2 values.
+struct SampleMoments {
+  RunningStat s;
+  double sd() const {
+    const double n = double(s.count());
+    return n > 1 ? s.std() * std::sqrt(n / (n - 1)) : std::nan("");
+  }
+  double se() const { return sd() / std::sqrt(double(s.count())); }
 };
 
 // The q-quantile of sorted values, linear interpolation between order statistics (the usual
