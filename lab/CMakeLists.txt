@@ -45,7 +45,7 @@ if(ADVAT_BUILD_TESTS)
   target_link_libraries(advat_lab_testing PUBLIC advat_lab GTest::gtest)
 endif()
 advat_test(lab_test SOURCES stats_test.cc tune_test.cc trials_test.cc report_test.cc
-                            combine_test.cc population_test.cc
+                            combine_test.cc experiment_test.cc population_test.cc
            LIBS advat_lab)
 advat_test(nash_test SOURCES nash_test.cc LIBS advat_lab_testing)
 advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)

@@ -141,6 +141,10 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
     RunSpec r;
     r.name = kv.first.Scalar();
     const std::string path = "runs." + r.name;
+    // YAML keeps the last of two equal keys: one of the two runs would vanish silently.
+    for (const auto& other : runs)
+      if (other.name == r.name)
+        throw Error(doc.where(kv.first, path) + fmt::format("run '{}' is listed twice", r.name));
     r.overrides = profile;
     if (kv.second.IsScalar()) {
       r.config = resolve_relative(o.config, kv.second.Scalar());
@@ -154,6 +158,9 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
   }
 
   const YAML::Node ev = root["evaluate"];
+  if (!ev.IsDefined())
+    throw Error(doc.where(root, "evaluate") +
+                "an experiment config needs an evaluate: block (episodes, seed, settings)");
   check_keys(doc, ev, "evaluate", "evaluate", {"episodes", "seed", "settings"});
   const Params ep = resolve_params(
       doc, ev, "evaluate",
