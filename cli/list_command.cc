@@ -1,6 +1,7 @@
 // `advat list`: every registered name with its parameters and defaults.
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <type_traits>
 
@@ -103,6 +104,13 @@ int run_list(bool md) {
                   "it does not set; \"(code: x)\" above is a default under `code`. Known: {}",
                   kDefaultProfile, fmt::join(known_profiles(), ", ")));
   return 0;
+}
+
+Command add_list_command(CLI::App& app, Context&) {
+  auto markdown = std::make_shared<bool>(false);
+  auto* list = app.add_subcommand("list", "show every registered world, reward, policy, learner");
+  list->add_flag("--markdown", *markdown, "print as Markdown tables");
+  return {list, [markdown] { return run_list(*markdown); }};
 }
 
 }  // namespace advat::cli

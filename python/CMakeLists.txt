@@ -51,7 +51,7 @@ if(ADVAT_BUILD_TESTS)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # No __pycache__ in the source tree; MPLBACKEND keeps matplotlib off any display.
   set_tests_properties(python_results PROPERTIES TIMEOUT 600
-                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg")
+                       ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;ADVAT_BIN=$<TARGET_FILE:advat>")
 endif()
 
 if(NOT ADVAT_BUILD_PYTHON)

@@ -793,7 +793,7 @@ def make_population(dir_):
 
 def make_part(dir_, arm):
     """The part of make_experiment's experiment that trained and evaluated `arm` alone
-    (advat experiment --only ARM), as combine_experiments.py reads it."""
+    (advat experiment --only ARM), as advat combine reads it."""
     def only(text, column):
         lines = text.splitlines()
         c = lines[0].split(",").index(column)
@@ -817,28 +817,28 @@ def make_part(dir_, arm):
     return dir_
 
 
+@unittest.skipUnless(os.environ.get("ADVAT_BIN"), "needs the advat program (ADVAT_BIN)")
 class CombineTest(TempDirCase):
-    def test_parts_with_curves_csv_combine_into_the_curves_of_the_whole(self):
-        sys.path.insert(0, os.path.join(ROOT, "notebooks_export"))
-        import combine_experiments
+    """`advat combine` (C++) puts parts together; the plots read the curves it writes."""
 
+    def combine(self, out, parts):
+        subprocess.run([os.environ["ADVAT_BIN"], "combine", out, *parts], check=True,
+                       stdout=subprocess.DEVNULL)
+
+    def test_parts_with_curves_csv_combine_into_the_curves_of_the_whole(self):
         a, b = make_part(self.sub("a"), "A"), make_part(self.sub("b"), "B")
         out = os.path.join(self.tmp, "whole")
-        written = combine_experiments.combine(out, [a, b])
+        self.combine(out, [a, b])
         with open(os.path.join(out, "curves.csv")) as f:
             self.assertEqual(f.read(), CURVES)  # A's rows, then B's, as written
         run = ar.load_run(out)
         self.assertEqual(sr.arm_curve(run, "B")[2], [0.5, 11.75])
-        self.assertIn(os.path.join(out, "learning_curves.png"), written)
 
     def test_curves_csv_only_when_every_part_has_one(self):
-        sys.path.insert(0, os.path.join(ROOT, "notebooks_export"))
-        import combine_experiments
-
         a, b = make_part(self.sub("a"), "A"), make_part(self.sub("b"), "B")
         os.remove(os.path.join(b, "curves.csv"))
         out = os.path.join(self.tmp, "whole")
-        combine_experiments.combine(out, [a, b])
+        self.combine(out, [a, b])
         self.assertFalse(os.path.exists(os.path.join(out, "curves.csv")))
 
 
