@@ -23,13 +23,18 @@ Result advat(const std::string& args) { return run_advat(args, scratch()); }
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
-// A user error: exit 2, exactly one line on stderr, containing every fragment.
+// A user error: exit 2, exactly one line on stderr, containing every fragment. The notices of
+// the plugins loaded before it ("advat: loaded plugin PATH (sha256 ...)", docs/plugins.md)
+// come first and are not part of the error.
 void expect_user_error(const Result& r, const std::vector<std::string>& fragments) {
   EXPECT_EQ(r.code, 2) << r.err;
-  ASSERT_FALSE(r.err.empty());
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line:\n" << r.err;
-  EXPECT_EQ(r.err.rfind("advat: error: ", 0), 0u) << r.err;
-  for (const auto& f : fragments) EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
+  std::string err = r.err;
+  while (err.rfind("advat: loaded plugin ", 0) == 0 && err.find('\n') != std::string::npos)
+    err.erase(0, err.find('\n') + 1);
+  ASSERT_FALSE(err.empty());
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << "more than one line:\n" << r.err;
+  EXPECT_EQ(err.rfind("advat: error: ", 0), 0u) << r.err;
+  for (const auto& f : fragments) EXPECT_NE(err.find(f), std::string::npos) << r.err;
 }
 
 TEST(Cli, MissingScenarioFile) {
