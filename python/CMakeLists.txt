@@ -5,7 +5,8 @@
 # ${PROJECT_BINARY_DIR}/python (PYTHONPATH=build/python imports it; the advat program in the
 # build tree finds it there) and, installed, to <prefix>/lib/advat/python (the installed
 # program finds it there, cli/exporter.cc) and with `--component python` to site-packages.
-set(python_sources advat/__init__.py advat/spaces.py advat/envs.py advat/results/__init__.py
+set(python_sources advat/__init__.py advat/spaces.py advat/envs.py advat/lab.py
+                   advat/results/__init__.py
                    advat/results/sweep.py advat/results/population.py advat/results/export.py)
 foreach(f ${python_sources})
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
@@ -58,8 +59,8 @@ if(NOT ADVAT_BUILD_PYTHON)
   return()
 endif()
 
-pybind11_add_module(_advat src/module.cc)
-target_link_libraries(_advat PRIVATE advat_core ${CMAKE_DL_LIBS})
+pybind11_add_module(_advat src/module.cc src/lab.cc)
+target_link_libraries(_advat PRIVATE advat_core advat_lab ${CMAKE_DL_LIBS})
 advat_link_all_plugins(_advat)
 target_include_directories(_advat PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
@@ -72,8 +73,8 @@ set_target_properties(_advat PROPERTIES INSTALL_RPATH "$ORIGIN;$ORIGIN/../../.."
 install(TARGETS _advat LIBRARY DESTINATION ${ADVAT_PROGRAM_PYTHON_DIR}/advat)
 install(TARGETS _advat LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python
         EXCLUDE_FROM_ALL)
-install(TARGETS advat_core LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat COMPONENT python
-        EXCLUDE_FROM_ALL)
+install(TARGETS advat_core advat_lab LIBRARY DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat
+        COMPONENT python EXCLUDE_FROM_ALL)
 
 if(ADVAT_BUILD_TESTS)
   # Run from the source root (tests read scenarios/ by relative path); ADVAT_BIN is the CLI

@@ -1,6 +1,7 @@
 """advat from Python: the tracker/target worlds, rewards and scripted opponents of the advat
 toolkit as a PettingZoo-style parallel environment, a Gymnasium-style single-agent
-environment and a batched vector environment stepped in C++ threads; advat.results reads
+environment and a batched vector environment stepped in C++ threads; the experiment layer
+(experiment, crossplay, nash, load_results) as the program runs it; advat.results reads
 and plots the CSV files of run directories. See docs/python.md."""
 
 import importlib
@@ -10,18 +11,21 @@ import importlib
 # Python half alone (the source tree's python/ folder, or <prefix>/lib/advat/python).
 _LAZY = {"Error": "._advat", "derive_seed": "._advat", "load_plugin": "._advat",
          "ParallelEnv": ".envs", "SingleAgentEnv": ".envs", "VectorEnv": ".envs",
-         "HAVE_GYMNASIUM": ".spaces", "Box": ".spaces", "Discrete": ".spaces"}
+         "HAVE_GYMNASIUM": ".spaces", "Box": ".spaces", "Discrete": ".spaces",
+         "TrainingStopped": "._advat", "experiment": ".lab", "crossplay": ".lab", "nash": ".lab",
+         "load_results": ".lab", "find_program": ".lab"}
 
 __all__ = ["Error", "load_plugin", "derive_seed", "parallel_env", "single_agent_env",
            "vector_env", "ParallelEnv", "SingleAgentEnv", "VectorEnv", "Box", "Discrete",
-           "HAVE_GYMNASIUM"]
+           "HAVE_GYMNASIUM", "TrainingStopped", "experiment", "crossplay", "nash", "load_results",
+           "find_program"]
 
 
 def __getattr__(name):
     if name not in _LAZY:
         raise AttributeError(f"module 'advat' has no attribute '{name}'")
     value = getattr(importlib.import_module(_LAZY[name], __name__), name)
-    if name == "Error":
+    if name in ("Error", "TrainingStopped"):
         value.__module__ = __name__  # shown as advat.Error in tracebacks (envs.py does too)
     globals()[name] = value
     return value

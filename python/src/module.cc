@@ -1,5 +1,6 @@
 // The compiled half of the Python package `advat` (_advat): scenarios loaded as the CLI
-// loads them, one match stepped with actions from Python, the batched VectorEnv, pictures.
+// loads them, one match stepped with actions from Python, the batched VectorEnv, pictures;
+// the experiment layer (experiment, crossplay, nash) in lab.cc.
 // The Python half (advat/__init__.py) builds the PettingZoo/Gymnasium-style classes on it.
 #include <dlfcn.h>
 #include <pybind11/numpy.h>
@@ -19,6 +20,7 @@
 #include "advat/plugin.h"
 #include "advat/rng.h"
 #include "advat/vector_env.h"
+#include "lab.h"
 
 namespace py = pybind11;
 
@@ -226,4 +228,5 @@ PYBIND11_MODULE(_advat, m) {
       "The episode seed of episode `a` of `advat eval --seed seed`.");
   advat::python::bind_env(m);
   advat::python::bind_vector_env(m);
+  advat::python::bind_lab(m);
 }

@@ -1,0 +1,206 @@
+// The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat crossplay` and
+// `advat nash` as functions. advat/__init__.py wraps them (program lookup, plots, results as
+// dicts). Each call runs with the GIL released; its progress goes to a Python callable, one
+// line at a time, with the GIL taken only for that line.
+#include <pybind11/functional.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+#include <signal.h>
+#include <yaml-cpp/yaml.h>
+
+#include <mutex>
+#include <ostream>
+#include <streambuf>
+#include <string>
+#include <vector>
+
+#include "advat/error.h"
+#include "advat/learner.h"
+#include "advat/lab/crossplay.h"
+#include "advat/lab/experiment.h"
+#include "advat/lab/mpi.h"
+#include "advat/lab/nash_report.h"
+#include "advat/plugin.h"
+#include "lab.h"
+
+namespace py = pybind11;
+
+namespace advat::python {
+namespace {
+
+// An ostream buffer that hands every finished line (and what is left at the end) to a Python
+// callable `write(text)`; None discards. The lab may log from its worker threads: a mutex
+// keeps the lines whole.
+class PythonLineBuf : public std::streambuf {
+ public:
+  explicit PythonLineBuf(py::object write) : write_(std::move(write)) {}
+  ~PythonLineBuf() override {
+    flush_line();
+    py::gil_scoped_acquire gil;
+    write_ = py::object();
+  }
+
+ protected:
+  int_type overflow(int_type ch) override {
+    if (ch == traits_type::eof()) return traits_type::not_eof(ch);
+    std::lock_guard<std::mutex> lock(mu_);
+    line_.push_back(char(ch));
+    if (ch == '\n' || ch == '\r') emit_locked();
+    return ch;
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    std::lock_guard<std::mutex> lock(mu_);
+    for (std::streamsize i = 0; i < n; ++i) {
+      line_.push_back(s[i]);
+      if (s[i] == '\n' || s[i] == '\r') emit_locked();
+    }
+    return n;
+  }
+  int sync() override {
+    flush_line();
+    return 0;
+  }
+
+ private:
+  void flush_line() {
+    std::lock_guard<std::mutex> lock(mu_);
+    emit_locked();
+  }
+  void emit_locked() {
+    if (line_.empty()) return;
+    std::string text;
+    text.swap(line_);
+    py::gil_scoped_acquire gil;
+    if (write_.is_none()) return;
+    try {
+      write_(text);
+    } catch (py::error_already_set&) {
+      // A log that cannot be written must not end the run; its error is dropped.
+    }
+  }
+
+  py::object write_;
+  std::mutex mu_;
+  std::string line_;
+};
+
+// The errors the CLI prints as "advat: error: <text>" come out as advat.Error with the text.
+template <typename F>
+auto user_errors(F&& f) {
+  try {
+    return f();
+  } catch (const YAML::Exception& e) {
+    throw Error(e.what());
+  }
+}
+
+// While the lab runs: the first SIGINT or SIGTERM asks for a clean stop, as in the CLI (the
+// pool installs its own for the trainings); Python's handlers are back afterwards.
+class StopSignals {
+ public:
+  StopSignals() {
+    sigaction(SIGINT, nullptr, &int_);
+    sigaction(SIGTERM, nullptr, &term_);
+    clear_training_stop();
+    lab::on_first_stop_signal(on_stop);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &int_, nullptr);
+    sigaction(SIGTERM, &term_, nullptr);
+    clear_training_stop();
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  static void on_stop(int) { request_training_stop(); }
+  struct sigaction int_ = {}, term_ = {};
+};
+
+// Returns the experiment directory when this process wrote the tables (then plots may be
+// drawn), "" when it trained a shard only.
+std::string experiment(const std::string& config, const std::vector<std::string>& overrides,
+                       const std::string& out, int jobs, int workers, int64_t budget,
+                       const std::string& program, const std::vector<std::string>& plugins,
+                       const std::string& shard, bool merge, const std::vector<std::string>& only,
+                       bool tty, py::object write) {
+  lab::ExperimentOptions o;
+  o.config = config, o.overrides = overrides, o.out = out;
+  o.shard = shard, o.merge = merge, o.only = only;
+  o.pool = {.jobs = jobs,
+            .workers = workers,
+            .budget = budget,
+            .plugins = plugins,
+            .time_limit_minutes = 0,
+            .tty = tty,
+            .program = program};
+  o.join_ranks = lab::join_mpi_ranks;
+  std::string tables_in;  // draw_plots is called once the tables are written
+  o.draw_plots = [&tables_in](const std::string& dir) { tables_in = dir; };
+  PythonLineBuf buf(std::move(write));
+  {
+    py::gil_scoped_release release;
+    user_errors([&] {
+      for (const auto& p : plugins) load_plugin(p);
+      StopSignals signals;
+      std::ostream log(&buf);
+      lab::run_experiment(o, log);
+      log.flush();
+      return 0;
+    });
+  }
+  return tables_in;
+}
+
+void crossplay(const std::string& config, const std::vector<std::string>& overrides,
+               const std::string& out, int jobs, py::object write) {
+  lab::CrossplayOptions o;
+  o.config = config, o.overrides = overrides, o.out = out, o.jobs = jobs;
+  PythonLineBuf buf(std::move(write));
+  py::gil_scoped_release release;
+  user_errors([&] {
+    std::ostream log(&buf);
+    lab::run_crossplay(o, log);
+    log.flush();
+    return 0;
+  });
+}
+
+bool nash(const std::string& payoff, const std::string& out, const std::string& metric,
+          const std::string& game, const std::string& target_metric,
+          const std::vector<std::string>& where, int bootstrap, const std::string& episodes_csv,
+          uint64_t seed, py::object write) {
+  lab::NashOptions o;
+  o.payoff = payoff, o.out = out, o.metric = metric, o.game = game;
+  o.target_metric = target_metric, o.where = where, o.bootstrap = bootstrap;
+  o.episodes_csv = episodes_csv, o.seed = seed;
+  if (game != "zero-sum" && game != "general-sum")
+    throw Error("nash: game '" + game + "' is neither 'zero-sum' nor 'general-sum'");
+  if (bootstrap < 0) throw Error("nash: bootstrap must be at least 0, not " + std::to_string(bootstrap));
+  PythonLineBuf buf(std::move(write));
+  py::gil_scoped_release release;
+  return user_errors([&] {
+    std::ostream log(&buf);
+    const bool certified = lab::run_nash(o, log);
+    log.flush();
+    return certified;
+  });
+}
+
+}  // namespace
+
+void bind_lab(py::module_& m) {
+  // After advat.Error (module.cc), so that pybind11 tries it first.
+  py::register_exception<TrainingStopped>(m, "TrainingStopped", m.attr("Error"));
+  m.def("_experiment", &experiment, py::arg("config"), py::arg("overrides"), py::arg("out"),
+        py::arg("jobs"), py::arg("workers"), py::arg("budget"), py::arg("program"),
+        py::arg("plugins"), py::arg("shard"), py::arg("merge"), py::arg("only"), py::arg("tty"),
+        py::arg("write"));
+  m.def("_crossplay", &crossplay, py::arg("config"), py::arg("overrides"), py::arg("out"),
+        py::arg("jobs"), py::arg("write"));
+  m.def("_nash", &nash, py::arg("payoff"), py::arg("out"), py::arg("metric"), py::arg("game"),
+        py::arg("target_metric"), py::arg("where"), py::arg("bootstrap"),
+        py::arg("episodes_csv"), py::arg("seed"), py::arg("write"));
+}
+
+}  // namespace advat::python

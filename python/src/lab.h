@@ -1,0 +1,11 @@
+// The experiment layer's functions of _advat (lab.cc).
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace advat::python {
+
+// _experiment, _crossplay, _nash and the exception TrainingStopped (a subclass of Error).
+void bind_lab(pybind11::module_& m);
+
+}  // namespace advat::python
