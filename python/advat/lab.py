@@ -18,6 +18,10 @@ __all__ = ["experiment", "crossplay", "nash", "load_results", "find_program"]
 def _writer(quiet):
     """The callable the C++ log lines go to: sys.stdout as it is at call time (a notebook's
     cell output included), flushed each line."""
+    try:
+        sys.stdout.flush()  # what Python printed before comes first
+    except (AttributeError, ValueError):
+        pass
     if quiet:
         return None
     out = sys.stdout
