@@ -102,8 +102,8 @@ def find_program(program=None):
 
 
 def experiment(config, out="runs/experiment", jobs=1, workers=None, budget=None, overrides=(),
-               program=None, plugins=(), shard=None, merge=False, only=(), plots=True,
-               quiet=False):
+               program=None, plugins=(), shard=None, merge=False, only=(), time_limit=None,
+               plots=True, quiet=False):
     """Runs an experiment config as `advat experiment CONFIG [OVERRIDES] --out OUT --jobs JOBS
     --workers W --budget B` does and returns the output directory OUT.
 
@@ -115,21 +115,27 @@ def experiment(config, out="runs/experiment", jobs=1, workers=None, budget=None,
     Each training is a child process `advat train ...` of the advat *program*, not of Python:
     find_program(program) picks it (program=, else $ADVAT_BIN, else the program beside this
     package, else `advat` on $PATH). workers/budget: None keeps each run's own; shard "K/N",
-    merge and only=[run, ...] are --shard, --merge and --only; plugins are loaded here and
+    merge and only=[run, ...] are --shard, --merge and --only; time_limit=MIN is --time-limit
+    (no trial starts after it, running ones stop at it); plugins are loaded here and
     passed on to the trainings (--plugin). Progress is printed on sys.stdout (quiet=True: not).
     The GIL is released while it runs, so other Python threads go on.
 
     Raises advat.Error with the program's one-line message (file:line for a bad config), and
-    advat.TrainingStopped (a subclass) after Ctrl-C / SIGTERM stopped it cleanly (resumable).
+    advat.TrainingStopped (a subclass) after Ctrl-C / SIGTERM / the time limit stopped it
+    cleanly (resumable).
     """
     out = os.fspath(out)
     shard_text = "" if shard is None else str(shard)
     jobs = _count(1 if jobs is None else jobs, "jobs", 1)
+    minutes = 0.0 if time_limit is None else float(time_limit)
+    if time_limit is not None and not minutes > 0:
+        raise ValueError(f"time_limit must be a positive number of minutes, not {time_limit}")
     exe = find_program(program)
     tables = _advat._experiment(
         os.fspath(config), _words(overrides, "overrides"), out, jobs,
         _count(workers, "workers", 1), _count(budget, "budget", 1), exe,
-        _words(plugins, "plugins"), shard_text, bool(merge), _words(only, "only"), _isatty(),
+        _words(plugins, "plugins"), shard_text, bool(merge), _words(only, "only"), minutes,
+        _isatty(),
         _writer(quiet))
     if tables and plots:
         _draw_plots(tables, quiet)

@@ -123,7 +123,7 @@ std::string experiment(const std::string& config, const std::vector<std::string>
                        const std::string& out, int jobs, int workers, int64_t budget,
                        const std::string& program, const std::vector<std::string>& plugins,
                        const std::string& shard, bool merge, const std::vector<std::string>& only,
-                       bool tty, py::object write) {
+                       double time_limit_minutes, bool tty, py::object write) {
   lab::ExperimentOptions o;
   o.config = config, o.overrides = overrides, o.out = out;
   o.shard = shard, o.merge = merge, o.only = only;
@@ -131,7 +131,7 @@ std::string experiment(const std::string& config, const std::vector<std::string>
             .workers = workers,
             .budget = budget,
             .plugins = plugins,
-            .time_limit_minutes = 0,
+            .time_limit_minutes = time_limit_minutes,
             .tty = tty,
             .program = program};
   o.join_ranks = lab::join_mpi_ranks;
@@ -142,7 +142,11 @@ std::string experiment(const std::string& config, const std::vector<std::string>
     py::gil_scoped_release release;
     user_errors([&] {
       for (const auto& p : plugins) load_plugin(p);
-      StopSignals signals;
+      StopSignals signals;  // before the time limit: it clears a pending stop
+      set_training_time_limit(60 * time_limit_minutes);
+      struct NoLimitAfter {
+        ~NoLimitAfter() { set_training_time_limit(0); }
+      } no_limit_after;
       std::ostream log(&buf);
       lab::run_experiment(o, log);
       log.flush();
@@ -194,7 +198,8 @@ void bind_lab(py::module_& m) {
   py::register_exception<TrainingStopped>(m, "TrainingStopped", m.attr("Error"));
   m.def("_experiment", &experiment, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("jobs"), py::arg("workers"), py::arg("budget"), py::arg("program"),
-        py::arg("plugins"), py::arg("shard"), py::arg("merge"), py::arg("only"), py::arg("tty"),
+        py::arg("plugins"), py::arg("shard"), py::arg("merge"), py::arg("only"),
+        py::arg("time_limit_minutes"), py::arg("tty"),
         py::arg("write"));
   m.def("_crossplay", &crossplay, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("jobs"), py::arg("write"));

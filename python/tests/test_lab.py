@@ -134,8 +134,6 @@ def test_experiment_gives_the_programs_tables(experiments):
             deterministic_part(experiments.cli / t / "metrics.csv"), t
     assert (experiments.api / "evaluation.csv").read_bytes() == \
         (experiments.cli / "evaluation.csv").read_bytes()
-    # plots=False: the tables only (the program drew its plots).
-    assert not (experiments.api / "learning_curves.png").exists()
 
 
 def test_experiment_releases_the_gil(experiments):
@@ -144,14 +142,38 @@ def test_experiment_releases_the_gil(experiments):
     assert experiments.ticks > 20
 
 
-def test_experiment_resumes_and_prints_its_progress(experiments, capfd):
-    # Every trial is done: a second call trains nothing, rewrites the same tables and prints
-    # the program's summary on sys.stdout.
+def test_experiment_resumes_prints_its_progress_and_draws(experiments, capfd):
+    # Every trial is done: a second call trains nothing, rewrites the same tables, prints the
+    # program's summary on sys.stdout and, with plots=True, draws what the program draws.
     before = deterministic_part(experiments.api / "trials.csv")
-    advat.experiment(experiments.config, experiments.api, jobs=2, plots=False, **ARGS)
+    png = experiments.api / "learning_curves.png"
+    assert not png.exists()
+    advat.experiment(experiments.config, experiments.api, jobs=2, **ARGS)
     out = capfd.readouterr().out
     assert "results: " + str(experiments.api / "table.csv") in out
     assert deterministic_part(experiments.api / "trials.csv") == before
+    try:
+        import matplotlib  # noqa: F401
+        import nbformat  # noqa: F401
+    except ImportError:
+        assert "learning curves not drawn" in out
+    else:
+        assert png.stat().st_size > 1000
+        assert (experiments.api / "experiment.ipynb").exists()
+        assert (experiments.cli / "learning_curves.png").exists()
+
+
+def test_time_limit(experiments, tmp_path):
+    with pytest.raises(ValueError, match="time_limit"):
+        advat.experiment(experiments.config, tmp_path / "t", time_limit=0, **ARGS)
+    # Trainings far longer than the limit (2 s): stopped cleanly there, resumable, no tables.
+    start = time.time()
+    with pytest.raises(advat.TrainingStopped):
+        advat.experiment(experiments.config, tmp_path / "t", jobs=2, workers=1, budget=100000,
+                         time_limit=2 / 60, plots=False, quiet=True)
+    assert time.time() - start < 30
+    assert not (tmp_path / "t" / "trials.csv").exists()
+    assert list((tmp_path / "t").glob("*/seed1/train.log"))
 
 
 def test_load_results(experiments):
