@@ -1,6 +1,6 @@
-"""The experiment layer from Python: `advat experiment`, `advat crossplay` and `advat nash` as
-functions running the same C++ (libadvat_lab) as the program, and load_results, the CSV
-tables of a run or experiment directory as arrays. See docs/python.md."""
+"""The experiment layer from Python: `advat experiment`, `advat exploit`, `advat crossplay`
+and `advat nash` as functions running the same C++ (libadvat_lab) as the program, and
+load_results, the CSV tables of a run or experiment directory as arrays. See docs/python.md."""
 
 import os
 import shutil
@@ -12,7 +12,7 @@ import numpy as np
 from . import _advat
 from ._advat import Error
 
-__all__ = ["experiment", "crossplay", "nash", "load_results", "find_program"]
+__all__ = ["experiment", "exploit", "crossplay", "nash", "load_results", "find_program"]
 
 
 def _writer(quiet):
@@ -139,6 +139,38 @@ def experiment(config, out="runs/experiment", jobs=1, workers=None, budget=None,
         _writer(quiet))
     if tables and plots:
         _draw_plots(tables, quiet)
+    return out
+
+
+def exploit(config, out="runs/exploit", jobs=1, workers=None, budget=None, overrides=(),
+            target=False, program=None, plugins=(), time_limit=None, quiet=False):
+    """Runs an exploit config as `advat exploit CONFIG [OVERRIDES] --out OUT --jobs JOBS
+    --workers W --budget B [--target]` does and returns the output directory OUT.
+
+    Best responses are trained against every frozen tracker of the config (target=True: every
+    frozen target) over its seeds, `jobs` at a time, then the population with the best
+    responses added is cross-played (`jobs` cells at once); OUT then holds exploit.csv,
+    best_responses.csv, payoff.csv (what nash() reads) and crossplay.csv. Resumable: call it
+    again with the same arguments to continue.
+
+    As for experiment(), each training is a child process `advat train ...` of the advat
+    program that find_program(program) picks; workers/budget: None keeps the config's own;
+    time_limit=MIN is --time-limit; plugins are loaded here and passed on to the trainings.
+    Progress is printed on sys.stdout (quiet=True: not); the GIL is released while it runs.
+
+    Raises advat.Error with the program's one-line message (file:line for a bad config), and
+    advat.TrainingStopped after Ctrl-C / SIGTERM / the time limit stopped it cleanly.
+    """
+    out = os.fspath(out)
+    jobs = _count(1 if jobs is None else jobs, "jobs", 1)
+    minutes = 0.0 if time_limit is None else float(time_limit)
+    if time_limit is not None and not minutes > 0:
+        raise ValueError(f"time_limit must be a positive number of minutes, not {time_limit}")
+    exe = find_program(program)
+    _advat._exploit(
+        os.fspath(config), _words(overrides, "overrides"), out, bool(target), jobs,
+        _count(workers, "workers", 1), _count(budget, "budget", 1), exe,
+        _words(plugins, "plugins"), minutes, _isatty(), _writer(quiet))
     return out
 
 

@@ -1,6 +1,6 @@
-// The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat crossplay` and
-// `advat nash` as functions. advat/__init__.py wraps them (program lookup, plots, results as
-// dicts). Each call runs with the GIL released; its progress goes to a Python callable, one
+// The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat exploit`,
+// `advat crossplay` and `advat nash` as functions. advat/__init__.py wraps them (program
+// lookup, plots, results as dicts). Each call runs with the GIL released; its progress goes to a Python callable, one
 // line at a time, with the GIL taken only for that line.
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
@@ -18,6 +18,7 @@
 #include "advat/learner.h"
 #include "advat/lab/crossplay.h"
 #include "advat/lab/experiment.h"
+#include "advat/lab/exploit.h"
 #include "advat/lab/mpi.h"
 #include "advat/lab/nash_report.h"
 #include "advat/plugin.h"
@@ -156,6 +157,38 @@ std::string experiment(const std::string& config, const std::vector<std::string>
   return tables_in;
 }
 
+// `advat exploit`: best responses trained (child `advat train` processes) against the
+// config's frozen trackers (target: targets), then cross-played with the population.
+void exploit(const std::string& config, const std::vector<std::string>& overrides,
+             const std::string& out, bool target, int jobs, int workers, int64_t budget,
+             const std::string& program, const std::vector<std::string>& plugins,
+             double time_limit_minutes, bool tty, py::object write) {
+  lab::ExploitOptions o;
+  o.config = config, o.overrides = overrides, o.out = out, o.target = target;
+  o.pool = {.jobs = jobs,
+            .workers = workers,
+            .budget = budget,
+            .plugins = plugins,
+            .time_limit_minutes = time_limit_minutes,
+            .tty = tty,
+            .program = program};
+  o.join_ranks = lab::join_mpi_ranks;
+  PythonLineBuf buf(std::move(write));
+  py::gil_scoped_release release;
+  user_errors([&] {
+    for (const auto& p : plugins) load_plugin(p);
+    StopSignals signals;  // before the time limit: it clears a pending stop
+    set_training_time_limit(60 * time_limit_minutes);
+    struct NoLimitAfter {
+      ~NoLimitAfter() { set_training_time_limit(0); }
+    } no_limit_after;
+    std::ostream log(&buf);
+    lab::run_exploit(o, log);
+    log.flush();
+    return 0;
+  });
+}
+
 void crossplay(const std::string& config, const std::vector<std::string>& overrides,
                const std::string& out, int jobs, py::object write) {
   lab::CrossplayOptions o;
@@ -200,6 +233,10 @@ void bind_lab(py::module_& m) {
         py::arg("jobs"), py::arg("workers"), py::arg("budget"), py::arg("program"),
         py::arg("plugins"), py::arg("shard"), py::arg("merge"), py::arg("only"),
         py::arg("time_limit_minutes"), py::arg("tty"),
+        py::arg("write"));
+  m.def("_exploit", &exploit, py::arg("config"), py::arg("overrides"), py::arg("out"),
+        py::arg("target"), py::arg("jobs"), py::arg("workers"), py::arg("budget"),
+        py::arg("program"), py::arg("plugins"), py::arg("time_limit_minutes"), py::arg("tty"),
         py::arg("write"));
   m.def("_crossplay", &crossplay, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("jobs"), py::arg("write"));
