@@ -1,4 +1,4 @@
-"""The experiment layer from Python (advat.experiment, crossplay, nash, load_results) against
+"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, load_results) against
 the program: the same config through the API and through `advat ...` gives the same tables,
 errors are the program's one-line messages, and the C++ runs without the GIL."""
 
@@ -391,3 +391,74 @@ def test_ctrl_c_stops_an_experiment_cleanly(experiments):
     with pytest.raises(KeyboardInterrupt):
         os.kill(os.getpid(), signal.SIGINT)
         time.sleep(1)
+
+
+# analysis_cli_test.cc's exploit: a tiny tracker from `advat train`, frozen; best-response
+# targets of tests/e2e/tiny_exploit.yaml, shortened to 20 updates.
+EXPLOIT = ROOT / "tests" / "e2e" / "tiny_exploit.yaml"
+EXPLOIT_ARGS = dict(jobs=2, workers=1, budget=20)
+
+
+@pytest.fixture(scope="module")
+def exploits(tmp_path_factory):
+    advat_bin = os.environ.get("ADVAT_BIN") or str(ROOT / "build" / "advat")
+    d = tmp_path_factory.mktemp("ex")
+    cli(advat_bin, "train", "configs/ram_2d.yaml", "--budget", 20, "--workers", 1,
+        "episode.max_steps=50", "validation.episodes=2", "validation.every=10", "--out",
+        d / "tracker")
+    frozen = f"trackers=[{{label: Tiny, checkpoint: {d / 'tracker' / 'best.ckpt'}}}]"
+    api = advat.exploit(EXPLOIT, d / "api", overrides=[frozen], quiet=True, **EXPLOIT_ARGS)
+    cli(advat_bin, "exploit", EXPLOIT, frozen, "--out", d / "cli", "--jobs", 2, "--workers", 1,
+        "--budget", 20)
+    return types.SimpleNamespace(api=d / "api", cli=d / "cli", out=api, frozen=frozen, dir=d,
+                                 bin=advat_bin)
+
+
+def test_exploit_gives_the_programs_tables(exploits):
+    assert exploits.out == str(exploits.api)
+    for name in ["exploit.csv", "best_responses.csv", "payoff.csv", "crossplay.csv"]:
+        a = deterministic_part(exploits.api / name)
+        assert len(a) > 1, name
+        assert a == deterministic_part(exploits.cli / name), name
+    assert len(read_rows(exploits.api / "payoff.csv")) == 1 + 4  # Tiny x {Nav, Ram, 2 BRs}
+    for seed in ["seed1", "seed2"]:
+        t = exploits.api / "train" / "Tiny" / seed
+        assert (t / "done").exists(), seed
+        m = deterministic_part(t / "metrics.csv")
+        assert m == deterministic_part(exploits.cli / "train" / "Tiny" / seed / "metrics.csv")
+        assert m[-1][m[0].index("global_updates")] == "20", seed
+
+
+def test_exploit_resumes_and_prints_its_progress(exploits, capfd):
+    before = (exploits.api / "exploit.csv").read_bytes()
+    advat.exploit(EXPLOIT, exploits.api, overrides=[exploits.frozen], **EXPLOIT_ARGS)
+    out = capfd.readouterr().out
+    # Nothing retrained or replayed (analysis_cli_test.cc): the 4 cells were done before.
+    assert "4 done before" in out and "running" not in out, out
+    assert "results: " + str(exploits.api / "exploit.csv") in out
+    assert (exploits.api / "exploit.csv").read_bytes() == before
+
+
+def test_bad_exploit_config_is_the_programs_error(tmp_path, advat_bin):
+    bad = tmp_path / "u.yaml"
+    bad.write_text("seeds: 2\nepisods: 3\n")
+    with pytest.raises(advat.Error) as e:
+        advat.exploit(bad, tmp_path / "out", **EXPLOIT_ARGS)
+    msg = str(e.value)
+    assert msg.startswith(f"{bad}:2:"), msg
+    assert "unknown key 'episods'" in msg and "\n" not in msg
+    r = cli(advat_bin, "exploit", bad, "--out", tmp_path / "out_cli", check=False)
+    assert r.returncode == 2
+    assert error_line(r.stderr) == msg
+    # An override naming nobody: the lab's own check, as the program words it.
+    oracle = "trackers=[{label: O, policy: oracle}]"
+    with pytest.raises(advat.Error) as e:
+        advat.exploit(EXPLOIT, tmp_path / "out", overrides=[oracle, "exploited=[Nobody]"],
+                      **EXPLOIT_ARGS)
+    r = cli(advat_bin, "exploit", EXPLOIT, oracle, "exploited=[Nobody]", "--out",
+            tmp_path / "out_cli", check=False)
+    assert r.returncode == 2 and error_line(r.stderr) == str(e.value)
+    assert "'Nobody' is not one of the trackers" in str(e.value)
+    assert not (tmp_path / "out").exists() and not (tmp_path / "out_cli").exists()
+    with pytest.raises(ValueError, match="jobs"):
+        advat.exploit(EXPLOIT, tmp_path / "out", jobs=0)
