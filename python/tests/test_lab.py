@@ -1,5 +1,5 @@
-"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, load_results) against
-the program: the same config through the API and through `advat ...` gives the same tables,
+"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, load_results)
+against the program: the same config through the API and through `advat ...` gives the same tables,
 errors are the program's one-line messages, and the C++ runs without the GIL."""
 
 import csv
