@@ -26,7 +26,7 @@ const std::map<std::string, std::string>& builtin_specs() {
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${spec_files})
 
 advat_plugin(advat_a3c
-  SOURCES shared_adam.cc checkpoint.cc agent.cc learner.cc ${spec_cc}
+  SOURCES shared_adam.cc checkpoint.cc agent.cc learner_common.cc learner.cc ${spec_cc}
   LIBS advat_nn)
 
 advat_test(a3c_test SOURCES a3c_test.cc LIBS advat_a3c advat_gridworld advat_rewards advat_opponents)
