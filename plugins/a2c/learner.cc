@@ -6,9 +6,9 @@
 // thread 0 sums the shards' gradients in shard order and takes the Adam step while the
 // others wait, so a run is bit-identical for the same seed, B and W (no Hogwild). It trains
 // the same `a3c` agents as the a3c learner (which roles learn, frozen opponents, validated
-// role: the same rules) and writes a3c checkpoints, so its runs play through eval and
-// crossplay as `policy: a3c, checkpoint: RUN/best.ckpt`. A global update is one rollout
-// of all B episodes (B x T env steps).
+// role: the same rules, from a3c/learner_common.h) and writes a3c checkpoints, so its
+// runs play through eval and crossplay as `policy: a3c, checkpoint: RUN/best.ckpt`. A
+// global update is one rollout of all B episodes (B x T env steps).
 #include "advat/learner.h"
 
 #include <fmt/format.h>
@@ -19,12 +19,12 @@
 #include <barrier>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
 #include <memory>
 #include <optional>
 
 #include "a3c/agent.h"
 #include "a3c/checkpoint.h"
+#include "a3c/learner_common.h"
 #include "a3c/nn/a3c_loss.h"
 #include "a3c/shared_adam.h"
 #include "advat/error.h"
@@ -35,14 +35,15 @@
 namespace advat::a2c {
 namespace {
 
-namespace fs = std::filesystem;
 using a3c::FloatVec;
+using a3c::LearningAgent;
 using a3c::Net;
 
-// Seed streams: network init as a3c's (the same seed starts both learners from the same
-// weights), the shards' episodes and action draws (the session validates on stream 2).
-constexpr uint64_t kInitStream = 3, kEpisodeStream = 11, kActionStream = 12;
+// Seed streams of the shards' episodes and action draws (network init: a3c's kInitStream;
+// the session validates on stream 2).
+constexpr uint64_t kEpisodeStream = 11, kActionStream = 12;
 static_assert(kValidationSeedStream != kEpisodeStream && kValidationSeedStream != kActionStream);
+static_assert(a3c::kInitStream != kEpisodeStream && a3c::kInitStream != kActionStream);
 
 // The registered policy the vector env holds in the learning roles; it is never asked (the
 // learner's networks choose those actions).
@@ -64,20 +65,14 @@ struct LearnerConfig {
     c.ppo = p.get_string("algorithm") == "ppo";
     c.ppo_epochs = c.ppo ? int(p.get_int("ppo_epochs")) : 1;
     c.ppo_clip = p.get_double("ppo_clip");
-    c.loss.gamma = p.get_double("gamma");
-    c.loss.tau = p.get_double("tau");
-    c.loss.value_weight = p.get_double("value_weight");
-    c.adam.beta1 = p.get_double("adam_beta1");
-    c.adam.beta2 = p.get_double("adam_beta2");
-    c.adam.eps = p.get_double("adam_eps");
-    c.adam.amsgrad = p.get_bool("amsgrad");
+    a3c::read_loss_and_adam(p, c.loss, c.adam);
     c.grad_clip = p.get_double("grad_clip");
     return c;
   }
 };
 
 ParamSpecs learner_params() {
-  return {
+  ParamSpecs p = {
       ParamSpec::Choice("algorithm", "a2c", {"a2c", "ppo"},
                         "a2c: one Adam step per rollout; ppo: ppo_epochs steps on the clipped "
                         "surrogate of the same rollout"),
@@ -86,27 +81,14 @@ ParamSpecs learner_params() {
       ParamSpec::Int("num_envs", 64, 1, 65536,
                      "B: episodes played side by side, one matrix product per layer over them"),
       ParamSpec::Int("rollout_steps", 20, 1, 10000, "T: steps per rollout (paper: n = 20)"),
-      ParamSpec::Double("gamma", 0.9, 0, 1, "discount factor"),
-      ParamSpec::Double("tau", 1.0, 0, 1, "GAE parameter"),
-      ParamSpec::Double("value_weight", 0.5, 0, 1e9,
-                        "weight of the critic loss sum 0.5 * adv^2 (reference: 0.5)"),
-      ParamSpec::Double("adam_beta1", 0.9, 0, 1, "Adam beta1"),
-      ParamSpec::Double("adam_beta2", 0.999, 0, 1, "Adam beta2"),
-      ParamSpec::Double("adam_eps", 1e-3, 0, 1, "Adam epsilon (reference: 1e-3)"),
-      ParamSpec::Bool("amsgrad", true, "AMSGrad variant of Adam (reference: on)"),
-      ParamSpec::Double("grad_clip", 0, 0, 1e9,
-                        "clip each agent's (episode-averaged) gradient to this L2 norm; 0: off"),
   };
+  const ParamSpecs shared = a3c::loss_and_adam_params();
+  p.insert(p.end(), shared.begin(), shared.end());
+  p.push_back(
+      ParamSpec::Double("grad_clip", 0, 0, 1e9,
+                        "clip each agent's (episode-averaged) gradient to this L2 norm; 0: off"));
+  return p;
 }
-
-// A learning agent: its network and its weights with their Adam moments. Only thread 0
-// writes the weights, between rollouts.
-struct LearningAgent {
-  a3c::AgentSetup setup;
-  std::shared_ptr<const Net> net;
-  std::unique_ptr<a3c::SharedParams> shared;
-  a3c::AdamConfig adam;
-};
 
 // What one agent's network keeps for one shard's rollout.
 struct ShardAgent {
@@ -147,39 +129,11 @@ struct Shard {
   int n() const { return env->num_envs(); }
 };
 
-// The weights (and Adam moments) of every learning agent at one moment.
-class A2cSnapshot : public TrainingSnapshot {
- public:
-  A2cSnapshot(a3c::Checkpoint c, PerRole<std::shared_ptr<const Net>> nets)
-      : c_(std::move(c)), nets_(std::move(nets)) {}
-  std::unique_ptr<Policy> tracker_policy() const override { return policy(Role::kTracker); }
-  std::unique_ptr<Policy> target_policy() const override { return policy(Role::kTarget); }
-  void save(const std::string& path, const TrainingProgress& p) const override {
-    a3c::Checkpoint c = c_;
-    c.global_updates = p.global_updates;
-    c.env_steps = p.env_steps;
-    c.wall_seconds = p.wall_seconds;
-    c.best_validation_ar = p.best_validation_ar;
-    c.validations = p.validations;
-    a3c::save_checkpoint(path, c);
-  }
-
- private:
-  std::unique_ptr<Policy> policy(Role r) const {
-    const a3c::AgentCheckpoint* a = c_.find(role_name(r));
-    if (!a)
-      throw Error(fmt::format("this run's {} does not learn; it has no snapshot", role_name(r)));
-    return std::make_unique<a3c::NetPolicy>(nets_[r], a->params, true);
-  }
-  a3c::Checkpoint c_;
-  PerRole<std::shared_ptr<const Net>> nets_;
-};
-
 class A2cLearner : public Learner {
  public:
   explicit A2cLearner(const Params& p) : cfg_(LearnerConfig::from(p)) {}
   void train(const TrainRun& run) override;
-  Role validated_role(const TrainRun& run) const override;
+  Role validated_role(const TrainRun& run) const override { return a3c::validated_role(run); }
 
  private:
   TrainingProgress setup(const TrainRun& run);
@@ -200,9 +154,9 @@ class A2cLearner : public Learner {
 
   const TrainRun* run_ = nullptr;
   LearnerConfig cfg_;
-  std::vector<std::unique_ptr<LearningAgent>> agents_;  // tracker first
+  // Only thread 0 writes their weights, between rollouts.
+  a3c::LearningAgents agents_;  // tracker first
   LearningAgent* tracker_ = nullptr;
-  LearningAgent* target_ = nullptr;
   std::optional<Role> only_learner_;  // unset: both roles learn
   int64_t start_updates_ = 0;
   std::vector<Shard> shards_;
@@ -212,65 +166,18 @@ class A2cLearner : public Learner {
   int64_t update_ = 0;               // the global update being applied
 };
 
-Role A2cLearner::validated_role(const TrainRun& run) const {
-  const Scenario& s = run.train;
-  if (a3c::learns(s.agent.tracker)) return Role::kTracker;
-  if (!a3c::learns(s.agent.target))
-    throw Error(fmt::format(
-        "{}: nothing to train: neither the tracker ('{}') nor the target ('{}') is an a3c "
-        "agent without a checkpoint",
-        s.source, s.agent.tracker.name, s.agent.target.name));
-  if (!run.validate_against_training_opponent)
-    throw Error(fmt::format(
-        "{}: the tracker is frozen ('{}' does not learn) and only the target learns; validate "
-        "the target against that tracker with validation.opponent=training",
-        s.source, s.agent.tracker.name));
-  return Role::kTarget;
-}
-
 TrainingProgress A2cLearner::setup(const TrainRun& run) {
   run_ = &run;
-  const Scenario& s = run.train;
-  validated_role(run);
+  validated_role(run);  // throws when there is nothing sensible to train
   if (run.workers > cfg_.num_envs)
     throw Error(fmt::format(
         "{}: learner.workers={} exceeds learner.num_envs={}: each worker steps a share of "
         "the episodes",
         run.config_path, run.workers, cfg_.num_envs));
-  for (Role r : kRoles) {
-    if (!a3c::learns(s.agent[r])) continue;
-    auto a = std::make_unique<LearningAgent>();
-    a->setup = a3c::agent_setup(s.agent[r], r, s.world_spec);
-    a->net = a3c::build_network(a->setup);
-    a->shared = std::make_unique<a3c::SharedParams>(a->net->num_params());
-    Rng init(derive_seed(run.seed, kInitStream, uint64_t(index(r))));
-    a->net->init_params(a->shared->params.data(), init);
-    a->adam = cfg_.adam;
-    a->adam.lr = a->setup.lr;
-    (r == Role::kTracker ? tracker_ : target_) = a.get();
-    agents_.push_back(std::move(a));
-  }
+  agents_ = a3c::make_learning_agents(run, cfg_.adam);
+  tracker_ = a3c::find_agent(agents_, Role::kTracker);
   if (agents_.size() == 1) only_learner_ = agents_[0]->setup.role;
-  TrainingProgress progress;
-  if (!run.resume) return progress;
-  const std::string path = (fs::path(run.out_dir) / "last.ckpt").string();
-  a3c::Checkpoint c = a3c::load_checkpoint(path);
-  for (auto& a : agents_) {
-    const a3c::AgentCheckpoint* ac = c.find(role_name(a->setup.role));
-    if (!ac || ac->params.size() != a->shared->params.size())
-      throw Error(
-          fmt::format("{}: does not match this run's {} network; resume needs the same config",
-                      path, role_name(a->setup.role)));
-    a->shared->params = ac->params, a->shared->m = ac->m, a->shared->v = ac->v,
-    a->shared->vmax = ac->vmax;
-    a->shared->step = ac->adam_step;
-  }
-  progress.global_updates = c.global_updates;
-  progress.env_steps = c.env_steps;
-  progress.wall_seconds = c.wall_seconds;
-  progress.best_validation_ar = c.best_validation_ar;
-  progress.validations = c.validations;
-  return progress;
+  return a3c::resume_agents(run, agents_);
 }
 
 Shard A2cLearner::make_shard(int w, int count) const {
@@ -606,16 +513,9 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
           std::isnan(terms.total) || std::isnan(norm2) ? "NaN" : "inf", update, run_->out_dir));
       return false;
     }
-    const float clip = cfg_.grad_clip > 0 && norm2 > cfg_.grad_clip * cfg_.grad_clip
-                           ? float(cfg_.grad_clip / std::sqrt(norm2))
-                           : 1.f;
-    agent.shared->adam_update(g.data(), agent.adam, clip);
+    agent.shared->adam_update(g.data(), agent.adam, a3c::clip_scale(cfg_.grad_clip, norm2));
     if (epoch > 0) continue;  // the statistics of the rollout as acted
-    const double steps = double(B) * T;
-    const std::string r = role_name(role);
-    if (agent.net->has_trp()) session.add_statistic("target_trp_loss", terms.trp_loss / steps);
-    session.add_statistic(r + "_entropy", terms.entropy / steps);
-    session.add_statistic(r + "_value_loss", terms.value_loss / steps);
+    a3c::add_loss_statistics(session, role, agent.net->has_trp(), terms, double(B) * T);
   }
   // The epochs of an update run whole, whatever stop is requested meanwhile.
   if (epoch + 1 < cfg_.ppo_epochs) return true;
@@ -652,27 +552,7 @@ void A2cLearner::worker(TrainingSession& session, int w) {
 }
 
 std::unique_ptr<TrainingSnapshot> A2cLearner::snapshot() const {
-  a3c::Checkpoint c;
-  c.config = run_->resolved;
-  for (const auto& a : agents_) {
-    a3c::AgentCheckpoint ac;
-    ac.role = role_name(a->setup.role);
-    ac.network_yaml = a->setup.network_yaml;
-    ac.observation = a->setup.io.observation;
-    ac.num_actions = a->setup.io.num_actions;
-    ac.tracker_aware = a->setup.spec.tracker_aware;
-    ac.trp = a->setup.spec.trp;
-    ac.params = a->shared->params, ac.m = a->shared->m, ac.v = a->shared->v,
-    ac.vmax = a->shared->vmax;
-    ac.adam_step = a->shared->step.load();
-    for (float x : ac.params)
-      if (!std::isfinite(x))
-        throw Error(fmt::format("the {}'s weights hold NaN or inf; not saved", ac.role));
-    c.agents.push_back(std::move(ac));
-  }
-  return std::make_unique<A2cSnapshot>(
-      std::move(c), PerRole<std::shared_ptr<const Net>>{tracker_ ? tracker_->net : nullptr,
-                                                        target_ ? target_->net : nullptr});
+  return a3c::make_snapshot(a3c::agents_checkpoint(*run_, agents_), agents_);
 }
 
 void A2cLearner::train(const TrainRun& run) {
@@ -683,15 +563,9 @@ void A2cLearner::train(const TrainRun& run) {
   sync_ = std::make_unique<std::barrier<>>(W);
   fmt::print(stderr,
              "training {} with a2c: {} episodes x {} steps per update on {} thread(s), {} "
-             "global updates; tracker: {}{}\n",
+             "global updates; {}\n",
              run.train.source, B, cfg_.rollout_steps, W, run.global_updates,
-             tracker_ ? fmt::format("{} ({} weights)", tracker_->setup.network,
-                                    tracker_->net->num_params())
-                      : fmt::format("{} (frozen)", run.train.agent.tracker.name),
-             target_ ? fmt::format("; target learns: {} ({} weights, tracker_aware={}, trp={})",
-                                   target_->setup.network, target_->net->num_params(),
-                                   target_->setup.spec.tracker_aware, target_->setup.spec.trp)
-                     : fmt::format("; target: {} (scripted)", run.train.agent.target.name));
+             a3c::agents_summary(run, agents_));
   TrainingSession session(
       run, [this] { return snapshot(); }, validated_role(run));
   session.resume_from(progress);
