@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 #include "a3c/checkpoint.h"
+#include "a3c/learner_test_util.h"
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
@@ -17,15 +17,7 @@ namespace advat {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("advat_a2c_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+using namespace learner_test;
 
 // A small training config in dir (AD-VAT when target_block is a learning a3c target);
 // returns its path. 8 episodes x 10 steps per update, 2 threads.
@@ -44,22 +36,6 @@ std::string write_config(const fs::path& dir, const std::string& target_block, i
             ", seed: 7, progress_seconds: 1000}\n"
             "validation: {scenario: val_scenario.yaml, episodes: 2, every: 4}\n");
   return (dir / "train.yaml").string();
-}
-
-void train_into(const std::string& config, const fs::path& out, bool resume = false,
-                std::vector<std::string> overrides = {}) {
-  TrainRun run = load_train_config(config, overrides);
-  run.out_dir = out.string();
-  run.resume = resume;
-  fs::create_directories(out);
-  Registry::global().learners.get(run.learner_name).make(run.learner)->train(run);
-}
-
-// metrics.csv without the wall-clock column.
-std::vector<std::vector<std::string>> metrics_without_time(const fs::path& dir) {
-  auto rows = read_csv((dir / "metrics.csv").string());
-  for (auto& r : rows) r.erase(r.begin() + 2);
-  return rows;
 }
 
 a3c::FloatVec weights(const fs::path& run, const char* role) {

@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "a3c/checkpoint.h"
+#include "a3c/learner_test_util.h"
 #include "a3c/shared_adam.h"
 #include "advat/build.h"
 #include "advat/config.h"
@@ -24,15 +25,7 @@ namespace advat::a3c {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path temp_dir(const std::string& name) {
-  fs::path d =
-      fs::temp_directory_path() / ("advat_a3c_test_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+using namespace learner_test;
 
 std::string read_all(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -183,22 +176,6 @@ std::string write_config(const fs::path& dir, const std::string& target_block, i
             ", seed: 7, progress_seconds: 1000}\n"
             "validation: {scenario: val_scenario.yaml, episodes: 3, every: 20}\n");
   return (dir / "train.yaml").string();
-}
-
-void train_into(const std::string& config, const fs::path& out, bool resume = false,
-                std::vector<std::string> overrides = {}) {
-  TrainRun run = load_train_config(config, overrides);
-  run.out_dir = out.string();
-  run.resume = resume;
-  fs::create_directories(out);
-  Registry::global().learners.get("a3c").make(run.learner)->train(run);
-}
-
-// metrics.csv without the wall-clock column.
-std::vector<std::vector<std::string>> metrics_without_time(const fs::path& dir) {
-  auto rows = read_csv((dir / "metrics.csv").string());
-  for (auto& r : rows) r.erase(r.begin() + 2);
-  return rows;
 }
 
 TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
