@@ -1,13 +1,16 @@
 // The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat exploit`,
 // `advat crossplay` and `advat nash` as functions. advat/__init__.py wraps them (program
-// lookup, plots, results as dicts). Each call runs with the GIL released; its progress goes to a Python callable, one
-// line at a time, with the GIL taken only for that line.
+// lookup, plots, results as dicts). Each call runs with the GIL released; its progress goes to a
+// Python callable, one line at a time, with the GIL taken only for that line.
+#include "lab.h"
+
 #include <pybind11/functional.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <signal.h>
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
 #include <mutex>
 #include <ostream>
 #include <streambuf>
@@ -15,14 +18,13 @@
 #include <vector>
 
 #include "advat/error.h"
-#include "advat/learner.h"
 #include "advat/lab/crossplay.h"
 #include "advat/lab/experiment.h"
 #include "advat/lab/exploit.h"
 #include "advat/lab/mpi.h"
 #include "advat/lab/nash_report.h"
+#include "advat/learner.h"
 #include "advat/plugin.h"
-#include "lab.h"
 
 namespace py = pybind11;
 
@@ -118,6 +120,39 @@ class StopSignals {
   struct sigaction int_ = {}, term_ = {};
 };
 
+// A command that trains through child `advat train` processes, as the CLI runs it: the plugins
+// loaded, Ctrl-C / SIGTERM and the time limit stopping it cleanly, its log lines sent to
+// Python's `write`, the GIL released meanwhile.
+void run_training_command(const std::vector<std::string>& plugins, double time_limit_minutes,
+                          py::object write, const std::function<void(std::ostream&)>& body) {
+  PythonLineBuf buf(std::move(write));
+  py::gil_scoped_release release;
+  user_errors([&] {
+    for (const auto& p : plugins) load_plugin(p);
+    StopSignals signals;  // before the time limit: it clears a pending stop
+    set_training_time_limit(60 * time_limit_minutes);
+    struct NoLimitAfter {
+      ~NoLimitAfter() { set_training_time_limit(0); }
+    } no_limit_after;
+    std::ostream log(&buf);
+    body(log);
+    log.flush();
+    return 0;
+  });
+}
+
+lab::PoolOptions pool_options(int jobs, int workers, int64_t budget, const std::string& program,
+                              const std::vector<std::string>& plugins, double time_limit_minutes,
+                              bool tty) {
+  return {.jobs = jobs,
+          .workers = workers,
+          .budget = budget,
+          .plugins = plugins,
+          .time_limit_minutes = time_limit_minutes,
+          .tty = tty,
+          .program = program};
+}
+
 // Returns the experiment directory when this process wrote the tables (then plots may be
 // drawn), "" when it trained a shard only.
 std::string experiment(const std::string& config, const std::vector<std::string>& overrides,
@@ -128,32 +163,12 @@ std::string experiment(const std::string& config, const std::vector<std::string>
   lab::ExperimentOptions o;
   o.config = config, o.overrides = overrides, o.out = out;
   o.shard = shard, o.merge = merge, o.only = only;
-  o.pool = {.jobs = jobs,
-            .workers = workers,
-            .budget = budget,
-            .plugins = plugins,
-            .time_limit_minutes = time_limit_minutes,
-            .tty = tty,
-            .program = program};
+  o.pool = pool_options(jobs, workers, budget, program, plugins, time_limit_minutes, tty);
   o.join_ranks = lab::join_mpi_ranks;
   std::string tables_in;  // draw_plots is called once the tables are written
   o.draw_plots = [&tables_in](const std::string& dir) { tables_in = dir; };
-  PythonLineBuf buf(std::move(write));
-  {
-    py::gil_scoped_release release;
-    user_errors([&] {
-      for (const auto& p : plugins) load_plugin(p);
-      StopSignals signals;  // before the time limit: it clears a pending stop
-      set_training_time_limit(60 * time_limit_minutes);
-      struct NoLimitAfter {
-        ~NoLimitAfter() { set_training_time_limit(0); }
-      } no_limit_after;
-      std::ostream log(&buf);
-      lab::run_experiment(o, log);
-      log.flush();
-      return 0;
-    });
-  }
+  run_training_command(plugins, time_limit_minutes, std::move(write),
+                       [&](std::ostream& log) { lab::run_experiment(o, log); });
   return tables_in;
 }
 
@@ -165,28 +180,10 @@ void exploit(const std::string& config, const std::vector<std::string>& override
              double time_limit_minutes, bool tty, py::object write) {
   lab::ExploitOptions o;
   o.config = config, o.overrides = overrides, o.out = out, o.target = target;
-  o.pool = {.jobs = jobs,
-            .workers = workers,
-            .budget = budget,
-            .plugins = plugins,
-            .time_limit_minutes = time_limit_minutes,
-            .tty = tty,
-            .program = program};
+  o.pool = pool_options(jobs, workers, budget, program, plugins, time_limit_minutes, tty);
   o.join_ranks = lab::join_mpi_ranks;
-  PythonLineBuf buf(std::move(write));
-  py::gil_scoped_release release;
-  user_errors([&] {
-    for (const auto& p : plugins) load_plugin(p);
-    StopSignals signals;  // before the time limit: it clears a pending stop
-    set_training_time_limit(60 * time_limit_minutes);
-    struct NoLimitAfter {
-      ~NoLimitAfter() { set_training_time_limit(0); }
-    } no_limit_after;
-    std::ostream log(&buf);
-    lab::run_exploit(o, log);
-    log.flush();
-    return 0;
-  });
+  run_training_command(plugins, time_limit_minutes, std::move(write),
+                       [&](std::ostream& log) { lab::run_exploit(o, log); });
 }
 
 void crossplay(const std::string& config, const std::vector<std::string>& overrides,
@@ -213,7 +210,8 @@ bool nash(const std::string& payoff, const std::string& out, const std::string& 
   o.episodes_csv = episodes_csv, o.seed = seed;
   if (game != "zero-sum" && game != "general-sum")
     throw Error("nash: game '" + game + "' is neither 'zero-sum' nor 'general-sum'");
-  if (bootstrap < 0) throw Error("nash: bootstrap must be at least 0, not " + std::to_string(bootstrap));
+  if (bootstrap < 0)
+    throw Error("nash: bootstrap must be at least 0, not " + std::to_string(bootstrap));
   PythonLineBuf buf(std::move(write));
   py::gil_scoped_release release;
   return user_errors([&] {
@@ -232,8 +230,7 @@ void bind_lab(py::module_& m) {
   m.def("_experiment", &experiment, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("jobs"), py::arg("workers"), py::arg("budget"), py::arg("program"),
         py::arg("plugins"), py::arg("shard"), py::arg("merge"), py::arg("only"),
-        py::arg("time_limit_minutes"), py::arg("tty"),
-        py::arg("write"));
+        py::arg("time_limit_minutes"), py::arg("tty"), py::arg("write"));
   m.def("_exploit", &exploit, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("target"), py::arg("jobs"), py::arg("workers"), py::arg("budget"),
         py::arg("program"), py::arg("plugins"), py::arg("time_limit_minutes"), py::arg("tty"),
@@ -241,8 +238,8 @@ void bind_lab(py::module_& m) {
   m.def("_crossplay", &crossplay, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("jobs"), py::arg("write"));
   m.def("_nash", &nash, py::arg("payoff"), py::arg("out"), py::arg("metric"), py::arg("game"),
-        py::arg("target_metric"), py::arg("where"), py::arg("bootstrap"),
-        py::arg("episodes_csv"), py::arg("seed"), py::arg("write"));
+        py::arg("target_metric"), py::arg("where"), py::arg("bootstrap"), py::arg("episodes_csv"),
+        py::arg("seed"), py::arg("write"));
 }
 
 }  // namespace advat::python
