@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Ties docs/results.md to the data under docs/data/, so the text cannot drift from the data.
+
+Two checks, both run by ctest (tests/results/CMakeLists.txt):
+
+1. Every data folder is remade by the project's own report code: a folder docs/data/<section>/
+   whose run came in parts lists them in parts.txt (combine order); they are combined again with
+   `advat combine` into a temporary folder, `advat paired` is run on the result, and every CSV
+   table of the folder must come out byte-identical.
+2. Every markdown table of docs/results.md is preceded by a marker comment naming its data,
+       <!-- data: data/figure4_150k/evaluation.csv -->
+   or saying plainly that it has none in the repository,
+       <!-- data: none (why) -->
+   and every number of a table with data equals its CSV rounded as the table prints it.
+   evaluation.csv tables have columns "AR <arm>" / "EL <arm>" and cells "mean [lo, hi]";
+   evaluation_paired.csv tables have columns "<arm a> - <arm b>" and cells "+d [+lo, +hi]",
+   bold exactly where the interval excludes 0.
+
+Usage: check_results.py ADVAT_BINARY REPOSITORY_ROOT
+"""
+
+import csv
+import filecmp
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+MARKER = re.compile(r"^<!--\s*data:\s*(.*?)\s*-->$")
+NUMBER = r"([+-]?\d+(?:\.\d+)?)"
+CELL = re.compile(rf"^(\*\*)?{NUMBER} \[{NUMBER}, {NUMBER}\](\*\*)?$")
+
+
+def key(name):
+    """Table rows name maps as prose does ("DR room"), CSVs as scenario labels ("DR-Room")."""
+    return re.sub(r"[^a-z0-9]", "", name.lower())
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def tables(lines):
+    """Yields (line number of the header, marker text or None, header cells, body rows)."""
+    i = 0
+    while i < len(lines):
+        if i + 1 < len(lines) and lines[i].startswith("|") and lines[i + 1].startswith("|---"):
+            marker = None
+            j = i - 1
+            while j >= 0 and not lines[j].strip():
+                j -= 1
+            if j >= 0:
+                m = MARKER.match(lines[j].strip())
+                marker = m.group(1) if m else None
+            header = [c.strip() for c in lines[i].strip().strip("|").split("|")]
+            body = []
+            k = i + 2
+            while k < len(lines) and lines[k].startswith("|"):
+                body.append((k + 1, [c.strip() for c in lines[k].strip().strip("|").split("|")]))
+                k += 1
+            yield i + 1, marker, header, body
+            i = k
+        else:
+            i += 1
+
+
+def rounded(x):
+    s = f"{float(x):.0f}"
+    return "0" if s == "-0" else s
+
+
+def signed(x):
+    s = rounded(x)
+    return s if s.startswith("-") or s == "0" else "+" + s
+
+
+def check_evaluation(rows, header, body, where):
+    by = {(key(r["map"]), key(r["target"]), r["arm"], r["metric"]): r for r in rows}
+    errors = []
+    for line, cells in body:
+        for name, cell in zip(header[2:], cells[2:]):
+            metric, arm = name.split(" ", 1)
+            r = by.get((key(cells[0]), key(cells[1]), arm, metric.lower()))
+            if r is None:
+                errors.append(f"{where}:{line}: no row for {cells[0]}/{cells[1]} {name}")
+                continue
+            want = f"{rounded(r['mean'])} [{rounded(r['ci_lo'])}, {rounded(r['ci_hi'])}]"
+            if cell != want:
+                errors.append(f"{where}:{line}: {cells[0]}/{cells[1]} {name} says '{cell}', "
+                              f"the data gives '{want}'")
+    return errors
+
+
+def check_paired(rows, header, body, where):
+    by = {(key(r["map"]), key(r["target"]), r["arm_a"], r["arm_b"], r["metric"]): r for r in rows}
+    errors = []
+    for line, cells in body:
+        for name, cell in zip(header[2:], cells[2:]):
+            a, b = name.split(" - ")
+            k = (key(cells[0]), key(cells[1]))
+            sign = 1.0
+            r = by.get(k + (a, b, "ar"))
+            if r is None:
+                r, sign = by.get(k + (b, a, "ar")), -1.0
+            if r is None:
+                errors.append(f"{where}:{line}: no paired row for {cells[0]}/{cells[1]} {name}")
+                continue
+            lo, hi = sorted((sign * float(r["ci_lo"]), sign * float(r["ci_hi"])))
+            want = f"{signed(sign * float(r['mean_diff']))} [{signed(lo)}, {signed(hi)}]"
+            if r["resolved"] == "1":
+                want = f"**{want}**"
+            if cell != want:
+                errors.append(f"{where}:{line}: {cells[0]}/{cells[1]} {name} says '{cell}', "
+                              f"the data gives '{want}'")
+    return errors
+
+
+def check_text(root):
+    where = "docs/results.md"
+    with open(os.path.join(root, "docs", where.split("/")[1])) as f:
+        lines = f.read().splitlines()
+    errors, backed, unbacked = [], 0, 0
+    for line, marker, header, body in tables(lines):
+        if marker is None:
+            errors.append(f"{where}:{line}: table without a '<!-- data: ... -->' marker above it")
+            continue
+        if marker.startswith("none"):
+            unbacked += 1
+            continue
+        path = os.path.join(root, "docs", marker)
+        if not os.path.isfile(path):
+            errors.append(f"{where}:{line}: marker names {marker}, which does not exist")
+            continue
+        rows = read_csv(path)
+        columns = rows[0].keys() if rows else []
+        if "arm_a" in columns:
+            errors += check_paired(rows, header, body, where)
+        elif "arm" in columns:
+            errors += check_evaluation(rows, header, body, where)
+        else:
+            errors.append(f"{where}:{line}: {marker} is neither evaluation.csv nor "
+                          "evaluation_paired.csv shaped")
+        backed += 1
+    print(f"{where}: {backed} tables checked against their data, {unbacked} marked without data")
+    return errors
+
+
+def check_remake(advat, root):
+    errors = []
+    data = os.path.join(root, "docs", "data")
+    for section in sorted(os.listdir(data)):
+        folder = os.path.join(data, section)
+        if not os.path.isdir(folder):
+            continue
+        listed = os.path.join(folder, "parts.txt")
+        if not os.path.isfile(listed):
+            continue
+        with open(listed) as f:
+            parts = [os.path.join(folder, p.strip()) for p in f if p.strip()]
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, section)
+            for command in ([advat, "combine", out] + parts, [advat, "paired", out]):
+                run = subprocess.run(command, capture_output=True, text=True)
+                if run.returncode != 0:
+                    errors.append(f"{' '.join(command)} failed: {run.stderr.strip()}")
+                    break
+            else:
+                tables_ = [f for f in sorted(os.listdir(folder)) if f.endswith(".csv")]
+                for name in tables_:
+                    made = os.path.join(out, name)
+                    if not os.path.isfile(made):
+                        errors.append(f"docs/data/{section}/{name}: not remade by advat combine/paired")
+                    elif not filecmp.cmp(made, os.path.join(folder, name), shallow=False):
+                        errors.append(f"docs/data/{section}/{name}: differs from what advat "
+                                      f"combine/paired make of its parts")
+                print(f"docs/data/{section}: {len(tables_)} tables remade from {len(parts)} parts")
+    return errors
+
+
+def main():
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    advat, root = sys.argv[1], sys.argv[2]
+    errors = check_remake(advat, root) + check_text(root)
+    for e in errors:
+        print(e, file=sys.stderr)
+    sys.exit(1 if errors else 0)
+
+
+if __name__ == "__main__":
+    main()
