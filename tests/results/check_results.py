@@ -16,7 +16,8 @@ Two checks, both run by ctest (tests/results/CMakeLists.txt):
    evaluation_paired.csv tables have columns "<arm a> - <arm b>" and cells "+d [+lo, +hi]",
    bold exactly where the interval excludes 0.
 
-Usage: check_results.py ADVAT_BINARY REPOSITORY_ROOT
+Usage: check_results.py ADVAT_BINARY REPOSITORY_ROOT [--text-only]
+  (--text-only: the second check alone, for the drift self-test's text mutations)
 """
 
 import csv
@@ -180,10 +181,10 @@ def check_remake(advat, root):
 
 
 def main():
-    if len(sys.argv) != 3:
+    if len(sys.argv) not in (3, 4) or sys.argv[3:] not in ([], ["--text-only"]):
         sys.exit(__doc__)
     advat, root = sys.argv[1], sys.argv[2]
-    errors = check_remake(advat, root) + check_text(root)
+    errors = ([] if sys.argv[3:] else check_remake(advat, root)) + check_text(root)
     for e in errors:
         print(e, file=sys.stderr)
     sys.exit(1 if errors else 0)
