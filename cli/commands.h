@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "advat/lab/frames.h"
 #include "advat/lab/runner.h"
 #include "advat/learner.h"
 
@@ -100,7 +101,8 @@ struct EpisodeOptions {
   std::string out;  // trace: a directory; render: a PNG file
 };
 int run_trace(const EpisodeOptions& o);
-int run_render(const EpisodeOptions& o);
+// `advat render`, with frames if frames.dir is set.
+int run_render(const EpisodeOptions& o, const lab::FrameOptions& frames = {});
 
 struct EvalOptions {
   Inputs inputs;

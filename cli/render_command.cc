@@ -1,9 +1,8 @@
 // `advat trace` and `advat render`: one episode of `advat eval`, replayed (run_commands.cc,
-// render_frames.h).
+// advat/lab/frames.h).
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
-#include "render_frames.h"
 
 namespace advat::cli {
 namespace {
@@ -11,7 +10,7 @@ namespace {
 struct EpisodeState {
   std::vector<std::string> words;
   EpisodeOptions o;
-  FrameOptions frames;
+  lab::FrameOptions frames;
 };
 
 CLI::App* add_episode(CLI::App& app, const char* name, const char* help, EpisodeState& s,

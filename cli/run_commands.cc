@@ -1,7 +1,6 @@
 // `advat eval`, `advat trace`, `advat render`: play scenarios and write results.
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
 #include <map>
 
@@ -9,9 +8,10 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/frames.h"
 #include "advat/metrics.h"
+#include "advat/picture.h"
 #include "commands.h"
-#include "render_frames.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
@@ -72,27 +72,17 @@ const Scenario& single(const std::vector<Scenario>& v, const char* cmd) {
   return v[0];
 }
 
-// The episode's map with both trajectories (tracker blue, target red; filled circle: start,
-// dark dot: end). Resets the match with the episode's seed to draw on that episode's map.
+// The episode's map with both tracks (picture.h's draw_tracks). Resets the match with the
+// episode's seed to draw on that episode's map.
 Image draw_episode(Match& match, uint64_t episode_seed, const StepRecorder& rec) {
+  PerRole<std::vector<Pose>> tracks;
+  for (Role r : kRoles) {
+    tracks[r].push_back(rec.start_[r]);
+    for (const auto& tr : rec.steps_) tracks[r].push_back(tr.pose[r]);
+  }
   match.reset(episode_seed);
   TopDown td = match.world().top_down();
-  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
-  const double unit = trajectory_marker_unit(match.world().spec(), td);
-  const int thick = std::max(1, int(std::lround(unit / 3)));
-  auto draw = [&](Role r, Rgb c) {
-    Pose prev = rec.start_[r];
-    for (const auto& tr : rec.steps_) {
-      Pose p = tr.pose[r];
-      td.image.draw_line(td.px(prev.x), td.py(prev.y), td.px(p.x), td.py(p.y), c, thick);
-      prev = p;
-    }
-    const Pose& start = rec.start_[r];
-    td.image.fill_circle(td.px(start.x), td.py(start.y), unit * 0.9, c);
-    td.image.fill_circle(td.px(prev.x), td.py(prev.y), unit * 0.6, {20, 20, 20});
-  };
-  draw(Role::kTarget, target_color);
-  draw(Role::kTracker, tracker_color);
+  draw_tracks(td, match.world().spec(), tracks);
   return std::move(td.image);
 }
 
@@ -123,14 +113,12 @@ int run_trace(const EpisodeOptions& o) {
   return 0;
 }
 
-int run_render(const EpisodeOptions& o) { return run_render(o, FrameOptions{}); }
-
-int run_render(const EpisodeOptions& o, const FrameOptions& frame_options) {
+int run_render(const EpisodeOptions& o, const lab::FrameOptions& frame_options) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "render");
   auto match = make_match(s);
   StepRecorder rec;
-  FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
+  lab::FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
   EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), &frames);
   if (int n = frames.write(match->world()))  // before the reset below: the final state
     fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n", n,

@@ -22,6 +22,7 @@ add_library(advat_lab SHARED
   src/tune_search.cc
   src/train.cc
   src/mpi.cc
+  src/frames.cc
 )
 target_include_directories(advat_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

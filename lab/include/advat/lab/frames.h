@@ -1,5 +1,5 @@
-// `advat render --frames DIR`: what both agents saw during one episode, as PNG frames, plus
-// the final top-down view and a contact sheet; works for any world whose observations are
+// What both agents saw during one episode, as PNG frames, plus the final top-down view and a
+// contact sheet (`advat render --frames DIR`); works for any world whose observations are
 // grey or RGB images, and for any other world that draws its views (World::render_view).
 #pragma once
 
@@ -9,9 +9,8 @@
 
 #include "advat/image.h"
 #include "advat/match.h"
-#include "commands.h"
 
-namespace advat::cli {
+namespace advat::lab {
 
 struct FrameOptions {
   std::string dir;        // empty: write no frames
@@ -19,9 +18,6 @@ struct FrameOptions {
   int sheet_frames = 12;  // tracker|target pairs on the contact sheet
   int sheet_columns = 3;  // pairs per row of the contact sheet
 };
-
-// `advat render` with frames; run_render(o) is run_render(o, {}).
-int run_render(const EpisodeOptions& o, const FrameOptions& frames);
 
 // Whether observation_image() can draw a tensor of this shape: 1 (grey) or 3 (RGB planes)
 // channels and at least 8 x 8 pixels.
@@ -31,10 +27,6 @@ bool is_image_shape(const Shape& s);
 // is enlarged by an integer factor (nearest neighbour) to at least min_width pixels wide.
 // Throws advat::Error unless is_image_shape(s).
 Image observation_image(const float* obs, const Shape& s, float lo, float hi, int min_width);
-
-// advat::track_marker_unit (picture.h), for the trajectory picture of `advat render` and
-// `advat trace` until it is drawn by advat::draw_tracks.
-double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td);
 
 // Captures both agents' observations at reset and after every step whose index is a multiple
 // of `every` (and always after the last step), then forwards the event to `next`.
@@ -72,4 +64,4 @@ class FrameRecorder : public StepObserver {
   int length_ = 0;  // steps played
 };
 
-}  // namespace advat::cli
+}  // namespace advat::lab

@@ -1,4 +1,4 @@
-#include "render_frames.h"
+#include "advat/lab/frames.h"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include "advat/evaluate.h"
 #include "advat/picture.h"
 
-namespace advat::cli {
+namespace advat::lab {
 namespace {
 
 namespace fs = std::filesystem;
@@ -66,10 +66,6 @@ Image observation_image(const float* obs, const Shape& s, float lo, float hi, in
     }
   }
   return img;
-}
-
-double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td) {
-  return track_marker_unit(spec, td);
 }
 
 FrameRecorder::FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepObserver* next)
@@ -195,4 +191,4 @@ int FrameRecorder::write(const World& w) const {
   return int(frames_.size());
 }
 
-}  // namespace advat::cli
+}  // namespace advat::lab
