@@ -23,6 +23,7 @@ add_library(advat_lab SHARED
   src/train.cc
   src/mpi.cc
   src/frames.cc
+  src/video.cc
 )
 target_include_directories(advat_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -37,6 +38,24 @@ if(MPI_C_FOUND)
   target_link_libraries(advat_lab PRIVATE MPI::MPI_C)
   target_compile_definitions(advat_lab PRIVATE ADVAT_HAVE_MPI)
 endif()
+# Videos are optional too: MP4 with FFmpeg's libraries (H.264 by libx264), GIF with giflib
+# (which has no pkg-config file). Without them `--video` says the build has no video support.
+pkg_check_modules(FFMPEG QUIET IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+if(FFMPEG_FOUND)
+  target_link_libraries(advat_lab PRIVATE PkgConfig::FFMPEG)
+  target_compile_definitions(advat_lab PRIVATE ADVAT_HAVE_FFMPEG)
+endif()
+find_package(GIF 5 QUIET)
+if(GIF_FOUND)
+  target_link_libraries(advat_lab PRIVATE GIF::GIF)
+  target_compile_definitions(advat_lab PRIVATE ADVAT_HAVE_GIF)
+endif()
+message(STATUS "advat videos: MP4 ${FFMPEG_FOUND}, GIF ${GIF_FOUND}")
+# Videos read back by FFmpeg's decoders, for the tests of what was written.
+if(ADVAT_BUILD_TESTS AND FFMPEG_FOUND)
+  add_library(advat_video_testing STATIC src/video_testing.cc)
+  target_link_libraries(advat_video_testing PUBLIC advat_lab PRIVATE PkgConfig::FFMPEG fmt::fmt)
+endif()
 add_library(advat::lab ALIAS advat_lab)
 
 # Known-answer games and the certification checks every solver answer must pass, shared by
@@ -49,4 +68,9 @@ advat_test(lab_test SOURCES stats_test.cc tune_test.cc trials_test.cc report_tes
                             combine_test.cc experiment_test.cc population_test.cc
            LIBS advat_lab)
 advat_test(nash_test SOURCES nash_test.cc LIBS advat_lab_testing)
+advat_test(video_test SOURCES video_test.cc LIBS advat_lab)
+if(TARGET video_test AND FFMPEG_FOUND)
+  target_link_libraries(video_test PRIVATE advat_video_testing)
+  target_compile_definitions(video_test PRIVATE ADVAT_HAVE_FFMPEG)
+endif()
 advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)

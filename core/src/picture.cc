@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include "advat/error.h"
 
@@ -50,6 +51,74 @@ Image view_image(const World& world, Role r) {
   Image img(size.width, size.height);
   world.render_view(r, img.pixels.data());
   return img;
+}
+
+namespace {
+
+// 5 x 7 glyphs, row by row from the top, '#' lit.
+struct Glyph {
+  char c;
+  const char* rows;
+};
+constexpr Glyph kFont[] = {
+    {'0', " ### #   ##  ### # ###  ##   # ### "}, {'1', "  #   ##    #    #    #    #   ### "},
+    {'2', " ### #   #    #   #   #   #   #####"}, {'3', "#####   #   #     #     ##   # ### "},
+    {'4', "   #   ##  # # #  # #####   #    # "}, {'5', "######    ####     #    ##   # ### "},
+    {'6', "  ##  #   #    #### #   ##   # ### "}, {'7', "#####    #   #   #   #    #    #   "},
+    {'8', " ### #   ##   # ### #   ##   # ### "}, {'9', " ### #   ##   # ####    #   #  ##  "},
+    {'A', " ### #   ##   #######   ##   ##   #"}, {'B', "#### #   ##   ##### #   ##   ##### "},
+    {'C', " ### #   ##    #    #    #   # ### "}, {'D', "###  #  # #   ##   ##   ##  # ###  "},
+    {'E', "######    #    #### #    #    #####"}, {'F', "######    #    #### #    #    #    "},
+    {'G', " ### #   ##    # ####   ##   # ####"}, {'H', "#   ##   ##   #######   ##   ##   #"},
+    {'I', " ###   #    #    #    #    #   ### "}, {'J', "  ###   #    #    #    # #  #  ##  "},
+    {'K', "#   ##  # # #  ##   # #  #  # #   #"}, {'L', "#    #    #    #    #    #    #####"},
+    {'M', "#   ### ### # ## # ##   ##   ##   #"}, {'N', "#   ##   ###  ## # ##  ###   ##   #"},
+    {'O', " ### #   ##   ##   ##   ##   # ### "}, {'P', "#### #   ##   ##### #    #    #    "},
+    {'Q', " ### #   ##   ##   ## # ##  #  ## #"}, {'R', "#### #   ##   ##### # #  #  # #   #"},
+    {'S', " #####    #     ###     #    ##### "}, {'T', "#####  #    #    #    #    #    #  "},
+    {'U', "#   ##   ##   ##   ##   ##   # ### "}, {'V', "#   ##   ##   ##   ##   # # #   #  "},
+    {'W', "#   ##   ##   ## # ## # ## # # # # "}, {'X', "#   ##   # # #   #   # # #   ##   #"},
+    {'Y', "#   ##   # # #   #    #    #    #  "}, {'Z', "#####    #   #   #   #   #    #####"},
+    {'.', "                          ##   ##  "}, {',', "                     ##    #   #   "},
+    {'-', "               #####               "}, {'+', "       #    #  #####  #    #       "},
+    {':', "      ##   ##        ##   ##       "}, {'/', "         #   #   #   #   #         "},
+    {'=', "          #####     #####          "}, {'%', "##   ##  #   #   #   #   #  ##   ##"},
+    {'(', "   #   #   #    #    #     #     # "}, {')', " #     #     #    #    #   #   #   "},
+    {'_', "                              #####"}, {'?', " ### #   #    #   #   #         #  "},
+    {' ', "                                   "},
+};
+
+const char* glyph(char c) {
+  if (c >= 'a' && c <= 'z') c = char(c - 'a' + 'A');
+  for (const Glyph& g : kFont)
+    if (g.c == c) return g.rows;
+  return glyph('?');
+}
+
+}  // namespace
+
+Image enlarged(const Image& src, int min_width) {
+  const int k = std::max(1, (min_width + src.width - 1) / std::max(1, src.width));
+  Image img(src.width * k, src.height * k);
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) img.fill_rect(x * k, y * k, k, k, src.get(x, y));
+  return img;
+}
+
+void blit(Image& dst, const Image& src, int x0, int y0) {
+  for (int y = 0; y < src.height; ++y)
+    for (int x = 0; x < src.width; ++x) dst.set(x0 + x, y0 + y, src.get(x, y));
+}
+
+void draw_text(Image& img, int x, int y, std::string_view text, Rgb color, int scale) {
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char* rows = glyph(text[i]);
+    const int gx = x + int(i) * 6 * scale;
+    for (int r = 0; r < 7; ++r)
+      for (int c = 0; c < 5; ++c)
+        if (rows[r * 5 + c] == '#')
+          img.fill_rect(gx + c * scale, y + r * scale, scale, scale, color);
+  }
 }
 
 }  // namespace advat

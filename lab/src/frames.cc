@@ -27,20 +27,6 @@ uint8_t to_byte(float v, float lo, float scale) {
   return t >= 255 ? 255 : uint8_t(std::lround(t));
 }
 
-// Enlarged by an integer factor (nearest neighbour) to at least min_width pixels wide.
-Image enlarged(const Image& src, int min_width) {
-  const int k = std::max(1, (min_width + src.width - 1) / src.width);
-  Image img(src.width * k, src.height * k);
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x) img.fill_rect(x * k, y * k, k, k, src.get(x, y));
-  return img;
-}
-
-void blit(Image& dst, const Image& src, int x0, int y0) {
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x) dst.set(x0 + x, y0 + y, src.get(x, y));
-}
-
 }  // namespace
 
 bool is_image_shape(const Shape& s) { return (s.c == 1 || s.c == 3) && s.h >= 8 && s.w >= 8; }
