@@ -9,6 +9,7 @@ add_library(advat_core SHARED
   src/csv.cc
   src/image.cc
   src/picture.cc
+  src/text_table.cc
   src/config.cc
   src/evaluate.cc
   src/parallel.cc

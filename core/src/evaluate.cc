@@ -16,6 +16,7 @@
 #include "advat/learner.h"
 #include "advat/parallel.h"
 #include "advat/rng.h"
+#include "advat/text_table.h"
 
 namespace advat {
 namespace fs = std::filesystem;
@@ -232,11 +233,13 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
 
 void print_summary(const std::vector<SettingResult>& results) {
   auto pm = [](const RunningStat& s) { return fmt::format("{:.0f} ± {:.0f}", s.mean(), s.std()); };
-  fmt::print("{:<24} {:<7} {:<14} {:<14} {:>12} {:>12} {:>8}\n", "scenario", "map", "target",
-             "tracker", "AR", "EL", "success");
+  TextTable t;
+  t.header = {"scenario", "map", "target", "tracker", "AR", "EL", "success"};
+  t.right = {false, false, false, false, true, true, true};
   for (const auto& r : results)
-    fmt::print("{:<24} {:<7} {:<14} {:<14} {:>12} {:>12} {:>8.2f}\n", r.scenario, r.map_kind,
-               r.target, r.tracker, pm(r.stats.ar), pm(r.stats.el), r.stats.success.mean());
+    t.rows.push_back({r.scenario, r.map_kind, r.target, r.tracker, pm(r.stats.ar), pm(r.stats.el),
+                      fmt::format("{:.2f}", r.stats.success.mean())});
+  fmt::print("{}", t.str());
 }
 
 }  // namespace advat

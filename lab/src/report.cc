@@ -10,6 +10,7 @@
 
 #include "advat/csv.h"
 #include "advat/error.h"
+#include "advat/text_table.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -168,22 +169,21 @@ void write_table1_csv(const std::vector<std::string>& arms, const ArmStats& g,
 void print_table1(const std::vector<std::string>& arms, const std::vector<SettingLabel>& settings,
                   const std::vector<std::vector<Interval>>& ar,
                   const std::vector<std::vector<Interval>>& el, std::ostream& out) {
-  size_t w = 14;
-  for (const auto& a : arms) w = std::max(w, a.size() + 3);
-  for (const auto* m : {&ar, &el})
-    for (const auto& row : *m)
-      for (const auto& iv : row) w = std::max(w, interval_text(iv, 0).size());
-  fmt::print(out, "\n{:<8} {:<8}", "Map", "Target");
+  TextTable t;
+  t.header = {"Map", "Target"};
+  t.right = {false, false};
   for (const char* m : {"AR", "EL"})
-    for (const auto& a : arms) fmt::print(out, "  {:>{}}", fmt::format("{} {}", m, a), w);
-  fmt::print(out, "\n");
+    for (const auto& a : arms) {
+      t.header.push_back(fmt::format("{} {}", m, a));
+      t.right.push_back(true);
+    }
   for (size_t s = 0; s < settings.size(); ++s) {
-    fmt::print(out, "{:<8} {:<8}", settings[s].map, settings[s].target);
+    std::vector<std::string> row = {settings[s].map, settings[s].target};
     for (const auto* m : {&ar, &el})
-      for (size_t a = 0; a < arms.size(); ++a)
-        fmt::print(out, "  {:>{}}", interval_text((*m)[s][a], 0), w);
-    fmt::print(out, "\n");
+      for (size_t a = 0; a < arms.size(); ++a) row.push_back(interval_text((*m)[s][a], 0));
+    t.rows.push_back(std::move(row));
   }
+  fmt::print(out, "\n{}", t.str());
 }
 
 }  // namespace
