@@ -101,8 +101,12 @@ struct EpisodeOptions {
   std::string out;  // trace: a directory; render: a PNG file
 };
 int run_trace(const EpisodeOptions& o);
-// `advat render`, with frames if frames.dir is set.
-int run_render(const EpisodeOptions& o, const lab::FrameOptions& frames = {});
+struct RenderOptions {
+  lab::FrameOptions frames;  // frames.dir empty: no frames
+  std::string video;         // empty: no video
+  double fps = 10;
+};
+int run_render(const EpisodeOptions& o, const RenderOptions& r = {});
 
 struct EvalOptions {
   Inputs inputs;
@@ -110,6 +114,9 @@ struct EvalOptions {
   uint64_t seed = 1;
   int jobs = 1;  // scenarios played at once
   std::string out = "runs/eval";
+  int videos = 0;  // K: videos of the first, K best and K worst episodes of each setting
+  std::string video_format = "mp4";
+  double fps = 10;
 };
 int run_eval(const EvalOptions& o);
 

@@ -19,6 +19,13 @@ Command add_eval_command(CLI::App& app, Context&) {
   add_integer(ev, "--jobs,-j", s->o.jobs, "scenarios played at once (the results do not change)",
               1);
   ev->add_option("--out,-o", s->o.out, "output directory");
+  add_integer(ev, "--videos", s->o.videos,
+              "videos of each setting's first episode and its K best and K worst by AR, in "
+              "OUT/videos/, listed in OUT/videos.csv",
+              0);
+  ev->add_option("--video-format", s->o.video_format, "with --videos: mp4 or gif")
+      ->check(CLI::IsMember({"mp4", "gif"}));
+  add_positive(ev, "--fps", s->o.fps, "with --videos: frames per second");
   return {ev, [s] {
             EvalOptions o = s->o;
             o.inputs = Inputs::split(s->words);

@@ -10,7 +10,7 @@ namespace {
 struct EpisodeState {
   std::vector<std::string> words;
   EpisodeOptions o;
-  lab::FrameOptions frames;
+  RenderOptions render;
 };
 
 CLI::App* add_episode(CLI::App& app, const char* name, const char* help, EpisodeState& s,
@@ -42,15 +42,21 @@ Command add_render_command(CLI::App& app, Context&) {
   s->o.out = "runs/render.png";
   auto* rd = add_episode(app, "render", "draw one episode's map and trajectories as PNG", *s,
                          "output PNG file");
-  rd->add_option("--frames", s->frames.dir,
+  rd->add_option("--frames", s->render.frames.dir,
                  "also write both agents' first-person views, the final top-down view and a "
                  "contact sheet as PNGs into this directory")
       ->type_name("DIR");
-  add_integer(rd, "--every", s->frames.every, "with --frames: the views of every N-th step", 1);
+  add_integer(rd, "--every", s->render.frames.every, "with --frames: the views of every N-th step",
+              1);
+  rd->add_option("--video", s->render.video,
+                 "also write the episode as a video (.mp4 or .gif): both agents' views, the map "
+                 "with both tracks, and the step, reward, distance and whether the target is seen")
+      ->type_name("FILE");
+  add_positive(rd, "--fps", s->render.fps, "with --video: frames per second");
   return {rd, [s] {
             EpisodeOptions o = s->o;
             o.inputs = Inputs::split(s->words);
-            return run_render(o, s->frames);
+            return run_render(o, s->render);
           }};
 }
 

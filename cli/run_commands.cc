@@ -2,12 +2,14 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <iostream>
 #include <map>
 
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/episode_video.h"
 #include "advat/lab/frames.h"
 #include "advat/metrics.h"
 #include "advat/picture.h"
@@ -37,6 +39,8 @@ std::vector<Scenario> load_all(const Inputs& in) {
 
 int run_eval(const EvalOptions& o) {
   const std::vector<Scenario> scenarios = load_all(o.inputs);
+  if (o.videos > 0 && !lab::video_support("." + o.video_format))
+    throw Error(fmt::format("--videos: built without video support for .{}", o.video_format));
   // Build every match once first, so a bad checkpoint or policy fails before anything is
   // written into the output directory.
   for (const auto& s : scenarios) make_match(s);
@@ -50,6 +54,10 @@ int run_eval(const EvalOptions& o) {
   print_summary(results);
   fmt::print("\n{} episodes per setting, seed {}; results in {}/eval.csv and {}/summary.csv\n",
              o.episodes, o.seed, o.out, o.out);
+  if (o.videos > 0)
+    lab::write_eval_videos(
+        scenarios, o.seed, o.out,
+        {.best_worst = o.videos, .fps = o.fps, .extension = "." + o.video_format}, std::cout);
   return 0;
 }
 
@@ -113,16 +121,20 @@ int run_trace(const EpisodeOptions& o) {
   return 0;
 }
 
-int run_render(const EpisodeOptions& o, const lab::FrameOptions& frame_options) {
+int run_render(const EpisodeOptions& o, const RenderOptions& r) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "render");
+  if (!r.video.empty()) lab::check_video_path(r.video);  // before playing
   auto match = make_match(s);
   StepRecorder rec;
-  lab::FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
-  EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), &frames);
+  lab::FrameRecorder frames(r.frames, match->world().spec(), &rec);  // passes steps to rec
+  lab::EpisodeVideo video(r.video, r.fps, match->rules(), &frames);  // passes them to frames
+  StepObserver* first = r.video.empty() ? static_cast<StepObserver*>(&frames) : &video;
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), first);
   if (int n = frames.write(match->world()))  // before the reset below: the final state
     fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n", n,
-               frame_options.dir);
+               r.frames.dir);
+  if (!r.video.empty()) fmt::print("wrote {} frames to {}\n", video.close(), r.video);
   const fs::path out(o.out);
   if (out.has_parent_path()) make_dirs(out.parent_path().string());
   write_png(o.out, draw_episode(*match, derive_seed(o.seed, o.episode), rec));

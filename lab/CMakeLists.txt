@@ -24,6 +24,7 @@ add_library(advat_lab SHARED
   src/mpi.cc
   src/frames.cc
   src/video.cc
+  src/episode_video.cc
 )
 target_include_directories(advat_lab PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -15,6 +15,7 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/episode_video.h"
 #include "advat/lab/report.h"
 #include "advat/lab/runner.h"
 #include "advat/lab/trials.h"
@@ -60,7 +61,7 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
                                            const std::vector<RunSpec>& runs,
                                            const std::vector<SettingSpec>& settings, int episodes,
                                            uint64_t seed, const std::string& out, int jobs,
-                                           std::ostream& log) {
+                                           int videos, std::ostream& log) {
   std::vector<Scenario> scenarios;
   for (size_t si = 0; si < settings.size(); ++si) {
     const auto& st = settings[si];
@@ -94,6 +95,7 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
       evaluate(scenarios, episodes, seed, out, {.jobs = jobs, .resume = true, .progress = true});
   if (results.size() != scenarios.size())
     throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
+  if (videos > 0) write_eval_videos(scenarios, seed, out, {.best_worst = videos}, log);
 
   return results;
 }
@@ -161,14 +163,20 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
   if (!ev.IsDefined())
     throw Error(doc.where(root, "evaluate") +
                 "an experiment config needs an evaluate: block (episodes, seed, settings)");
-  check_keys(doc, ev, "evaluate", "evaluate", {"episodes", "seed", "settings"});
+  check_keys(doc, ev, "evaluate", "evaluate", {"episodes", "seed", "settings", "videos"});
   const Params ep = resolve_params(
       doc, ev, "evaluate",
       {ParamSpec::Int("episodes", 100, 1, 1000000, "episodes per tracker and setting"),
-       ParamSpec::Int("seed", 1, 0, int64_t(1) << 62, "evaluation seed")},
+       ParamSpec::Int("seed", 1, 0, int64_t(1) << 62, "evaluation seed"),
+       ParamSpec::Int("videos", 0, 0, 1000,
+                      "MP4 videos of the first, the K best and the K worst episodes by AR of "
+                      "each setting, listed in videos.csv")},
       "evaluate", {"settings"});
   const int episodes = int(ep.get_int("episodes"));
   const uint64_t seed = uint64_t(ep.get_int("seed"));
+  if (ep.get_int("videos") > 0 && !video_support(".mp4"))
+    throw Error(doc.where(ev["videos"], "evaluate.videos") +
+                "built without video support for .mp4 (FFmpeg's libraries)");
   std::vector<SettingSpec> settings;
   const YAML::Node sn = ev["settings"];
   if (!sn.IsSequence() || sn.size() == 0)
@@ -214,8 +222,8 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
   // As many evaluations at once as the training used cores.
   const int cores =
       o.pool.workers > 0 ? o.pool.workers : int(std::max(1u, std::thread::hardware_concurrency()));
-  const auto results =
-      evaluate_trials(trials, runs, settings, episodes, seed, o.out, o.pool.jobs * cores, log);
+  const auto results = evaluate_trials(trials, runs, settings, episodes, seed, o.out,
+                                       o.pool.jobs * cores, int(ep.get_int("videos")), log);
   std::vector<SettingLabel> labels;
   std::vector<std::vector<SettingResult>> by_setting(settings.size());
   for (size_t si = 0; si < settings.size(); ++si) {

@@ -10,6 +10,9 @@ if(TARGET cli_test)
       BANDIT_PLUGIN="$<TARGET_FILE:advat_bandit_learner>"
       WRONG_API_PLUGIN="$<TARGET_FILE:advat_wrong_api_plugin>"
       NO_ENTRY_PLUGIN="$<TARGET_FILE:advat_no_entry_plugin>")
+  if(TARGET advat_video_testing)  # the experiment's videos
+    target_compile_definitions(cli_test PRIVATE ADVAT_HAVE_FFMPEG)
+  endif()
 endif()
 target_link_libraries(advat_bandit_learner PRIVATE advat_core)
 
@@ -47,4 +50,8 @@ advat_test(render_cli_test SOURCES render_test.cc)
 if(TARGET render_cli_test)
   add_dependencies(render_cli_test advat)
   target_compile_definitions(render_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+  if(TARGET advat_video_testing)
+    target_link_libraries(render_cli_test PRIVATE advat_video_testing)
+    target_compile_definitions(render_cli_test PRIVATE ADVAT_HAVE_FFMPEG)
+  endif()
 endif()

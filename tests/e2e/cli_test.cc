@@ -432,9 +432,22 @@ TEST(Cli, LearnerPluginTrainsEvaluatesAndRunsInAnExperiment) {
         "  Greedy: {config: train.yaml, overrides: [tracker.policy=bandit, learner.explore=0]}\n"
         "evaluate:\n  episodes: 2\n  settings:\n    - {map: Block, target: Nav, scenario: " +
             block_nav + "}\n");
-  Result x = advat("experiment " + (dir / "experiment.yaml").string() + " --out " +
+#ifdef ADVAT_HAVE_FFMPEG
+  const std::string videos = " evaluate.videos=1";  // episode 0 and 1 of each tracker: 4 videos
+#else
+  const std::string videos;
+#endif
+  Result x = advat("experiment " + (dir / "experiment.yaml").string() + videos + " --out " +
                    (dir / "exp").string() + plugin);
   ASSERT_EQ(x.code, 0) << x.err;
+#ifdef ADVAT_HAVE_FFMPEG
+  // Replayed with the out-of-tree learner's policy, each the episode of eval.csv (checked by
+  // the writer: it fails otherwise).
+  const auto videos_csv = advat::read_csv((dir / "exp" / "videos.csv").string());
+  ASSERT_EQ(videos_csv.size(), 5u) << x.out;
+  for (size_t i = 1; i < videos_csv.size(); ++i)
+    EXPECT_TRUE(fs::is_regular_file(dir / "exp" / videos_csv[i].back())) << videos_csv[i].back();
+#endif
   const auto table = advat::read_csv((dir / "exp" / "table.csv").string());
   ASSERT_EQ(table.size(), 2u);
   advat::testing::expect_documented_header("table.csv", table[0]);
