@@ -10,6 +10,7 @@ import importlib
 # the names below are imported on first use: `import advat.results` works with the pure-
 # Python half alone (the source tree's python/ folder, or <prefix>/lib/advat/python).
 _LAZY = {"Error": "._advat", "derive_seed": "._advat", "load_plugin": "._advat",
+         "write_video": "._advat",
          "ParallelEnv": ".envs", "SingleAgentEnv": ".envs", "VectorEnv": ".envs",
          "HAVE_GYMNASIUM": ".spaces", "Box": ".spaces", "Discrete": ".spaces",
          "TrainingStopped": "._advat", "experiment": ".lab", "exploit": ".lab",
@@ -19,7 +20,7 @@ _LAZY = {"Error": "._advat", "derive_seed": "._advat", "load_plugin": "._advat",
 __all__ = ["Error", "load_plugin", "derive_seed", "parallel_env", "single_agent_env",
            "vector_env", "ParallelEnv", "SingleAgentEnv", "VectorEnv", "Box", "Discrete",
            "HAVE_GYMNASIUM", "TrainingStopped", "experiment", "exploit", "crossplay", "nash",
-           "load_results", "find_program"]
+           "load_results", "find_program", "write_video"]
 
 
 def __getattr__(name):

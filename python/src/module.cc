@@ -3,6 +3,7 @@
 // the experiment layer (experiment, crossplay, nash) in lab.cc.
 // The Python half (advat/__init__.py) builds the PettingZoo/Gymnasium-style classes on it.
 #include <dlfcn.h>
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -15,6 +16,7 @@
 
 #include "advat/config.h"
 #include "advat/error.h"
+#include "advat/lab/video.h"
 #include "advat/match.h"
 #include "advat/picture.h"
 #include "advat/plugin.h"
@@ -208,6 +210,33 @@ void bind_vector_env(py::module_& m) {
       });
 }
 
+using Frame = py::array_t<uint8_t, py::array::c_style | py::array::forcecast>;
+
+// advat.write_video: pictures of one size (env.render()'s) into an MP4 or GIF (lab/video.h).
+int write_video(const std::vector<Frame>& frames, const std::string& path, double fps) {
+  if (frames.empty()) throw py::value_error("write_video: no frames given");
+  const auto shape = [](const Frame& f, size_t i) {
+    if (f.ndim() != 3 || f.shape(2) != 3)
+      throw py::value_error(
+          fmt::format("write_video: frame {} has {} dimensions; expected an "
+                      "H x W x 3 uint8 array (RGB, as env.render() gives)",
+                      i, f.ndim()));
+    return std::make_pair(int(f.shape(0)), int(f.shape(1)));
+  };
+  const auto [h, w] = shape(frames[0], 0);
+  lab::VideoWriter video;
+  video.open(path, w, h, fps);
+  Image img(w, h);
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (shape(frames[i], i) != std::make_pair(h, w))
+      throw py::value_error(fmt::format("write_video: frame {} is {}x{}, frame 0 {}x{} (H x W)", i,
+                                        frames[i].shape(0), frames[i].shape(1), h, w));
+    std::memcpy(img.pixels.data(), frames[i].data(), img.pixels.size());
+    video.add(img);
+  }
+  return video.close();
+}
+
 }  // namespace
 }  // namespace advat::python
 
@@ -226,6 +255,10 @@ PYBIND11_MODULE(_advat, m) {
   m.def(
       "derive_seed", [](uint64_t seed, uint64_t a) { return derive_seed(seed, a); },
       "The episode seed of episode `a` of `advat eval --seed seed`.");
+  m.def("write_video", &advat::python::write_video, py::arg("frames"), py::arg("path"),
+        py::arg("fps") = 10.0,
+        "Writes frames (a list of H x W x 3 uint8 arrays, as env.render() gives) as a video: "
+        "H.264 MP4 or GIF by the path's extension. Returns the frames written.");
   advat::python::bind_env(m);
   advat::python::bind_vector_env(m);
   advat::python::bind_lab(m);

@@ -1,6 +1,9 @@
 """render(): the grid map as RGB with both agents drawn, the grid window and odeworld's
 first-person view through the world's view hook."""
 
+import shutil
+import subprocess
+
 import numpy as np
 import pytest
 
@@ -45,3 +48,40 @@ def test_odeworld_reset_step_render():
     assert target_view.shape == view.shape and not np.array_equal(target_view, view)
     top = env.render("top_down")
     assert top.ndim == 3 and has_color(top, (30, 90, 220))
+
+
+def probe(path):
+    """(frames, width, height) as ffprobe decodes them."""
+    out = subprocess.run(
+        ["ffprobe", "-v", "error", "-select_streams", "v:0", "-count_frames", "-show_entries",
+         "stream=nb_read_frames,width,height", "-of", "default=noprint_wrappers=1", str(path)],
+        check=True, capture_output=True, text=True).stdout
+    fields = dict(line.split("=") for line in out.split())
+    return int(fields["nb_read_frames"]), int(fields["width"]), int(fields["height"])
+
+
+@pytest.mark.skipif(shutil.which("ffprobe") is None, reason="needs ffprobe (Debian ffmpeg)")
+@pytest.mark.parametrize("ext", ["mp4", "gif"])
+def test_write_video_of_an_episode(tmp_path, ext):
+    env = advat.parallel_env(GRID, ["episode.max_steps=15"])
+    env.reset(seed=1)
+    frames = [env.render()]
+    while env.agents:
+        env.step({"tracker": 0, "target": 1})
+        frames.append(env.render())
+    h, w = frames[0].shape[:2]
+    frames = [f[: h - h % 2, : w - w % 2] for f in frames]  # H.264 wants even sizes
+    path = tmp_path / f"episode.{ext}"
+    assert advat.write_video(frames, str(path), fps=5) == len(frames)
+    assert probe(path) == (len(frames), w - w % 2, h - h % 2)
+
+
+def test_write_video_errors(tmp_path):
+    frame = np.zeros((20, 30, 3), np.uint8)
+    with pytest.raises(ValueError, match="frame 1 is 10x30, frame 0 20x30"):
+        advat.write_video([frame, frame[:10]], str(tmp_path / "a.gif"))
+    with pytest.raises(ValueError, match="frame 0 has 2 dimensions"):
+        advat.write_video([frame[:, :, 0]], str(tmp_path / "a.gif"))
+    with pytest.raises(advat.Error, match="a.avi: unknown video format"):
+        advat.write_video([frame], str(tmp_path / "a.avi"))
+    assert not (tmp_path / "a.gif").exists()
