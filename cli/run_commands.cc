@@ -124,7 +124,10 @@ int run_trace(const EpisodeOptions& o) {
 int run_render(const EpisodeOptions& o, const RenderOptions& r) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "render");
-  if (!r.video.empty()) lab::check_video_path(r.video);  // before playing
+  if (!r.video.empty()) {
+    lab::check_video_path(r.video);  // before playing
+    if (fs::path(r.video).has_parent_path()) make_dirs(fs::path(r.video).parent_path().string());
+  }
   auto match = make_match(s);
   StepRecorder rec;
   lab::FrameRecorder frames(r.frames, match->world().spec(), &rec);  // passes steps to rec

@@ -97,9 +97,10 @@ void expect_episode_video(const fs::path& p, int steps) {
   EXPECT_NE(d.frame_hashes.front(), d.frame_hashes.back());
 }
 
+// The video in a folder of its own that render creates.
 Result render_video(const std::string& scenario, const std::string& file, int max_steps) {
   return run_advat("render " + scenario + " --out " + (scratch() / (file + ".png")).string() +
-                       " --video " + (scratch() / file).string() +
+                       " --video " + (scratch() / "videos" / file).string() +
                        " episode.max_steps=" + std::to_string(max_steps),
                    scratch());
 }
@@ -112,7 +113,7 @@ TEST(RenderVideo, GridEpisodeAsMp4AndGif) {
     EXPECT_GT(steps, 1) << r.out;
     EXPECT_NE(r.out.find("wrote " + std::to_string(steps + 1) + " frames"), std::string::npos)
         << r.out;
-    expect_episode_video(scratch() / file, steps);
+    expect_episode_video(scratch() / "videos" / file, steps);
   }
 }
 
@@ -121,7 +122,7 @@ TEST(RenderVideo, ThreeDEpisodeThroughTheViewHook) {
   ASSERT_EQ(r.code, 0) << r.err;
   const int steps = printed_steps(r);
   EXPECT_GT(steps, 1) << r.out;
-  expect_episode_video(scratch() / "room.mp4", steps);
+  expect_episode_video(scratch() / "videos" / "room.mp4", steps);
 }
 
 TEST(EvalVideos, TheFirstBestAndWorstEpisodesAreThoseOfEvalCsv) {
