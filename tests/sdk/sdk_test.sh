@@ -70,6 +70,18 @@ step "installed advat: the scenario's plugins: list"
   fail "advat eval open_field.yaml"
 check_eval "$work/eval_scenario" 3
 
+step "installed advat: the out-of-tree world as a video, drawn through its view hook"
+if "$advat" render "$ex/open_field.yaml" episode.max_steps=10 --out "$work/open_field.png" \
+  --video "$work/open_field.gif" >"$work/video.txt" 2>&1; then
+  steps=$(sed -n 's/^\([0-9]*\) steps, AR.*/\1/p' "$work/video.txt")
+  grep -q "^wrote $((steps + 1)) frames to $work/open_field.gif" "$work/video.txt" ||
+    fail "advat render --video open_field.yaml: $(cat "$work/video.txt")"
+  [[ -s $work/open_field.gif ]] || fail "$work/open_field.gif is empty"
+else
+  grep -q "built without video support" "$work/video.txt" ||
+    fail "advat render --video open_field.yaml: $(cat "$work/video.txt")"
+fi
+
 step "a plugin reporting API v$((api + 1)) is refused, both ways"
 bad=$work/example_bad_api
 configure_example "$bad" -DADVAT_EXAMPLE_API_VERSION_OFFSET=1
