@@ -308,6 +308,7 @@ void VideoWriter::open(const std::string& path, int width, int height, double fp
     fs::remove(part, ec);
     throw;
   }
+  if (!impl) throw Error(fmt::format("{}: advat was built without video support", path));
   impl->path = path;
   impl->part = part;
   impl->width = width;

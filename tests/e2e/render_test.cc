@@ -4,6 +4,7 @@
 // videos are the very episodes of eval.csv.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <filesystem>
 #include <string>
@@ -165,6 +166,27 @@ TEST(EvalVideos, TheFirstBestAndWorstEpisodesAreThoseOfEvalCsv) {
   }
   EXPECT_TRUE(ranks.count("first"));
   EXPECT_TRUE(best == worst || (ranks.count("best1") || ranks.count("worst1")));
+}
+#else
+// A build without FFmpeg (-DADVAT_WITH_VIDEO=OFF, or the libraries missing) says so before
+// playing anything.
+TEST(RenderVideo, WithoutVideoSupportIsOneLineAndExit2) {
+  const Result r =
+      run_advat("render scenarios/grid_block_nav.yaml --out " + (scratch() / "x.png").string() +
+                    " --video " + (scratch() / "x.mp4").string(),
+                scratch());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("x.mp4: advat was built without video support for .mp4"), std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(scratch() / "x.png"));
+  const Result e = run_advat(
+      "eval scenarios/grid_block_nav.yaml -n 1 --videos 1 --out " + (scratch() / "eval").string(),
+      scratch());
+  EXPECT_EQ(e.code, 2);
+  EXPECT_NE(e.err.find("--videos: built without video support for .mp4"), std::string::npos)
+      << e.err;
+  EXPECT_FALSE(fs::exists(scratch() / "eval"));
 }
 #endif
 
