@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "advat/lab/frames.h"
 #include "advat/lab/runner.h"
 #include "advat/learner.h"
 
@@ -100,7 +101,12 @@ struct EpisodeOptions {
   std::string out;  // trace: a directory; render: a PNG file
 };
 int run_trace(const EpisodeOptions& o);
-int run_render(const EpisodeOptions& o);
+struct RenderOptions {
+  lab::FrameOptions frames;  // frames.dir empty: no frames
+  std::string video;         // empty: no video
+  double fps = 10;
+};
+int run_render(const EpisodeOptions& o, const RenderOptions& r = {});
 
 struct EvalOptions {
   Inputs inputs;
@@ -108,6 +114,9 @@ struct EvalOptions {
   uint64_t seed = 1;
   int jobs = 1;  // scenarios played at once
   std::string out = "runs/eval";
+  int videos = 0;  // K: videos of the first, K best and K worst episodes of each setting
+  std::string video_format = "mp4";
+  double fps = 10;
 };
 int run_eval(const EvalOptions& o);
 

@@ -1,17 +1,19 @@
 // `advat eval`, `advat trace`, `advat render`: play scenarios and write results.
 #include <fmt/format.h>
 
-#include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <map>
 
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/episode_video.h"
+#include "advat/lab/frames.h"
 #include "advat/metrics.h"
+#include "advat/picture.h"
 #include "commands.h"
-#include "render_frames.h"
 
 namespace advat::cli {
 namespace fs = std::filesystem;
@@ -37,6 +39,8 @@ std::vector<Scenario> load_all(const Inputs& in) {
 
 int run_eval(const EvalOptions& o) {
   const std::vector<Scenario> scenarios = load_all(o.inputs);
+  if (o.videos > 0 && !lab::video_support("." + o.video_format))
+    throw Error(fmt::format("--videos: built without video support for .{}", o.video_format));
   // Build every match once first, so a bad checkpoint or policy fails before anything is
   // written into the output directory.
   for (const auto& s : scenarios) make_match(s);
@@ -50,6 +54,10 @@ int run_eval(const EvalOptions& o) {
   print_summary(results);
   fmt::print("\n{} episodes per setting, seed {}; results in {}/eval.csv and {}/summary.csv\n",
              o.episodes, o.seed, o.out, o.out);
+  if (o.videos > 0)
+    lab::write_eval_videos(
+        scenarios, o.seed, o.out,
+        {.best_worst = o.videos, .fps = o.fps, .extension = "." + o.video_format}, std::cout);
   return 0;
 }
 
@@ -72,27 +80,17 @@ const Scenario& single(const std::vector<Scenario>& v, const char* cmd) {
   return v[0];
 }
 
-// The episode's map with both trajectories (tracker blue, target red; filled circle: start,
-// dark dot: end). Resets the match with the episode's seed to draw on that episode's map.
+// The episode's map with both tracks (picture.h's draw_tracks). Resets the match with the
+// episode's seed to draw on that episode's map.
 Image draw_episode(Match& match, uint64_t episode_seed, const StepRecorder& rec) {
+  PerRole<std::vector<Pose>> tracks;
+  for (Role r : kRoles) {
+    tracks[r].push_back(rec.start_[r]);
+    for (const auto& tr : rec.steps_) tracks[r].push_back(tr.pose[r]);
+  }
   match.reset(episode_seed);
   TopDown td = match.world().top_down();
-  const Rgb tracker_color{30, 90, 220}, target_color{230, 60, 30};
-  const double unit = trajectory_marker_unit(match.world().spec(), td);
-  const int thick = std::max(1, int(std::lround(unit / 3)));
-  auto draw = [&](Role r, Rgb c) {
-    Pose prev = rec.start_[r];
-    for (const auto& tr : rec.steps_) {
-      Pose p = tr.pose[r];
-      td.image.draw_line(td.px(prev.x), td.py(prev.y), td.px(p.x), td.py(p.y), c, thick);
-      prev = p;
-    }
-    const Pose& start = rec.start_[r];
-    td.image.fill_circle(td.px(start.x), td.py(start.y), unit * 0.9, c);
-    td.image.fill_circle(td.px(prev.x), td.py(prev.y), unit * 0.6, {20, 20, 20});
-  };
-  draw(Role::kTarget, target_color);
-  draw(Role::kTracker, tracker_color);
+  draw_tracks(td, match.world().spec(), tracks);
   return std::move(td.image);
 }
 
@@ -123,18 +121,23 @@ int run_trace(const EpisodeOptions& o) {
   return 0;
 }
 
-int run_render(const EpisodeOptions& o) { return run_render(o, FrameOptions{}); }
-
-int run_render(const EpisodeOptions& o, const FrameOptions& frame_options) {
+int run_render(const EpisodeOptions& o, const RenderOptions& r) {
   const auto scenarios = load_all(o.inputs);
   const Scenario& s = single(scenarios, "render");
+  if (!r.video.empty()) {
+    lab::check_video_path(r.video);  // before playing
+    if (fs::path(r.video).has_parent_path()) make_dirs(fs::path(r.video).parent_path().string());
+  }
   auto match = make_match(s);
   StepRecorder rec;
-  FrameRecorder frames(frame_options, match->world().spec(), &rec);  // passes steps to rec
-  EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), &frames);
+  lab::FrameRecorder frames(r.frames, match->world().spec(), &rec);  // passes steps to rec
+  lab::EpisodeVideo video(r.video, r.fps, match->rules(), &frames);  // passes them to frames
+  StepObserver* first = r.video.empty() ? static_cast<StepObserver*>(&frames) : &video;
+  EpisodeStats e = match->play_episode(derive_seed(o.seed, o.episode), first);
   if (int n = frames.write(match->world()))  // before the reset below: the final state
     fmt::print("wrote {} tracker/target frame pairs, top_down.png and contact_sheet.png in {}\n", n,
-               frame_options.dir);
+               r.frames.dir);
+  if (!r.video.empty()) fmt::print("wrote {} frames to {}\n", video.close(), r.video);
   const fs::path out(o.out);
   if (out.has_parent_path()) make_dirs(out.parent_path().string());
   write_png(o.out, draw_episode(*match, derive_seed(o.seed, o.episode), rec));

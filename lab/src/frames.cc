@@ -1,4 +1,4 @@
-#include "render_frames.h"
+#include "advat/lab/frames.h"
 
 #include <fmt/format.h>
 
@@ -10,7 +10,7 @@
 #include "advat/evaluate.h"
 #include "advat/picture.h"
 
-namespace advat::cli {
+namespace advat::lab {
 namespace {
 
 namespace fs = std::filesystem;
@@ -25,20 +25,6 @@ uint8_t to_byte(float v, float lo, float scale) {
   const double t = (double(v) - lo) * scale;
   if (!(t > 0)) return 0;  // also NaN
   return t >= 255 ? 255 : uint8_t(std::lround(t));
-}
-
-// Enlarged by an integer factor (nearest neighbour) to at least min_width pixels wide.
-Image enlarged(const Image& src, int min_width) {
-  const int k = std::max(1, (min_width + src.width - 1) / src.width);
-  Image img(src.width * k, src.height * k);
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x) img.fill_rect(x * k, y * k, k, k, src.get(x, y));
-  return img;
-}
-
-void blit(Image& dst, const Image& src, int x0, int y0) {
-  for (int y = 0; y < src.height; ++y)
-    for (int x = 0; x < src.width; ++x) dst.set(x0 + x, y0 + y, src.get(x, y));
 }
 
 }  // namespace
@@ -66,10 +52,6 @@ Image observation_image(const float* obs, const Shape& s, float lo, float hi, in
     }
   }
   return img;
-}
-
-double trajectory_marker_unit(const WorldSpec& spec, const TopDown& td) {
-  return track_marker_unit(spec, td);
 }
 
 FrameRecorder::FrameRecorder(const FrameOptions& o, const WorldSpec& spec, StepObserver* next)
@@ -195,4 +177,4 @@ int FrameRecorder::write(const World& w) const {
   return int(frames_.size());
 }
 
-}  // namespace advat::cli
+}  // namespace advat::lab
