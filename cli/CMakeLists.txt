@@ -2,7 +2,7 @@
 # test (tests/cli) share: the test walks the very app main() parses with.
 add_library(advat_cli OBJECT program.cc run_commands.cc render_frames.cc list_command.cc
             eval_command.cc render_command.cc train_command.cc experiment_command.cc
-            paired_command.cc combine_command.cc tune_command.cc exploit_command.cc
+            paired_command.cc combine_command.cc tune_command.cc exploit_command.cc psro_command.cc
             nash_command.cc crossplay_command.cc population_command.cc export_command.cc
             exporter.cc)
 target_link_libraries(advat_cli PUBLIC advat_core advat_lab CLI11::CLI11)

@@ -82,6 +82,7 @@ Command add_paired_command(CLI::App& app, Context& c);
 Command add_combine_command(CLI::App& app, Context& c);
 Command add_tune_command(CLI::App& app, Context& c);
 Command add_exploit_command(CLI::App& app, Context& c);
+Command add_psro_command(CLI::App& app, Context& c);
 Command add_nash_command(CLI::App& app, Context& c);
 Command add_crossplay_command(CLI::App& app, Context& c);
 Command add_population_command(CLI::App& app, Context& c);

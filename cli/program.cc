@@ -179,10 +179,11 @@ Program make_program() {
                  "let scenarios load plugins from this folder (repeatable; a plugin is native "
                  "code, docs/plugins.md)")
       ->type_name("DIR");
-  for (auto add : {add_list_command, add_eval_command, add_trace_command, add_render_command,
-                   add_train_command, add_experiment_command, add_paired_command,
-                   add_combine_command, add_tune_command, add_exploit_command, add_nash_command,
-                   add_crossplay_command, add_population_command, add_export_command})
+  for (auto add :
+       {add_list_command, add_eval_command, add_trace_command, add_render_command,
+        add_train_command, add_experiment_command, add_paired_command, add_combine_command,
+        add_tune_command, add_exploit_command, add_psro_command, add_nash_command,
+        add_crossplay_command, add_population_command, add_export_command})
     p.commands.push_back(add(app, *p.context));
   return p;
 }

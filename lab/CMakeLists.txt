@@ -12,6 +12,9 @@ add_library(advat_lab SHARED
   src/combine.cc
   src/crossplay.cc
   src/exploit.cc
+  src/best_response.cc
+  src/psro.cc
+  src/psro_loop.cc
   src/meta_game.cc
   src/nash.cc
   src/nash_bootstrap.cc
