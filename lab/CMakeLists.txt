@@ -51,4 +51,5 @@ advat_test(lab_test SOURCES stats_test.cc tune_test.cc trials_test.cc report_tes
                             combine_test.cc experiment_test.cc population_test.cc
            LIBS advat_lab)
 advat_test(nash_test SOURCES nash_test.cc LIBS advat_lab_testing)
+advat_test(psro_test SOURCES psro_test.cc LIBS advat_lab)
 advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)

@@ -89,6 +89,30 @@ std::string resolved_record(const PsroPlan& p, const Params& top, int64_t budget
   return std::string(y.c_str()) + "\n";
 }
 
+// Every initial agent plays its role in the first scenario, or the error names its entry.
+void check_population(const ConfigDoc& doc, const CrossplaySpec& spec) {
+  const CrossplaySetting& setting = spec.settings.front();
+  for (Role r : kRoles) {
+    const std::string key = std::string(role_name(r)) + "s";
+    const YAML::Node list = doc.root()[key];
+    for (const auto& a : r == Role::kTracker ? spec.trackers : spec.targets) {
+      YAML::Node entry = list;
+      for (const auto& e : list)  // a checkpoint pattern's agents are label@stem
+        if (e["label"].IsScalar() &&
+            (a.label == e["label"].Scalar() || a.label.rfind(e["label"].Scalar() + "@", 0) == 0))
+          entry.reset(e);
+      std::vector<std::string> overrides = setting.overrides;
+      overrides.insert(overrides.end(), a.overrides.begin(), a.overrides.end());
+      try {
+        make_policy(load_scenario(setting.scenario, overrides), r);
+      } catch (const Error& e) {
+        throw Error(fmt::format("{}{} '{}' cannot play in {}: {}", doc.where(entry, key),
+                                role_name(r), a.label, setting.label, e.what()));
+      }
+    }
+  }
+}
+
 PsroPlan read_plan(const PsroOptions& o) {
   ConfigDoc doc = ConfigDoc::load_file(o.config);
   std::vector<std::string> overrides = o.overrides;
@@ -112,6 +136,8 @@ PsroPlan read_plan(const PsroOptions& o) {
           a.label.find_first_not_of("0123456789", 2) == std::string::npos)
         throw Error(fmt::format("{}: the label '{}' is reserved for PSRO's best responses",
                                 o.config, a.label));
+
+  check_population(doc, plan.population);
 
   const YAML::Node br = doc.root()["best_response"];
   if (!br.IsDefined() || !br.IsMap())
