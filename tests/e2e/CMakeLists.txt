@@ -48,3 +48,10 @@ if(TARGET render_cli_test)
   add_dependencies(render_cli_test advat)
   target_compile_definitions(render_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()
+
+# `advat psro` end to end: the documented tables, a mixture eval plays, kill -9 and resume.
+advat_test(psro_cli_test SOURCES psro_test.cc)
+if(TARGET psro_cli_test)
+  add_dependencies(psro_cli_test advat)
+  target_compile_definitions(psro_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()
