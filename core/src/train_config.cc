@@ -50,6 +50,9 @@ ParamSpecs learner_common_params() {
       ParamSpec::Double("progress_seconds", 2, 0.05, 3600, "seconds between progress lines"),
       ParamSpec::Int("snapshot_every", 0, 0, int64_t(1) << 50,
                      "keep the weights every N global updates in RUN/snapshots/; 0: off"),
+      ParamSpec::String("warm_start", "",
+                        "a checkpoint the learning agents' weights start from (optimiser and "
+                        "counters fresh); empty: initialised from the seed"),
   };
 }
 
@@ -124,6 +127,7 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
   run.seed = uint64_t(run.learner.get_int("seed"));
   run.progress_seconds = run.learner.get_double("progress_seconds");
   run.snapshot_every = run.learner.get_int("snapshot_every");
+  run.warm_start = run.learner.get_string("warm_start");
 
   const ParamSpecs validation_specs = {
       ParamSpec::String("scenario", "", "validation scenario (paper: block maps, Nav target)"),

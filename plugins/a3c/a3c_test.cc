@@ -10,6 +10,7 @@
 #include <fstream>
 
 #include "a3c/checkpoint.h"
+#include "a3c/learner_common.h"
 #include "a3c/learner_test_util.h"
 #include "a3c/shared_adam.h"
 #include "advat/build.h"
@@ -197,6 +198,31 @@ TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
   // A different seed gives a different run.
   train_into(cfg, dir / "c", false, {"learner.seed=8"});
   EXPECT_NE(metrics_without_time(dir / "c"), a);
+  fs::remove_all(dir);
+}
+
+TEST(A3cTraining, WarmStartBeginsFromTheCheckpointsWeights) {
+  auto dir = temp_dir("warm_start");
+  const std::string nav = write_config(dir, "{policy: navigator}", 20);
+  train_into(nav, dir / "source");
+  const std::string ckpt = (dir / "source" / "best.ckpt").string();
+  const FloatVec weights = load_checkpoint(ckpt).find("tracker")->params;
+  const AdamConfig adam;
+  const auto warm =
+      make_learning_agents(load_train_config(nav, {"learner.warm_start=" + ckpt}), adam);
+  ASSERT_EQ(warm.size(), 1u);
+  EXPECT_EQ(warm[0]->shared->params, weights);
+  EXPECT_EQ(warm[0]->shared->step.load(), 0) << "the optimiser starts afresh";
+  EXPECT_NE(make_learning_agents(load_train_config(nav, {}), adam)[0]->shared->params, weights);
+  // An AD-VAT run's target has no weights in a tracker's checkpoint.
+  try {
+    make_learning_agents(
+        load_train_config(write_config(dir, "{policy: a3c}", 20), {"learner.warm_start=" + ckpt}),
+        adam);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no target"), std::string::npos) << e.what();
+  }
   fs::remove_all(dir);
 }
 

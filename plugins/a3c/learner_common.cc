@@ -98,6 +98,25 @@ Role validated_role(const TrainRun& run) {
   return Role::kTarget;
 }
 
+namespace {
+
+// learner.warm_start: the role's weights from a checkpoint, with a fresh optimiser.
+void warm_start(const std::string& path, Role r, SharedParams& shared) {
+  const Checkpoint c = load_checkpoint(path);
+  const AgentCheckpoint* ac = c.find(role_name(r));
+  if (!ac || ac->params.size() != shared.params.size())
+    throw Error(
+        fmt::format("learner.warm_start {}: {}; expected a checkpoint of this run's {} "
+                    "network ({} weights)",
+                    path,
+                    ac ? fmt::format("its {} has {} weights", role_name(r), ac->params.size())
+                       : fmt::format("holds no {}", role_name(r)),
+                    role_name(r), shared.params.size()));
+  shared.params = ac->params;
+}
+
+}  // namespace
+
 LearningAgents make_learning_agents(const TrainRun& run, const AdamConfig& adam) {
   const Scenario& s = run.train;
   LearningAgents agents;
@@ -109,6 +128,7 @@ LearningAgents make_learning_agents(const TrainRun& run, const AdamConfig& adam)
     a->shared = std::make_unique<SharedParams>(a->net->num_params());
     Rng init(derive_seed(run.seed, kInitStream, uint64_t(index(r))));
     a->net->init_params(a->shared->params.data(), init);
+    if (!run.warm_start.empty() && !run.resume) warm_start(run.warm_start, r, *a->shared);
     a->adam = adam;
     a->adam.lr = a->setup.lr;
     agents.push_back(std::move(a));

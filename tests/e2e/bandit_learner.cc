@@ -98,6 +98,8 @@ class BanditLearner : public Learner {
     const Component& tracker = run.train.agent.tracker;
     if (tracker.name != kName || !tracker.params.get_string("checkpoint").empty())
       throw Error(run.train.source + ": the bandit learner trains a tracker with policy: bandit");
+    if (!run.warm_start.empty())
+      throw Error("the bandit learner cannot start from learner.warm_start");
     const int actions = run.train.world_spec.num_actions.tracker;
     table_.n.assign(actions, 0);
     table_.mean.assign(actions, 0.0);

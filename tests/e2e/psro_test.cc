@@ -132,6 +132,23 @@ TEST(Psro, KilledRunResumesToTheTableOfAnUninterruptedOne) {
   EXPECT_EQ(slurp(out / "psro.csv"), table);
 }
 
+TEST(Psro, WarmStartPreviousStartsABestResponseFromThePreviousOne) {
+  const fs::path dir = scratch() / "warm";
+  fs::create_directories(dir);
+  const fs::path out = dir / "run";
+  const Result r = run_advat(psro(out) + " best_response.warm_start=previous", dir);
+  ASSERT_EQ(r.code, 0) << r.out << r.err;
+  // The first best responses start from the seed, the second from the first's weights.
+  const std::string first = slurp(out / "train/iter1/target/train.log");
+  EXPECT_EQ(first.find("learner.warm_start="), std::string::npos) << first;
+  for (const char* role : {"tracker", "target"}) {
+    const std::string log = slurp(out / "train/iter2" / role / "train.log");
+    const std::string from = (out / "train/iter1" / role / "best.ckpt").string();
+    EXPECT_NE(log.find("learner.warm_start=" + from), std::string::npos) << log;
+  }
+  EXPECT_EQ(advat::read_csv((out / "psro.csv").string()).size(), 3u);
+}
+
 TEST(Psro, BadConfigsAreOneLineErrorsAtTheirLine) {
   const fs::path dir = scratch() / "bad";
   fs::create_directories(dir);

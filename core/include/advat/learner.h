@@ -42,6 +42,9 @@ struct TrainRun {
   uint64_t seed = 1;
   double progress_seconds = 2;
   int64_t snapshot_every = 0;  // global updates between RUN/snapshots/ checkpoints; 0: none
+  // A checkpoint whose weights the learning agents start from ("": from the seed); a learner
+  // that cannot must refuse it. Ignored by a resumed run, which continues from last.ckpt.
+  std::string warm_start;
   OpponentPoolConfig opponent_pool;
   std::string out_dir;
   bool resume = false;  // continue from out_dir's last checkpoint
@@ -56,7 +59,7 @@ struct TrainRun {
 
 // The `learner:` parameters every learner has, declared by the core so that `--workers`,
 // `--budget` and the seeds of sweeps mean the same for every learner: workers,
-// global_updates, seed, progress_seconds, snapshot_every; and the map `opponent_pool`
+// global_updates, seed, progress_seconds, snapshot_every, warm_start; and the map `opponent_pool`
 // (learner_opponent_pool_params()). A learner entry declares only its own.
 ParamSpecs learner_common_params();
 ParamSpecs learner_opponent_pool_params();
