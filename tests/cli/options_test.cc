@@ -67,8 +67,7 @@ TEST(CliOptions, EverySubcommandIsRegisteredOnce) {
   std::vector<std::string> names;
   for (const CLI::App* sub : p.app->get_subcommands({})) names.push_back(sub->get_name());
   for (const char* want : {"list", "eval", "trace", "render", "train", "experiment", "paired",
-                           "combine", "tune", "exploit", "psro", "nash", "crossplay",
-                           "population"})
+                           "combine", "tune", "exploit", "psro", "nash", "crossplay", "population"})
     EXPECT_EQ(std::count(names.begin(), names.end(), want), 1) << want;
   EXPECT_EQ(p.commands.size(), names.size());
 }
