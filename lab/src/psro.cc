@@ -113,61 +113,6 @@ void check_population(const ConfigDoc& doc, const CrossplaySpec& spec) {
   }
 }
 
-PsroPlan read_plan(const PsroOptions& o) {
-  ConfigDoc doc = ConfigDoc::load_file(o.config);
-  std::vector<std::string> overrides = o.overrides;
-  if (o.iterations > 0) overrides.push_back(fmt::format("iterations={}", o.iterations));
-  doc.apply_overrides(overrides);
-  ParamSpecs specs = crossplay_params();
-  specs.push_back(ParamSpec::Int("iterations", 10, 1, 100000,
-                                 "PSRO iterations (each adds one tracker and one target)"));
-  specs.push_back(ParamSpec::Choice("meta_solver", "nash", meta_solver_names(),
-                                    "how the meta-strategies are chosen from the table"));
-  const Params top =
-      resolve_params(doc, doc.root(), "psro", specs, "psro config",
-                     {"trackers", "targets", "scenarios", "best_response", "statistics"});
-  PsroPlan plan;
-  plan.iterations = int(top.get_int("iterations"));
-  plan.solver = meta_solver_from_name(top.get_string("meta_solver"));
-  plan.population = read_crossplay_spec(doc, top);
-  for (const auto* agents : {&plan.population.trackers, &plan.population.targets})
-    for (const auto& a : *agents)
-      if (a.label.size() > 2 && a.label.rfind("BR", 0) == 0 &&
-          a.label.find_first_not_of("0123456789", 2) == std::string::npos)
-        throw Error(fmt::format("{}: the label '{}' is reserved for PSRO's best responses",
-                                o.config, a.label));
-
-  check_population(doc, plan.population);
-
-  const YAML::Node br = doc.root()["best_response"];
-  if (!br.IsDefined() || !br.IsMap())
-    throw Error(doc.where(br.IsDefined() ? br : doc.root(), "best_response") +
-                "best_response must be a map {tracker: CONFIG, target: CONFIG, warm_start, "
-                "overrides}");
-  const Params b = resolve_params(
-      doc, br, "best_response",
-      {ParamSpec::String("tracker", "", "training config of the tracker best responses"),
-       ParamSpec::String("target", "", "training config of the target best responses"),
-       ParamSpec::Choice("warm_start", "scratch", {"scratch", "previous"},
-                         "previous: a best response starts from the weights of the previous "
-                         "one of its role")},
-      "best_response", {"overrides"});
-  for (Role r : kRoles) {
-    const std::string c = b.get_string(role_name(r));
-    if (c.empty())
-      throw Error(doc.where(br, "best_response") +
-                  fmt::format("best_response.{} is required: the training config of the {} "
-                              "best responses (relative to this file)",
-                              role_name(r), role_name(r)));
-    plan.br_config[r] = resolve_relative(o.config, c);
-  }
-  plan.warm_start = b.get_string("warm_start") == "previous";
-  plan.br_overrides = string_list(doc, br["overrides"], "best_response.overrides");
-  plan.stats = parse_statistics(doc, doc.root());
-  plan.record = resolved_record(plan, top, o.pool.budget);
-  return plan;
-}
-
 // A population entry as a policy block: its role.key=value overrides as a map.
 YAML::Node agent_block(const CrossplayAgent& a, Role role) {
   const std::string prefix = std::string(role_name(role)) + ".";
@@ -234,6 +179,108 @@ std::string block_text(const YAML::Node& n) {
   return std::string(y.c_str()) + "\n";
 }
 
+// Iteration k's training of a `learning` best response against the mixture `opponent`.
+Trial best_response_trial(const PsroPlan& plan, const std::string& out, int k, Role learning,
+                          const YAML::Node& opponent) {
+  Trial t;
+  t.run = fmt::format("iter{}", k);
+  t.name = t.arm = fmt::format("iter{}/{}", k, role_name(learning));
+  t.config = plan.br_config[learning];
+  t.dir = (fs::path(out) / "train" / t.name).string();
+  t.overrides = plan.br_overrides;
+  // The cross-play evaluates every best response: its test phase would be wasted.
+  if (ConfigDoc::load_file(t.config).root()["test"].IsDefined())
+    t.overrides.insert(t.overrides.begin(), "test.scenarios=[]");
+  t.overrides.push_back(std::string(role_name(other(learning))) + "=" + flow(opponent));
+  t.overrides.push_back("validation.opponent=training");
+  t.overrides.push_back(fmt::format("learner.seed={}", k));
+  if (plan.warm_start && k > 1)
+    t.overrides.push_back(fmt::format(
+        "learner.warm_start={}",
+        (fs::path(out) / "train" / fmt::format("iter{}", k - 1) / role_name(learning) / "best.ckpt")
+            .string()));
+  return t;
+}
+
+// Both roles' first trainings, against uniform mixtures of the initial populations: a
+// training config that does not train its role fails here, before anything runs.
+void check_best_response_configs(const ConfigDoc& doc, const PsroPlan& plan,
+                                 const std::string& out) {
+  for (Role learning : kRoles) {
+    const Role frozen = other(learning);
+    const auto& agents =
+        frozen == Role::kTracker ? plan.population.trackers : plan.population.targets;
+    const Eigen::VectorXd uniform = Eigen::VectorXd::Constant(Eigen::Index(agents.size()), 1.0);
+    const Trial t = best_response_trial(plan, out, 1, learning,
+                                        mixture_block(agents, uniform, frozen, "check"));
+    const std::string key = fmt::format("best_response.{}", role_name(learning));
+    try {
+      check_trials({t});
+      check_best_response_trial(t, learning);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}{}: {}",
+                              doc.where(doc.root()["best_response"][role_name(learning)], key), key,
+                              e.what()));
+    }
+  }
+}
+
+PsroPlan read_plan(const PsroOptions& o) {
+  ConfigDoc doc = ConfigDoc::load_file(o.config);
+  std::vector<std::string> overrides = o.overrides;
+  if (o.iterations > 0) overrides.push_back(fmt::format("iterations={}", o.iterations));
+  doc.apply_overrides(overrides);
+  ParamSpecs specs = crossplay_params();
+  specs.push_back(ParamSpec::Int("iterations", 10, 1, 100000,
+                                 "PSRO iterations (each adds one tracker and one target)"));
+  specs.push_back(ParamSpec::Choice("meta_solver", "nash", meta_solver_names(),
+                                    "how the meta-strategies are chosen from the table"));
+  const Params top =
+      resolve_params(doc, doc.root(), "psro", specs, "psro config",
+                     {"trackers", "targets", "scenarios", "best_response", "statistics"});
+  PsroPlan plan;
+  plan.iterations = int(top.get_int("iterations"));
+  plan.solver = meta_solver_from_name(top.get_string("meta_solver"));
+  plan.population = read_crossplay_spec(doc, top);
+  for (const auto* agents : {&plan.population.trackers, &plan.population.targets})
+    for (const auto& a : *agents)
+      if (a.label.size() > 2 && a.label.rfind("BR", 0) == 0 &&
+          a.label.find_first_not_of("0123456789", 2) == std::string::npos)
+        throw Error(fmt::format("{}: the label '{}' is reserved for PSRO's best responses",
+                                o.config, a.label));
+
+  check_population(doc, plan.population);
+
+  const YAML::Node br = doc.root()["best_response"];
+  if (!br.IsDefined() || !br.IsMap())
+    throw Error(doc.where(br.IsDefined() ? br : doc.root(), "best_response") +
+                "best_response must be a map {tracker: CONFIG, target: CONFIG, warm_start, "
+                "overrides}");
+  const Params b = resolve_params(
+      doc, br, "best_response",
+      {ParamSpec::String("tracker", "", "training config of the tracker best responses"),
+       ParamSpec::String("target", "", "training config of the target best responses"),
+       ParamSpec::Choice("warm_start", "scratch", {"scratch", "previous"},
+                         "previous: a best response starts from the weights of the previous "
+                         "one of its role")},
+      "best_response", {"overrides"});
+  for (Role r : kRoles) {
+    const std::string c = b.get_string(role_name(r));
+    if (c.empty())
+      throw Error(doc.where(br, "best_response") +
+                  fmt::format("best_response.{} is required: the training config of the {} "
+                              "best responses (relative to this file)",
+                              role_name(r), role_name(r)));
+    plan.br_config[r] = resolve_relative(o.config, c);
+  }
+  plan.warm_start = b.get_string("warm_start") == "previous";
+  plan.br_overrides = string_list(doc, br["overrides"], "best_response.overrides");
+  plan.stats = parse_statistics(doc, doc.root());
+  plan.record = resolved_record(plan, top, o.pool.budget);
+  check_best_response_configs(doc, plan, o.out);
+  return plan;
+}
+
 // Cross-play cells and best-response trainings, on disk under the run's directory.
 class DiskOracle : public PsroOracle {
  public:
@@ -285,24 +332,7 @@ class DiskOracle : public PsroOracle {
           (fs::path(o_.out) / "mixtures" / fmt::format("iter{}_{}.yaml", k, role_name(frozen)))
               .string(),
           block_text(opponent));
-      Trial t;
-      t.run = fmt::format("iter{}", k);
-      t.name = t.arm = fmt::format("iter{}/{}", k, role_name(learning));
-      t.config = plan_.br_config[learning];
-      t.dir = (fs::path(o_.out) / "train" / t.name).string();
-      t.overrides = plan_.br_overrides;
-      // The cross-play evaluates every best response: its test phase would be wasted.
-      if (ConfigDoc::load_file(t.config).root()["test"].IsDefined())
-        t.overrides.insert(t.overrides.begin(), "test.scenarios=[]");
-      t.overrides.push_back(std::string(role_name(frozen)) + "=" + flow(opponent));
-      t.overrides.push_back("validation.opponent=training");
-      t.overrides.push_back(fmt::format("learner.seed={}", k));
-      if (plan_.warm_start && k > 1)
-        t.overrides.push_back(fmt::format(
-            "learner.warm_start={}", (fs::path(o_.out) / "train" / fmt::format("iter{}", k - 1) /
-                                      role_name(learning) / "best.ckpt")
-                                         .string()));
-      trials.push_back(std::move(t));
+      trials.push_back(best_response_trial(plan_, o_.out, k, learning, opponent));
     }
     check_trials(trials);
     for (Role r : kRoles) check_best_response_trial(trials[size_t(index(r))], r);

@@ -164,10 +164,12 @@ TEST(Psro, BadConfigsAreOneLineErrorsAtTheirLine) {
       "targets:\n"
       "  - TARGET\n"
       "best_response: {tracker: " +
-      src + "/configs/nav_2d.yaml, target: " + src + "/configs/advat_2d.yaml}\n";
-  auto config = [&](const std::string& name, const std::string& target, const std::string& extra) {
+      src + "/configs/nav_2d.yaml, target: " + src + "/configs/TRAINS.yaml}\n";
+  auto config = [&](const std::string& name, const std::string& target, const std::string& extra,
+                    const std::string& trains = "advat_2d") {
     std::string text = base;
     text.replace(text.find("TARGET"), 6, target);
+    text.replace(text.find("TRAINS"), 6, trains);
     const fs::path p = dir / (name + ".yaml");
     std::ofstream(p) << text << extra;
     return p;
@@ -189,6 +191,9 @@ TEST(Psro, BadConfigsAreOneLineErrorsAtTheirLine) {
        ":7:", "weights sum to 0; expected a positive sum"},
       {config("warm", "{label: Ram, policy: rambler}", "best_response: {}\n"),
        ":9:", "duplicate key 'best_response'"},
+      // The target's training config must train the target: nav_2d.yaml's target is scripted.
+      {config("trains", "{label: Ram, policy: rambler}", "", "nav_2d"),
+       ":8:", "best_response.target: trial iter1/target of "},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.config.string());
