@@ -34,8 +34,8 @@ struct MetaStrategies {
 };
 
 // Projected replicator dynamics (Lanctot et al. 2017): Euler steps of the replicator
-// equation for both players at once, each step projected onto the simplex with every
-// probability at least gamma / n, started at uniform; the answer is the mean of the iterates.
+// equation for both players at once, each step's probabilities clipped at gamma / n and
+// renormalised, started at uniform; the answer is the mean of the iterates.
 // Payoffs are mapped affinely onto [0, 1] first, so `dt` means the same for any scale.
 struct PrdOptions {
   int iterations = 20000;
