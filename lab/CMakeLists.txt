@@ -12,6 +12,9 @@ add_library(advat_lab SHARED
   src/combine.cc
   src/crossplay.cc
   src/exploit.cc
+  src/best_response.cc
+  src/psro.cc
+  src/psro_loop.cc
   src/meta_game.cc
   src/nash.cc
   src/nash_bootstrap.cc
@@ -81,4 +84,5 @@ if(TARGET video_test AND FFMPEG_FOUND)
   target_link_libraries(video_test PRIVATE advat_video_testing)
   target_compile_definitions(video_test PRIVATE ADVAT_HAVE_FFMPEG)
 endif()
+advat_test(psro_test SOURCES psro_test.cc LIBS advat_lab)
 advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)
