@@ -69,8 +69,10 @@ struct ObsBuffers {
 };
 
 // Observes role r into a guarded buffer and checks the writes: every declared float
-// written, all finite, nothing outside the buffer touched, and observe() repeatable.
+// written, all finite and inside spec().observation_range, nothing outside the buffer
+// touched, and observe() repeatable.
 void observe_checked(const World& world, Role r, GuardedBuffer& b) {
+  const ValueRange range = world.spec().observation_range[r];
   b.arm();
   world.observe(r, b.data());
   int where = 0;
@@ -80,6 +82,9 @@ void observe_checked(const World& world, Role r, GuardedBuffer& b) {
     ASSERT_TRUE(std::isfinite(b.data()[i]))
         << role_name(r) << " observation element " << i << " of " << b.size()
         << " is not finite (or was never written): " << b.data()[i];
+    ASSERT_TRUE(b.data()[i] >= range.low && b.data()[i] <= range.high)
+        << role_name(r) << " observation element " << i << " = " << b.data()[i]
+        << " is outside spec().observation_range [" << range.low << ", " << range.high << "]";
   }
   const uint64_t first = b.hash();
   b.arm();
@@ -103,6 +108,9 @@ void check_spec(const WorldSpec& spec) {
         << "one action name per action";
     EXPECT_GE(spec.noop_action, -1);
     EXPECT_LT(spec.noop_action, spec.num_actions[r]);
+    const ValueRange range = spec.observation_range[r];
+    EXPECT_TRUE(range.low <= range.high)  // false for a NaN bound too
+        << "observation_range [" << range.low << ", " << range.high << "]";
     const PictureSize v = spec.view[r];
     EXPECT_TRUE((v.width == 0 && v.height == 0) || (v.width > 0 && v.height > 0))
         << "view " << v.width << " x " << v.height << ": expected 0 x 0 (no view) or positive";

@@ -42,6 +42,7 @@ class OpenField final : public advat::World {
     spec_.family = advat::WorldFamily::kGrid2d;  // rewards and episode rules use 2D defaults
     for (Role r : advat::kRoles) {
       spec_.observation[r] = advat::Shape{1, view, view};
+      spec_.observation_range[r] = {0, kTrackerCode + kTargetCode};  // optional: unbounded
       spec_.num_actions[r] = 5;
       spec_.action_names[r] = {"up", "down", "left", "right", "stay"};
     }

@@ -99,10 +99,16 @@ GridWorld::GridWorld(const GridWorldConfig& cfg) : cfg_(cfg) {
   const int actions = cfg_.noop ? 5 : 4;
   std::vector<std::string> names = {"up", "down", "left", "right"};
   if (cfg_.noop) names.push_back("stay");
+  // Raw codes are summed where both agents share a (free) cell: 6 at most, 4 when the
+  // observer hides the other there. One-hot planes hold 0 or 1.
+  const bool raw = cfg_.encoding == GridWorldConfig::Encoding::kRaw;
+  const bool summed = cfg_.shared_cell == GridWorldConfig::SharedCell::kSum;
+  const ValueRange range{0.f, !raw ? 1.f : summed ? kCodeTracker + kCodeTarget : kCodeTarget};
   spec_.name = "gridworld";
   spec_.family = WorldFamily::kGrid2d;
   for (Role r : kRoles) {
     spec_.observation[r] = Shape{channels, cfg_.view, cfg_.view};
+    spec_.observation_range[r] = range;
     spec_.num_actions[r] = actions;
     spec_.action_names[r] = names;
   }

@@ -1,5 +1,6 @@
 #include "gridworld/gridworld.h"
 
+#include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -161,6 +162,52 @@ TEST(GridWorldConformance, SmallMapWideView) {
   c.view = 25;
   c.maze_ratio_max = 1.0;
   run_conformance(c);
+}
+
+TEST(GridWorld, DeclaresObservationRange) {
+  GridWorldConfig c = config(MapKind::kBlock);
+  EXPECT_EQ(GridWorld(c).spec().observation_range.tracker.low, 0.f);
+  EXPECT_EQ(GridWorld(c).spec().observation_range.tracker.high, 6.f);  // 2 + 4 on one cell
+  c.shared_cell = GridWorldConfig::SharedCell::kOwn;
+  EXPECT_EQ(GridWorld(c).spec().observation_range.target.high, 4.f);
+  c.encoding = Encoding::kOnehot;
+  EXPECT_EQ(GridWorld(c).spec().observation_range.target.high, 1.f);
+}
+
+// A grid world that claims raw observations stay in [0, 1]: the harness must catch the
+// agents' codes 2 and 4.
+class NarrowRangeWorld final : public World {
+ public:
+  NarrowRangeWorld() : spec_(w_.spec()) {
+    spec_.observation_range = {{0.f, 1.f}, {0.f, 1.f}};
+    spec_.view = {};  // no render_view here
+  }
+  const WorldSpec& spec() const override { return spec_; }
+  Pose pose(Role r) const override { return w_.pose(r); }
+  Relation relation() const override { return w_.relation(); }
+  const Occupancy& occupancy() const override { return w_.occupancy(); }
+  int action_toward(Role r, double x, double y) const override { return w_.action_toward(r, x, y); }
+  void reset(Rng& rng) override { w_.reset(rng); }
+  void step(const JointAction& a) override { w_.step(a); }
+  void observe(Role r, float* out) const override { w_.observe(r, out); }
+  std::string map_kind() const override { return w_.map_kind(); }
+  TopDown top_down() const override { return w_.top_down(); }
+
+ private:
+  GridWorld w_;
+  WorldSpec spec_;
+};
+
+TEST(GridWorldConformance, CatchesObservationOutsideDeclaredRange) {
+  ::testing::TestPartResultArray failures;
+  {
+    ::testing::ScopedFakeTestPartResultReporter catcher(
+        ::testing::ScopedFakeTestPartResultReporter::INTERCEPT_ONLY_CURRENT_THREAD, &failures);
+    check_world_conformance([] { return std::make_unique<NarrowRangeWorld>(); }, make_reward);
+  }
+  ASSERT_GT(failures.size(), 0) << "the harness accepted codes above the declared range";
+  const std::string first = failures.GetTestPartResult(0).message();
+  EXPECT_NE(first.find("is outside spec().observation_range [0, 1]"), std::string::npos) << first;
 }
 
 // ---------------------------------------------------------------- observation windows

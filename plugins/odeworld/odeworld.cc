@@ -275,6 +275,8 @@ OdeWorld::OdeWorld(const OdeWorldConfig& cfg) : cfg_(cfg) {
   spec_.family = WorldFamily::kPhysics3d;
   const Shape shape{cfg_.color ? 3 : 1, cfg_.obs_size, cfg_.obs_size};
   spec_.observation = {shape, shape};
+  // Pixels map to x / 127.5 - 1; the bilinear resize only averages them.
+  spec_.observation_range = {{-1.f, 1.f}, {-1.f, 1.f}};
   spec_.num_actions = {kNumActions, kNumActions};
   std::vector<std::string> names;
   for (const ActionDef& a : kActions) names.push_back(a.name);

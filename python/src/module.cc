@@ -57,6 +57,8 @@ py::dict spec_dict(const WorldSpec& spec) {
     const Shape& s = spec.observation[r];
     py::dict role;
     role["observation_shape"] = py::make_tuple(s.c, s.h, s.w);
+    role["observation_low"] = spec.observation_range[r].low;  // +-inf: unbounded
+    role["observation_high"] = spec.observation_range[r].high;
     role["num_actions"] = spec.num_actions[r];
     role["action_names"] = spec.action_names[r];
     const PictureSize& v = spec.view[r];

@@ -17,8 +17,8 @@ namespace advat {
 // Bump whenever a public header changes in a way that breaks binary compatibility.
 // v2: PluginInfo carries learner_entry_size. v3: World::render_view and WorldSpec::view;
 // Policy::start_episode and played(), policies with members (PolicyEntry::has_members,
-// PolicyContext::make_member).
-inline constexpr uint32_t kPluginApiVersion = 3;
+// PolicyContext::make_member). v4: WorldSpec::observation_range.
+inline constexpr uint32_t kPluginApiVersion = 4;
 
 struct PluginInfo {
   uint32_t api_version;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,11 +24,19 @@ struct PictureSize {
   int width = 0, height = 0;  // pixels
 };
 
+// The closed interval every value of an observation lies in. The default, unbounded, is for
+// worlds that cannot promise a range; Python's observation spaces are Box(low, high).
+struct ValueRange {
+  float low = -std::numeric_limits<float>::infinity();
+  float high = std::numeric_limits<float>::infinity();
+};
+
 struct WorldSpec {
   std::string name;  // registry name, e.g. gridworld
   WorldFamily family = WorldFamily::kGrid2d;
-  PerRole<Shape> observation;  // per-role observation tensor shape
-  PerRole<int> num_actions;    // discrete actions per role
+  PerRole<Shape> observation;             // per-role observation tensor shape
+  PerRole<ValueRange> observation_range;  // bounds of every observation value, per role
+  PerRole<int> num_actions;               // discrete actions per role
   PerRole<std::vector<std::string>> action_names;
   std::string distance_unit = "cells";  // "cells" or "m"
   double max_move_per_step = 1.0;       // bound on |pose change| per step, world units
