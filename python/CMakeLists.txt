@@ -11,6 +11,13 @@ set(python_sources advat/__init__.py advat/spaces.py advat/envs.py advat/lab.py
 foreach(f ${python_sources})
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()
+# The shipped scenarios travel with the package: advat.make("grid_block_nav") and
+# gymnasium.make("advat/grid_block_nav-v0") find them there.
+file(GLOB advat_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+foreach(f ${advat_scenarios})
+  get_filename_component(n ${f} NAME)
+  configure_file(${f} ${PROJECT_BINARY_DIR}/python/advat/scenarios/${n} COPYONLY)
+endforeach()
 
 # Beside the program, in the default installation: a prefix is complete and can be moved.
 set(ADVAT_PROGRAM_PYTHON_DIR ${CMAKE_INSTALL_LIBDIR}/advat/python)
@@ -18,6 +25,7 @@ foreach(f ${python_sources})
   get_filename_component(d ${f} DIRECTORY)
   install(FILES ${f} DESTINATION ${ADVAT_PROGRAM_PYTHON_DIR}/${d})
 endforeach()
+install(FILES ${advat_scenarios} DESTINATION ${ADVAT_PROGRAM_PYTHON_DIR}/advat/scenarios)
 
 # Default of --component python: where pip would install for this Python (Debian:
 # /usr/local/lib/python3.X/dist-packages, on sys.path), else its site-packages; when that is
@@ -43,6 +51,8 @@ foreach(f ${python_sources})
   install(FILES ${f} DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/${d} COMPONENT python
           EXCLUDE_FROM_ALL)
 endforeach()
+install(FILES ${advat_scenarios} DESTINATION ${ADVAT_PYTHON_INSTALL_DIR}/advat/scenarios
+        COMPONENT python EXCLUDE_FROM_ALL)
 
 if(ADVAT_BUILD_TESTS)
   # The plots with the source tree's pure-Python package alone: no extension on the path.

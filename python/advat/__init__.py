@@ -5,20 +5,25 @@ environment and a batched vector environment stepped in C++ threads; the experim
 reads and plots the CSV files of run directories. See docs/python.md."""
 
 import importlib
+import importlib.util
+import pathlib
 
 # The environments need the compiled extension _advat; advat.results (plots) must not, so
 # the names below are imported on first use: `import advat.results` works with the pure-
 # Python half alone (the source tree's python/ folder, or <prefix>/lib/advat/python).
 _LAZY = {"Error": "._advat", "derive_seed": "._advat", "load_plugin": "._advat",
          "ParallelEnv": ".envs", "SingleAgentEnv": ".envs", "VectorEnv": ".envs",
+         "GymVectorEnv": ".envs", "HAVE_PETTINGZOO": ".envs",
          "HAVE_GYMNASIUM": ".spaces", "Box": ".spaces", "Discrete": ".spaces",
+         "MultiDiscrete": ".spaces",
          "TrainingStopped": "._advat", "experiment": ".lab", "exploit": ".lab",
          "crossplay": ".lab", "nash": ".lab",
          "load_results": ".lab", "find_program": ".lab"}
 
 __all__ = ["Error", "load_plugin", "derive_seed", "parallel_env", "single_agent_env",
-           "vector_env", "ParallelEnv", "SingleAgentEnv", "VectorEnv", "Box", "Discrete",
-           "HAVE_GYMNASIUM", "TrainingStopped", "experiment", "exploit", "crossplay", "nash",
+           "vector_env", "make", "make_vec", "scenarios", "ParallelEnv", "SingleAgentEnv",
+           "VectorEnv", "GymVectorEnv", "Box", "Discrete", "MultiDiscrete", "HAVE_GYMNASIUM",
+           "HAVE_PETTINGZOO", "TrainingStopped", "experiment", "exploit", "crossplay", "nash",
            "load_results", "find_program"]
 
 
@@ -57,3 +62,65 @@ def vector_env(scenario, num_envs, threads=None, overrides=(), role=None):
     from .envs import VectorEnv
 
     return VectorEnv(scenario, num_envs, threads, overrides, role)
+
+
+# The shipped scenarios, copied into the package (build tree and installations alike).
+_SCENARIO_DIR = pathlib.Path(__file__).resolve().parent / "scenarios"
+
+
+def scenarios():
+    """{name: path} of the scenarios shipped with the package (scenarios/*.yaml of the
+    source tree); gymnasium's id of `name` is advat/<name>-v0."""
+    return {p.stem: str(p) for p in sorted(_SCENARIO_DIR.glob("*.yaml"))}
+
+
+def _scenario_path(scenario):
+    """A YAML path as given, or a shipped scenario by name or gymnasium id."""
+    name = str(scenario)
+    if name.startswith("advat/") and name.endswith("-v0"):
+        name = name[len("advat/"):-len("-v0")]
+    return scenarios().get(name, str(scenario))
+
+
+def _keyword_overrides(params):
+    # episode__max_steps=100 -> "episode.max_steps=100", as on the command line.
+    def text(v):
+        return ("true" if v else "false") if isinstance(v, bool) else str(v)
+
+    return [f"{k.replace('__', '.')}={text(v)}" for k, v in params.items()]
+
+
+def make(scenario, role="tracker", overrides=(), render_mode="rgb_array", **params):
+    """A single_agent_env of a scenario: a YAML path, a shipped scenario's name
+    ("grid_block_nav") or its gymnasium id ("advat/grid_block_nav-v0"). `params` are more
+    overrides, "__" for the dot: make("grid_block_nav", episode__max_steps=100). The entry
+    point of gymnasium.make("advat/NAME-v0", ...)."""
+    return single_agent_env(_scenario_path(scenario), role,
+                            list(overrides) + _keyword_overrides(params), render_mode)
+
+
+def make_vec(scenario, num_envs, role="tracker", threads=None, overrides=(), render_mode=None,
+             **params):
+    """A GymVectorEnv: num_envs copies of make(scenario, role, ...) stepped in C++ threads;
+    the vector entry point of gymnasium.make_vec("advat/NAME-v0", num_envs)."""
+    if render_mode is not None:
+        raise ValueError(f"render_mode {render_mode!r}: advat's vector envs do not render")
+    return vector_env(_scenario_path(scenario), num_envs, threads,
+                      list(overrides) + _keyword_overrides(params), role).gymnasium()
+
+
+def _register_with_gymnasium():
+    # Only when gymnasium is installed; its registry then knows advat/NAME-v0 after
+    # `import advat`. Checked without importing it first: advat.results must not need it.
+    if importlib.util.find_spec("gymnasium") is None:
+        return
+    import gymnasium
+
+    for name, path in scenarios().items():
+        env_id = f"advat/{name}-v0"
+        if env_id not in gymnasium.registry:
+            gymnasium.register(env_id, entry_point="advat:make", vector_entry_point="advat:make_vec",
+                               kwargs={"scenario": path})
+
+
+_register_with_gymnasium()

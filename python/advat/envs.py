@@ -1,6 +1,10 @@
 """The environment classes: ParallelEnv (PettingZoo parallel API, both agents from Python),
-SingleAgentEnv (Gymnasium API, the other agent played by its scenario policy) and VectorEnv
-(num_envs matches stepped in C++ threads into preallocated numpy arrays).
+SingleAgentEnv (Gymnasium API, the other agent played by its scenario policy), VectorEnv
+(num_envs matches stepped in C++ threads into preallocated numpy arrays) and GymVectorEnv
+(one role of a VectorEnv as a Gymnasium vector environment). When gymnasium is importable
+SingleAgentEnv is a gymnasium.Env and GymVectorEnv a gymnasium.vector.VectorEnv; when
+pettingzoo is, ParallelEnv is a pettingzoo.ParallelEnv. Without them the classes behave the
+same on their own.
 
 Seeding follows the CLI: reset(seed=S, options={"episode": N}) starts episode N of
 `advat eval --seed S` (so it replays `advat trace --seed S --episode N`); a reset without a
@@ -10,7 +14,25 @@ default."""
 import numpy as np
 
 from . import _advat
-from .spaces import Box, Discrete
+from .spaces import Box, Discrete, MultiDiscrete
+
+try:  # pragma: no cover - depends on the machine
+    import gymnasium
+    from gymnasium.vector import AutoresetMode
+
+    _EnvBase, _VectorEnvBase = gymnasium.Env, gymnasium.vector.VectorEnv
+    _SAME_STEP = AutoresetMode.SAME_STEP
+except ImportError:
+    _EnvBase = _VectorEnvBase = object
+    _SAME_STEP = "same-step"
+try:  # pragma: no cover - depends on the machine
+    import pettingzoo
+
+    _ParallelEnvBase = pettingzoo.ParallelEnv
+    HAVE_PETTINGZOO = True
+except ImportError:
+    _ParallelEnvBase = object
+    HAVE_PETTINGZOO = False
 
 _advat.Error.__module__ = "advat"  # shown as advat.Error in tracebacks
 
@@ -19,8 +41,14 @@ _METADATA = {"name": "advat_v0", "render_modes": ["rgb_array"], "render_fps": 10
              "is_parallelizable": True}
 
 
+def _observation_space(role_spec, batch=()):
+    # The world's declared value range (WorldSpec::observation_range); +-inf if it has none.
+    return Box(role_spec["observation_low"], role_spec["observation_high"],
+               tuple(batch) + tuple(role_spec["observation_shape"]), np.float32)
+
+
 def _spaces(spec):
-    obs = {a: Box(-np.inf, np.inf, spec[a]["observation_shape"], np.float32) for a in AGENTS}
+    obs = {a: _observation_space(spec[a]) for a in AGENTS}
     act = {a: Discrete(spec[a]["num_actions"]) for a in AGENTS}
     return obs, act
 
@@ -45,6 +73,7 @@ class _MatchEnv:
         self.render_mode = render_mode
         self.max_steps = self._env.max_steps
         self.seed_base, self.episode = 1, -1
+        self._np_random, self._np_random_seed = None, None
 
     @property
     def resolved_yaml(self):
@@ -55,6 +84,8 @@ class _MatchEnv:
         episode = (options or {}).get("episode")
         if seed is not None:
             self.seed_base, self.episode = int(seed), -1
+            # What gymnasium.Env.reset(seed) does (the episodes do not use it).
+            self._np_random, self._np_random_seed = np.random.default_rng(int(seed)), int(seed)
             for i, a in enumerate(AGENTS):
                 self._action_spaces[a].seed(_advat.derive_seed(self.seed_base, 1000 + i))
         self.episode = int(episode) if episode is not None else self.episode + 1
@@ -80,6 +111,22 @@ class _MatchEnv:
         return self._env.view(view)
 
     @property
+    def np_random(self):
+        """A numpy Generator for the caller's own randomness, as gymnasium.Env.np_random:
+        seeded by reset(seed=S), else drawn from fresh entropy on first use."""
+        if self._np_random is None:
+            self._np_random = np.random.default_rng()
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random = value
+
+    @property
+    def np_random_seed(self):
+        return -1 if self._np_random_seed is None else self._np_random_seed
+
+    @property
     def unwrapped(self):
         return self
 
@@ -87,7 +134,7 @@ class _MatchEnv:
         pass
 
 
-class ParallelEnv(_MatchEnv):
+class ParallelEnv(_MatchEnv, _ParallelEnvBase):
     """Both agents act every step (PettingZoo ParallelEnv). The episode ends for both agents
     at once: terminated when the target was lost for lost_steps steps, truncated at
     max_steps; afterwards `agents` is empty until the next reset()."""
@@ -97,6 +144,7 @@ class ParallelEnv(_MatchEnv):
     def __init__(self, scenario, overrides=(), render_mode="rgb_array"):
         super().__init__(scenario, overrides, render_mode, AGENTS)
         self.agents = []
+        self.observation_spaces, self.action_spaces = self._observation_spaces, self._action_spaces
 
     @property
     def num_agents(self):
@@ -143,10 +191,12 @@ class ParallelEnv(_MatchEnv):
         raise NotImplementedError("advat worlds expose no global state array; use render()")
 
 
-class SingleAgentEnv(_MatchEnv):
+class SingleAgentEnv(_MatchEnv, _EnvBase):
     """One learning agent (Gymnasium Env); the other plays its scenario policy (Ram, Nav,
     oracle or a checkpoint). A learning target is tracker-aware: info["tracker_action"] and
     info["tracker_observation"] are what the tracker does and sees in the coming step."""
+
+    spec = None  # gymnasium.make sets its EnvSpec here
 
     def __init__(self, scenario, role="tracker", overrides=(), render_mode="rgb_array"):
         if role not in AGENTS:
@@ -156,10 +206,6 @@ class SingleAgentEnv(_MatchEnv):
         self.observation_space = self._observation_spaces[role]
         self.action_space = self._action_spaces[role]
         self._tracker_action = None
-
-    @property
-    def np_random(self):
-        return self.action_space.np_random
 
     def _step_info(self):
         info = self._info()
@@ -247,5 +293,84 @@ class VectorEnv:
         b = self._buffers
         return self._obs, self._rewards, b["terminated"], b["truncated"], self._infos
 
+    def gymnasium(self):
+        """This vector env's learning role as a Gymnasium vector environment (GymVectorEnv),
+        sharing its buffers."""
+        return GymVectorEnv(self)
+
     def close(self):
         pass
+
+
+class GymVectorEnv(_VectorEnvBase):
+    """The learning role of a VectorEnv (role "tracker" or "target") with the
+    gymnasium.vector.VectorEnv API: batched observation_space and action_space, the
+    single_* spaces of one env, reset(seed=, options=) and step(actions) with the same
+    arrays as VectorEnv (views the next step overwrites). Auto-reset is "same step"
+    (metadata["autoreset_mode"]): where an episode ends the flags and reward are the ended
+    episode's and the observation is the next one's first; the final observation is not
+    kept (infos has no "final_obs")."""
+
+    metadata = {"render_modes": [], "autoreset_mode": _SAME_STEP}
+    render_mode = None
+    spec = None
+
+    def __init__(self, vector_env):
+        if vector_env.role is None:
+            raise ValueError("a Gymnasium vector env has one learning role: make the "
+                             "vector_env with role='tracker' or role='target'")
+        self.vector_env = vector_env
+        role, n = vector_env.role, vector_env.num_envs
+        self.num_envs = n
+        self.single_observation_space = vector_env.observation_space(role)
+        self.single_action_space = vector_env.action_space(role)
+        self.observation_space = _observation_space(vector_env.spec_dict[role], batch=(n,))
+        self.action_space = MultiDiscrete([self.single_action_space.n] * n)
+        self.closed = False
+        self._np_random, self._np_random_seed = None, None
+
+    @property
+    def np_random(self):
+        if self._np_random is None:
+            self._np_random = np.random.default_rng()
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random = value
+
+    @property
+    def np_random_seed(self):
+        return -1 if self._np_random_seed is None else self._np_random_seed
+
+    @property
+    def unwrapped(self):
+        return self
+
+    def reset(self, *, seed=None, options=None):
+        """seed: an int, env i then plays episodes i, i + num_envs, ... of that seed's
+        series (advat eval --seed); None: the last seed's series again (seed 1 at first)."""
+        if seed is not None:
+            if not isinstance(seed, (int, np.integer)):
+                raise ValueError(f"seed {seed!r}: one int seeds every env (env i plays "
+                                 "episode i of its series)")
+            self._np_random, self._np_random_seed = np.random.default_rng(int(seed)), int(seed)
+        obs, infos = self.vector_env.reset(seed=seed, options=options)
+        return obs, dict(infos)
+
+    def step(self, actions):
+        obs, rewards, terminations, truncations, infos = self.vector_env.step(
+            np.asarray(actions))
+        return obs, rewards, terminations, truncations, dict(infos)
+
+    def render(self):
+        return None
+
+    def close(self, **kwargs):
+        self.closed = True
+
+    def close_extras(self, **kwargs):
+        pass
+
+    def __repr__(self):
+        return f"GymVectorEnv({self.num_envs} envs, role={self.vector_env.role!r})"

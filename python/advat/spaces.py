@@ -1,11 +1,11 @@
-"""Observation and action spaces: Gymnasium's Box and Discrete when gymnasium is installed,
-otherwise small stand-ins with the same fields (shape, dtype, low, high, n, sample(),
-contains(), seed())."""
+"""Observation and action spaces: Gymnasium's Box, Discrete and MultiDiscrete when gymnasium
+is installed, otherwise small stand-ins with the same fields (shape, dtype, low, high, n,
+nvec, sample(), contains(), seed())."""
 
 import numpy as np
 
 try:  # pragma: no cover - depends on the machine
-    from gymnasium.spaces import Box, Discrete  # noqa: F401
+    from gymnasium.spaces import Box, Discrete, MultiDiscrete  # noqa: F401
 
     HAVE_GYMNASIUM = True
 except ImportError:
@@ -69,3 +69,28 @@ except ImportError:
 
         def __repr__(self):
             return f"Discrete({self.n})"
+
+    class MultiDiscrete:
+        """Integer vectors whose element i is in 0 .. nvec[i]-1 (a vector env's actions)."""
+
+        def __init__(self, nvec, seed=None):
+            self.nvec = np.asarray(nvec, dtype=np.int64)
+            self.shape = self.nvec.shape
+            self.dtype = np.dtype(np.int64)
+            self.np_random = np.random.default_rng(seed)
+
+        def seed(self, seed=None):
+            self.np_random = np.random.default_rng(seed)
+
+        def sample(self):
+            return self.np_random.integers(self.nvec).astype(self.dtype)
+
+        def contains(self, x):
+            x = np.asarray(x)
+            return (x.shape == self.shape and np.issubdtype(x.dtype, np.integer)
+                    and bool(np.all(x >= 0)) and bool(np.all(x < self.nvec)))
+
+        __contains__ = contains
+
+        def __repr__(self):
+            return f"MultiDiscrete({self.nvec.tolist()})"
