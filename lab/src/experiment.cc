@@ -125,11 +125,13 @@ std::vector<RunSpec> only_runs(const std::vector<RunSpec>& runs,
 }  // namespace
 
 void run_experiment(const ExperimentOptions& o, std::ostream& log) {
+  const std::vector<std::string> config_keys = {"description", "profile", "runs",      "evaluate",
+                                                "seeds",       "grid",    "statistics"};
+  const CommandOverrides overrides = split_command_overrides(o.overrides, config_keys);
   ConfigDoc doc = ConfigDoc::load_file(o.config);
-  doc.apply_overrides(o.overrides);
+  doc.apply_overrides(overrides.config);
   const YAML::Node& root = doc.root();
-  check_keys(doc, root, "", "an experiment config",
-             {"description", "profile", "runs", "evaluate", "seeds", "grid", "statistics"});
+  check_keys(doc, root, "", "an experiment config", config_keys);
   const std::vector<std::string> profile = profile_override(doc, root["profile"]);
 
   std::vector<RunSpec> runs;
@@ -194,6 +196,11 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
   }
 
   if (!o.only.empty()) runs = only_runs(runs, settings, o.only);
+  add_training_overrides(runs, overrides.training, log);
+  // The trackers are evaluated on what they were trained to see.
+  for (const auto& t : overrides.training)
+    if (t.rfind("world.", 0) == 0)
+      for (auto& s : settings) s.overrides.push_back(t);
   const std::vector<Trial> trials = expand_trials(runs, parse_sweep(doc, root), o.out);
   const StatsOptions stats = parse_statistics(doc, root);
 

@@ -1,7 +1,10 @@
 #include "advat/lab/trials.h"
 
 #include <fmt/format.h>
+#include <fmt/ostream.h>
+#include <fmt/ranges.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -148,6 +151,45 @@ const Trial& sibling_trial(const std::vector<Trial>& trials, const Trial& t, siz
     if (o.run_index == run_index && op == point && o.seed == t.seed) return o;
   }
   throw Error(fmt::format("no trial of run #{} matches trial {}", run_index, t.name));
+}
+
+CommandOverrides split_command_overrides(const std::vector<std::string>& overrides,
+                                         const std::vector<std::string>& config_keys) {
+  CommandOverrides out;
+  for (const auto& o : overrides) {
+    const std::string key = o.substr(0, std::min(o.find('.'), o.find('=')));
+    const bool own = std::find(config_keys.begin(), config_keys.end(), key) != config_keys.end();
+    (own ? out.config : out.training).push_back(o);
+  }
+  return out;
+}
+
+void add_training_overrides(std::vector<RunSpec>& runs, const std::vector<std::string>& training,
+                            std::ostream& log) {
+  for (const auto& o : training) {
+    std::vector<std::string> takers, refusals;
+    std::vector<bool> accepts(runs.size());
+    for (size_t i = 0; i < runs.size(); ++i) {
+      std::vector<std::string> ov = runs[i].overrides;
+      ov.push_back(o);
+      try {
+        load_train_config(runs[i].config, ov);
+        accepts[i] = true;
+        takers.push_back(runs[i].name);
+      } catch (const Error& e) {
+        refusals.push_back(fmt::format("{}: {}", runs[i].name, e.what()));
+      }
+    }
+    if (takers.empty()) {
+      const std::string why = refusals.empty() ? "there are no runs" : refusals.front();
+      throw Error(fmt::format("command line '{}': no run accepts it ({})", o, why));
+    }
+    for (size_t i = 0; i < runs.size(); ++i)
+      if (accepts[i]) runs[i].overrides.push_back(o);
+    if (!refusals.empty())
+      fmt::print(log, "note: '{}' applies to {} only; not to {}\n", o, fmt::join(takers, ", "),
+                 fmt::join(refusals, "; "));
+  }
 }
 
 void check_trials(const std::vector<Trial>& trials) {

@@ -43,20 +43,23 @@ struct TuneConfig {
   BootstrapOptions bootstrap;
 };
 
+const std::vector<std::string> kTuneBlocks = {"run", "seeds", "fields"};
+
+ParamSpecs tune_params() {
+  return {ParamSpec::String("description", "", "what is tuned"),
+          ParamSpec::Choice("objective", "auc_val_ar", kObjectives,
+                            "the trials.csv statistic whose mean over the seeds is optimised"),
+          ParamSpec::Bool("maximize", true, "maximise the objective (false: minimise)"),
+          ParamSpec::Choice("algorithm", "LN_BOBYQA", tune_algorithms(), "NLopt algorithm"),
+          ParamSpec::Int("points", 20, 1, 100000, "point budget (objective evaluations)"),
+          ParamSpec::Double("minutes", 0, 0, 1e9, "wall-time budget of the search (0: none)"),
+          ParamSpec::Int("seed", 1, 0, int64_t(1) << 31, "nlopt::srand seed"),
+          ParamSpec::Int("bootstrap", 10000, 100, 10000000, "bootstrap resamples of a point's CI")};
+}
+
 TuneConfig parse_tune_config(const ConfigDoc& doc, const std::string& path) {
   const YAML::Node& root = doc.root();
-  const Params p = resolve_params(
-      doc, root, "tune",
-      {ParamSpec::String("description", "", "what is tuned"),
-       ParamSpec::Choice("objective", "auc_val_ar", kObjectives,
-                         "the trials.csv statistic whose mean over the seeds is optimised"),
-       ParamSpec::Bool("maximize", true, "maximise the objective (false: minimise)"),
-       ParamSpec::Choice("algorithm", "LN_BOBYQA", tune_algorithms(), "NLopt algorithm"),
-       ParamSpec::Int("points", 20, 1, 100000, "point budget (objective evaluations)"),
-       ParamSpec::Double("minutes", 0, 0, 1e9, "wall-time budget of the search (0: none)"),
-       ParamSpec::Int("seed", 1, 0, int64_t(1) << 31, "nlopt::srand seed"),
-       ParamSpec::Int("bootstrap", 10000, 100, 10000000, "bootstrap resamples of a point's CI")},
-      "tune config", {"run", "seeds", "fields"});
+  const Params p = resolve_params(doc, root, "tune", tune_params(), "tune config", kTuneBlocks);
   TuneConfig c;
   c.objective = p.get_string("objective");
   c.options.maximize = p.get_bool("maximize");
@@ -134,9 +137,16 @@ std::string value_text(const TuneField& f, double v) {
 }  // namespace
 
 void run_tune(const TuneSearchOptions& o, std::ostream& log) {
+  std::vector<std::string> config_keys = kTuneBlocks;
+  for (const auto& spec : tune_params()) config_keys.push_back(spec.name);
+  const CommandOverrides overrides = split_command_overrides(o.overrides, config_keys);
   ConfigDoc doc = ConfigDoc::load_file(o.config);
-  doc.apply_overrides(o.overrides);
-  const TuneConfig c = parse_tune_config(doc, o.config);
+  doc.apply_overrides(overrides.config);
+  TuneConfig c = parse_tune_config(doc, o.config);
+  // Before the fields: a point's values win over an experiment-wide key.
+  std::vector<RunSpec> runs = {c.run};
+  add_training_overrides(runs, overrides.training, log);
+  c.run = runs.front();
   make_dirs(o.out);
   const fs::path out(o.out);
 

@@ -111,6 +111,9 @@ def experiment(config, out="runs/experiment", jobs=1, workers=None, budget=None,
     tracker evaluated in every setting, then the tables (trials.csv, arms.csv, evaluation.csv,
     table.csv, ...) and, with plots=True and matplotlib/nbformat installed, learning_curves.png
     and experiment.ipynb. Resumable: call it again with the same arguments to continue.
+    overrides: "key=value" as on the command line; the experiment config's own keys (seeds,
+    evaluate.*, profile, ...) change it, every other key (learner.*, validation.*, test.*,
+    scenario keys) goes to every run after its own overrides.
 
     Each training is a child process `advat train ...` of the advat *program*, not of Python:
     find_program(program) picks it (program=, else $ADVAT_BIN, else the program beside this

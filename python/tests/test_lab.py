@@ -4,6 +4,7 @@ errors are the program's one-line messages, and the C++ runs without the GIL."""
 
 import csv
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -462,3 +463,41 @@ def test_bad_exploit_config_is_the_programs_error(tmp_path, advat_bin):
     assert not (tmp_path / "out").exists() and not (tmp_path / "out_cli").exists()
     with pytest.raises(ValueError, match="jobs"):
         advat.exploit(EXPLOIT, tmp_path / "out", jobs=0)
+
+
+def _top_level_block(text, key):
+    """The lines of a top-level YAML block (`key:` and what is indented under it)."""
+    m = re.search(rf"^{key}:\n((?:[ -].*\n?)*)", text, re.M)
+    assert m, text
+    return m.group(1)
+
+
+def test_experiment_training_overrides_reach_every_trial(tmp_path, advat_bin):
+    config = tmp_path / "one.yaml"
+    config.write_text(EXPERIMENT.replace("seeds: 2", "seeds: 1")
+                      .replace("episodes: 3\n  settings", "episodes: 1\n  settings"))
+    overrides = ["validation.episodes=2", "validation.every=2", "test.episodes=1",
+                 "episode.max_steps=20"]
+    out = advat.experiment(config, tmp_path / "out", workers=1, budget=4, overrides=overrides,
+                           plots=False, quiet=True)
+    for trial in ["zero_sum/seed1", "PZR/seed1"]:
+        text = (tmp_path / "out" / trial / "resolved.yaml").read_text()
+        validation = _top_level_block(text, "validation")
+        # After the run's own overrides (validation.episodes=3, validation.every=20).
+        assert re.search(r"^  episodes: 2$", validation, re.M), validation
+        assert re.search(r"^  every: 2$", validation, re.M), validation
+        assert re.search(r"^  episodes: 1$", _top_level_block(text, "test"), re.M)
+        assert re.search(r"^    max_steps: 20$", _top_level_block(text, "scenario"), re.M)
+    zero_sum = (tmp_path / "out" / "zero_sum/seed1/resolved.yaml").read_text()
+    assert re.search(r"^    name: zero_sum$", _top_level_block(zero_sum, "scenario"), re.M)
+    assert out == str(tmp_path / "out")
+    # A key no run takes: the program's one-line error, nothing trained.
+    with pytest.raises(advat.Error) as e:
+        advat.experiment(config, tmp_path / "bad", overrides=["learner.bogus=1"], **ARGS)
+    msg = str(e.value)
+    assert msg.startswith("command line 'learner.bogus=1': no run accepts it"), msg
+    assert "\n" not in msg
+    r = cli(advat_bin, "experiment", config, "learner.bogus=1", "--out", tmp_path / "bad_cli",
+            check=False)
+    assert r.returncode == 2 and error_line(r.stderr) == msg
+    assert not (tmp_path / "bad" / "zero_sum").exists()

@@ -283,6 +283,35 @@ TEST(Cli, ExperimentProfileReachesEveryRunAndSetting) {
                     {"profile=cod", "'profile' must be one of", "did you mean 'code'?"});
 }
 
+// Training keys on the experiment's command line reach every run, after its own overrides;
+// the experiment's own keys (seeds, evaluate) still change the experiment config.
+TEST(Cli, ExperimentTrainingOverridesReachEveryTrial) {
+  const fs::path out = scratch() / "ablation";
+  Result r = advat(
+      "experiment configs/ablation_2d.yaml --budget 4 --workers 1 --jobs 2 seeds=1 "
+      "evaluate.episodes=1 validation.every=2 validation.episodes=2 test.episodes=1 "
+      "episode.max_steps=20 --out " +
+      out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* run : {"naive", "TAM", "PZR", "PZR+TAM"}) {
+    SCOPED_TRACE(run);
+    const YAML::Node y = YAML::LoadFile((out / run / "seed1" / "resolved.yaml").string());
+    EXPECT_EQ(y["validation"]["every"].as<int>(), 2);
+    EXPECT_EQ(y["validation"]["episodes"].as<int>(), 2);
+    EXPECT_EQ(y["test"]["episodes"].as<int>(), 1);
+    EXPECT_EQ(y["scenario"]["episode"]["max_steps"].as<int>(), 20);
+    EXPECT_EQ(y["learner"]["global_updates"].as<int>(), 4);  // --budget
+    // The run's own overrides stay: naive and TAM are zero-sum.
+    const bool zero_sum = std::string(run) == "naive" || std::string(run) == "TAM";
+    EXPECT_EQ(y["scenario"]["reward"]["name"].as<std::string>(), zero_sum ? "zero_sum" : "pzr");
+    EXPECT_FALSE(fs::exists(out / run / "seed2"));  // seeds=1 went to the experiment config
+  }
+  expect_user_error(advat("experiment configs/ablation_2d.yaml learner.bogus=1 --out " +
+                          (scratch() / "ablation_bad").string()),
+                    {"command line 'learner.bogus=1': no run accepts it", "naive:", "bogus"});
+  EXPECT_FALSE(fs::exists(scratch() / "ablation_bad" / "naive"));
+}
+
 TEST(Cli, Short3dAdvatTrainingRunsEndToEnd) {
   const fs::path out = scratch() / "train3d";
   Result r = advat(

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,24 @@ std::vector<Trial> expand_trials(const std::vector<RunSpec>& runs, const SweepSp
 std::vector<std::string> arm_names(const std::vector<Trial>& trials);
 // The trial of `run_index` at the same grid point and seed as `t` (for target_from).
 const Trial& sibling_trial(const std::vector<Trial>& trials, const Trial& t, size_t run_index);
+
+// The command-line overrides of a command that trains runs (experiment, exploit, tune, psro),
+// split: `config` are those whose first key is one of `config_keys` (the command config's own
+// top-level keys: runs, seeds, ...), applied to that config; `training` are all the others
+// (learner.*, validation.*, test.*, scenario keys such as episode.max_steps), for every run.
+struct CommandOverrides {
+  std::vector<std::string> config, training;
+};
+CommandOverrides split_command_overrides(const std::vector<std::string>& overrides,
+                                         const std::vector<std::string>& config_keys);
+
+// Appends each of `training` to the overrides of every run whose training config accepts it
+// (after the run's own). One no run accepts throws advat::Error ("command line 'k=v': no run
+// accepts it; <why the first run refused it>"); one only some accept is applied to those and
+// said on `log`. `world.*` keys also belong in the evaluation scenarios of the runs' trackers
+// (the observation must not change); the caller adds them there.
+void add_training_overrides(std::vector<RunSpec>& runs, const std::vector<std::string>& training,
+                            std::ostream& log);
 
 // Loads every trial's training config with its overrides, so that a bad config or grid value
 // fails at once, naming it, instead of in every child process. Throws advat::Error.
