@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,8 @@
 #include <sstream>
 
 #include "advat/csv.h"
-#include "advat/rng.h"
 #include "advat/lab/nash_testing.h"
+#include "advat/rng.h"
 #include "csv_docs.h"
 #include "e2e_support.h"
 
@@ -249,12 +250,19 @@ TEST_F(AnalysisCli, ExploitTrainsBestResponsesAndFeedsNash) {
   const std::string before = slurp(ckpt);
   const std::string frozen = "'trackers=[{label: Tiny, checkpoint: " + ckpt + "}]'";
   const fs::path out = dir_ / "exploit";
+  // A training key on the command line reaches every best response, after the config's
+  // own overrides (validation.episodes=3).
+  const std::string training = " validation.episodes=2";
   const Result r =
-      advat("exploit tests/e2e/tiny_exploit.yaml " + frozen + " --out " + out.string());
+      advat("exploit tests/e2e/tiny_exploit.yaml " + frozen + training + " --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err << r.out;
   EXPECT_EQ(slurp(ckpt), before) << "the frozen tracker's checkpoint changed";
-  for (const char* seed : {"seed1", "seed2"})
+  for (const char* seed : {"seed1", "seed2"}) {
     EXPECT_TRUE(fs::exists(out / "train" / "Tiny" / seed / "done")) << seed;
+    const YAML::Node y = YAML::LoadFile((out / "train" / "Tiny" / seed / "resolved.yaml").string());
+    EXPECT_EQ(y["validation"]["episodes"].as<int>(), 2) << seed;
+    EXPECT_EQ(y["validation"]["every"].as<int>(), 50) << seed;  // the config's own
+  }
 
   const auto ex = read_csv((out / "exploit.csv").string());
   ASSERT_EQ(ex.size(), 2u);
@@ -294,7 +302,7 @@ TEST_F(AnalysisCli, ExploitTrainsBestResponsesAndFeedsNash) {
 
   // Run again: every trial and cell is kept, nothing retrained.
   const Result again =
-      advat("exploit tests/e2e/tiny_exploit.yaml " + frozen + " --out " + out.string());
+      advat("exploit tests/e2e/tiny_exploit.yaml " + frozen + training + " --out " + out.string());
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("4 done before"), std::string::npos) << again.out;
   EXPECT_EQ(again.out.find("running"), std::string::npos) << again.out;

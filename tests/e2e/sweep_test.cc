@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <yaml-cpp/yaml.h>
 
 #include <chrono>
 #include <filesystem>
@@ -251,8 +252,7 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
                    (dir / "b_other").string(),
                log),
             2);
-  EXPECT_NE(slurp(log).find("differ in the evaluation episodes and their seeds"),
-            std::string::npos)
+  EXPECT_NE(slurp(log).find("differ in the evaluation episodes and their seeds"), std::string::npos)
       << slurp(log);
 
   // A part must name the run whose target a setting plays, and names are checked.
@@ -315,8 +315,11 @@ namespace {
 // finished point back instead of training it again.
 TEST(Tune, TinyTuneWritesARowPerPointAndRerunsFromItsPoints) {
   const fs::path out = scratch() / "tune", log = scratch() / "tune.log";
+  // Training keys on the command line reach every point after the run's own overrides
+  // (validation.episodes=3); a tuned field's value still wins over one (rollout_steps).
   const std::string cmd = std::string(ADVAT_BIN) +
-                          " tune tests/e2e/tiny_tune.yaml --budget 60 --workers 1 --out " +
+                          " tune tests/e2e/tiny_tune.yaml validation.episodes=2 "
+                          "learner.rollout_steps=7 --budget 60 --workers 1 --out " +
                           out.string();
   ASSERT_EQ(sh(cmd, log), 0) << slurp(log);
   EXPECT_NE(slurp(log).find("NLopt ended: max_points"), std::string::npos) << slurp(log);
@@ -334,6 +337,7 @@ TEST(Tune, TinyTuneWritesARowPerPointAndRerunsFromItsPoints) {
     EXPECT_TRUE(fs::exists(out / "points" / rows[r][0] / "seed1" / "done"));
     const std::string resolved = slurp(out / "points" / rows[r][0] / "seed1" / "resolved.yaml");
     EXPECT_NE(resolved.find("rollout_steps: " + rows[r][1]), std::string::npos);
+    EXPECT_EQ(YAML::Load(resolved)["validation"]["episodes"].as<int>(), 2);
   }
   EXPECT_EQ(rows[1][7], "1");  // the first point is the best so far
   ASSERT_EQ(sh(cmd, log), 0) << slurp(log);
