@@ -13,17 +13,14 @@ import pathlib
 # Python half alone (the source tree's python/ folder, or <prefix>/lib/advat/python).
 _LAZY = {"Error": "._advat", "derive_seed": "._advat", "load_plugin": "._advat",
          "ParallelEnv": ".envs", "SingleAgentEnv": ".envs", "VectorEnv": ".envs",
-         "GymVectorEnv": ".envs", "HAVE_PETTINGZOO": ".envs",
          "HAVE_GYMNASIUM": ".spaces", "Box": ".spaces", "Discrete": ".spaces",
-         "MultiDiscrete": ".spaces",
          "TrainingStopped": "._advat", "experiment": ".lab", "exploit": ".lab",
          "crossplay": ".lab", "nash": ".lab",
          "load_results": ".lab", "find_program": ".lab"}
 
 __all__ = ["Error", "load_plugin", "derive_seed", "parallel_env", "single_agent_env",
-           "vector_env", "make", "make_vec", "scenarios", "ParallelEnv", "SingleAgentEnv",
-           "VectorEnv", "GymVectorEnv", "Box", "Discrete", "MultiDiscrete", "HAVE_GYMNASIUM",
-           "HAVE_PETTINGZOO", "TrainingStopped", "experiment", "exploit", "crossplay", "nash",
+           "vector_env", "ParallelEnv", "SingleAgentEnv", "VectorEnv", "Box", "Discrete",
+           "HAVE_GYMNASIUM", "TrainingStopped", "experiment", "exploit", "crossplay", "nash",
            "load_results", "find_program"]
 
 
@@ -39,6 +36,13 @@ def __getattr__(name):
 
 def __dir__():
     return sorted(set(globals()) | set(__all__))
+
+
+# The Gymnasium/PettingZoo face (envs.py, spaces.py) and the registered ids (below).
+_LAZY.update({"GymVectorEnv": ".envs", "HAVE_PETTINGZOO": ".envs",
+              "MultiDiscrete": ".spaces"})
+__all__ += ["make", "make_vec", "scenarios", "GymVectorEnv", "MultiDiscrete",
+            "HAVE_PETTINGZOO"]
 
 
 def parallel_env(scenario, overrides=(), render_mode="rgb_array"):
