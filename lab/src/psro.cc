@@ -35,7 +35,8 @@ struct PsroPlan {
   MetaSolver solver = MetaSolver::kNash;
   PerRole<std::string> br_config;  // the training config of each role's best responses
   bool warm_start = false;         // warm_start: previous
-  std::vector<std::string> br_overrides;
+  // best_response.overrides, then the command line's training keys this role's config accepts
+  PerRole<std::vector<std::string>> br_overrides;
   StatsOptions stats;
   std::string record;  // the resolved config, iterations aside (a run may be extended)
 };
@@ -77,7 +78,8 @@ std::string resolved_record(const PsroPlan& p, const Params& top, int64_t budget
   YAML::Node br;
   br["tracker"] = p.br_config.tracker, br["target"] = p.br_config.target;
   br["warm_start"] = p.warm_start ? "previous" : "scratch";
-  br["overrides"] = string_seq(p.br_overrides);
+  br["overrides"]["tracker"] = string_seq(p.br_overrides.tracker);
+  br["overrides"]["target"] = string_seq(p.br_overrides.target);
   br["budget"] = budget;  // --budget: global updates of each best response (0: the config's)
   root["best_response"] = br;
   YAML::Node st;
@@ -187,7 +189,7 @@ Trial best_response_trial(const PsroPlan& plan, const std::string& out, int k, R
   t.name = t.arm = fmt::format("iter{}/{}", k, role_name(learning));
   t.config = plan.br_config[learning];
   t.dir = (fs::path(out) / "train" / t.name).string();
-  t.overrides = plan.br_overrides;
+  t.overrides = plan.br_overrides[learning];
   // The cross-play evaluates every best response: its test phase would be wasted.
   if (ConfigDoc::load_file(t.config).root()["test"].IsDefined())
     t.overrides.insert(t.overrides.begin(), "test.scenarios=[]");
@@ -225,19 +227,23 @@ void check_best_response_configs(const ConfigDoc& doc, const PsroPlan& plan,
   }
 }
 
-PsroPlan read_plan(const PsroOptions& o) {
-  ConfigDoc doc = ConfigDoc::load_file(o.config);
-  std::vector<std::string> overrides = o.overrides;
-  if (o.iterations > 0) overrides.push_back(fmt::format("iterations={}", o.iterations));
-  doc.apply_overrides(overrides);
+PsroPlan read_plan(const PsroOptions& o, std::ostream& log) {
   ParamSpecs specs = crossplay_params();
   specs.push_back(ParamSpec::Int("iterations", 10, 1, 100000,
                                  "PSRO iterations (each adds one tracker and one target)"));
   specs.push_back(ParamSpec::Choice("meta_solver", "nash", meta_solver_names(),
                                     "how the meta-strategies are chosen from the table"));
-  const Params top =
-      resolve_params(doc, doc.root(), "psro", specs, "psro config",
-                     {"trackers", "targets", "scenarios", "best_response", "statistics"});
+  const std::vector<std::string> blocks = {"trackers", "targets", "scenarios", "best_response",
+                                           "statistics"};
+  std::vector<std::string> config_keys = blocks;
+  for (const auto& spec : specs) config_keys.push_back(spec.name);
+  // Keys of the psro config change it; every other one (learner.*, validation.*, ...) goes
+  // to the best responses' trainings, as in experiment and exploit.
+  CommandOverrides overrides = split_command_overrides(o.overrides, config_keys);
+  if (o.iterations > 0) overrides.config.push_back(fmt::format("iterations={}", o.iterations));
+  ConfigDoc doc = ConfigDoc::load_file(o.config);
+  doc.apply_overrides(overrides.config);
+  const Params top = resolve_params(doc, doc.root(), "psro", specs, "psro config", blocks);
   PsroPlan plan;
   plan.iterations = int(top.get_int("iterations"));
   plan.solver = meta_solver_from_name(top.get_string("meta_solver"));
@@ -274,7 +280,12 @@ PsroPlan read_plan(const PsroOptions& o) {
     plan.br_config[r] = resolve_relative(o.config, c);
   }
   plan.warm_start = b.get_string("warm_start") == "previous";
-  plan.br_overrides = string_list(doc, br["overrides"], "best_response.overrides");
+  const std::vector<std::string> common =
+      string_list(doc, br["overrides"], "best_response.overrides");
+  std::vector<RunSpec> runs;
+  for (Role r : kRoles) runs.push_back({role_name(r), plan.br_config[r], common});
+  add_training_overrides(runs, overrides.training, log);
+  for (Role r : kRoles) plan.br_overrides[r] = runs[size_t(r)].overrides;
   plan.stats = parse_statistics(doc, doc.root());
   plan.record = resolved_record(plan, top, o.pool.budget);
   check_best_response_configs(doc, plan, o.out);
@@ -447,7 +458,7 @@ void run_psro(const PsroOptions& given, std::ostream& log) {
   // Mixture files name the best responses' checkpoints: absolute, to work from anywhere.
   PsroOptions o = given;
   o.out = fs::absolute(given.out).lexically_normal().string();
-  const PsroPlan plan = read_plan(o);
+  const PsroPlan plan = read_plan(o, log);
   check_crossplay(plan.population);
   const fs::path record = fs::path(o.out) / "resolved.yaml";
   if (fs::exists(record) && read_file(record.string()) != plan.record)

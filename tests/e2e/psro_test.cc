@@ -22,10 +22,11 @@ using namespace advat::e2e;
 using Rows = std::vector<std::vector<std::string>>;
 
 // Two iterations, 200 one-worker updates per best response, 3 episodes of 100 steps a cell.
+// The validation keys are training keys on the command line: psro sends them to every best
+// response, after best_response.overrides.
 const std::string kArgs =
     "configs/psro_2d.yaml --iterations 2 --budget 200 --workers 1 episodes=3 "
-    "'best_response.overrides=[validation.episodes=2, validation.every=100, "
-    "episode.max_steps=100]' "
+    "validation.episodes=2 validation.every=100 'best_response.overrides=[episode.max_steps=100]' "
     "'scenarios=[{label: Block, scenario: ../scenarios/grid_block_nav.yaml, overrides: "
     "[episode.max_steps=100]}]'";
 
@@ -71,6 +72,12 @@ TEST(Psro, TwoIterationsWriteTheDocumentedTablesAndAMixtureEvalPlays) {
   EXPECT_TRUE(fs::exists(out / "resolved.yaml"));
   for (const char* f : {"train/iter1/tracker/done", "train/iter2/target/done"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  // The command line's training keys reached every best response.
+  for (const char* role : {"tracker", "target"}) {
+    const std::string resolved = slurp(out / "train/iter2" / role / "resolved.yaml");
+    EXPECT_NE(resolved.find("episodes: 2"), std::string::npos) << role << resolved;
+    EXPECT_NE(resolved.find("every: 100"), std::string::npos) << role << resolved;
+  }
 
   // The final tracker mixture is a policy block `advat eval` plays as it is.
   const fs::path dir = scratch() / "eval";
@@ -147,6 +154,17 @@ TEST(Psro, WarmStartPreviousStartsABestResponseFromThePreviousOne) {
     EXPECT_NE(log.find("learner.warm_start=" + from), std::string::npos) << log;
   }
   EXPECT_EQ(advat::read_csv((out / "psro.csv").string()).size(), 3u);
+}
+
+TEST(Psro, ATrainingKeyNoBestResponseAcceptsIsOneLine) {
+  const fs::path dir = scratch() / "badkey";
+  fs::create_directories(dir);
+  const Result r = run_advat(psro(dir / "run") + " learner.bogus=1", dir);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("command line 'learner.bogus=1': no run accepts it"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "run"));
 }
 
 TEST(Psro, BadConfigsAreOneLineErrorsAtTheirLine) {
