@@ -37,7 +37,7 @@ std::string refusal(const std::string& yaml) {
 
 TEST(ExperimentConfig, ARunListedTwiceIsRefused) {
   const std::string e = refusal("runs:\n  a: t.yaml\n  a: t.yaml\nevaluate: {settings: []}\n");
-  EXPECT_NE(e.find("exp.yaml:3:3: run 'a' is listed twice"), std::string::npos) << e;
+  EXPECT_NE(e.find("exp.yaml:3:3: duplicate key 'a' in runs"), std::string::npos) << e;
 }
 
 TEST(ExperimentConfig, AMissingEvaluateBlockIsNamedWithItsFile) {

@@ -454,9 +454,20 @@ Error unknown_key(const ConfigDoc& doc, const YAML::Node& key_node, const std::s
                            known.empty() ? "(none)" : join(known)));
 }
 
+void check_unique_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
+                       const std::string& owner) {
+  if (!map.IsMap()) return;
+  std::set<std::string> seen;
+  for (const auto& kv : map)
+    if (kv.first.IsScalar() && !seen.insert(kv.first.Scalar()).second)
+      throw Error(doc.where(kv.first, child_path(path, kv.first.Scalar())) + "duplicate key '" +
+                  kv.first.Scalar() + "' in " + owner);
+}
+
 void check_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
                 const std::string& owner, const std::vector<std::string>& known) {
   if (!map.IsMap()) throw Error(doc.where(map, path) + "'" + path + "' must be a map");
+  check_unique_keys(doc, map, path, owner);
   for (const auto& kv : map)
     if (std::find(known.begin(), known.end(), kv.first.Scalar()) == known.end())
       throw unknown_key(doc, kv.first, child_path(path, kv.first.Scalar()), owner, known);
@@ -468,7 +479,12 @@ std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& lis
   if (!list.IsDefined()) return out;
   if (!list.IsSequence())
     throw Error(doc.where(list, path) + path + " must be a list of key=value");
-  for (const auto& x : list) out.push_back(x.Scalar());
+  for (size_t i = 0; i < list.size(); ++i) {
+    if (!list[i].IsScalar())
+      throw Error(fmt::format("{}{}[{}] must be a key=value string, got {}",
+                              doc.where(list[i], path), path, i, kind_of(list[i])));
+    out.push_back(list[i].Scalar());
+  }
   return out;
 }
 
@@ -484,9 +500,10 @@ Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::
   Params out = Params::defaults(specs, owner, profile);
   if (!block.IsDefined() || block.IsNull()) return out;
   check_map(doc, block, path, "the parameters of " + owner);
+  check_unique_keys(doc, block, path, owner);
   std::vector<std::string> known;
   for (const auto& s : specs) known.push_back(s.name);
-  std::set<std::string> seen;
+  known.insert(known.end(), reserved.begin(), reserved.end());  // read by the caller
   for (auto it = block.begin(); it != block.end(); ++it) {
     const YAML::Node key_node = it->first;
     if (!key_node.IsScalar())
@@ -494,8 +511,6 @@ Params resolve_params(const ConfigDoc& doc, const YAML::Node& block, const std::
                   kind_of(key_node));
     const std::string key = key_node.Scalar();
     const std::string key_path = child_path(path, key);
-    if (!seen.insert(key).second)
-      throw Error(doc.where(key_node, key_path) + "duplicate key '" + key + "' in " + owner);
     if (std::find(reserved.begin(), reserved.end(), key) != reserved.end()) continue;
     auto spec =
         std::find_if(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; });

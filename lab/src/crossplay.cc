@@ -45,7 +45,7 @@ struct Cell {
 
 YAML::Node nonempty_list(const ConfigDoc& doc, const YAML::Node& n, const std::string& key,
                          const char* what) {
-  if (!n.IsSequence() || n.size() == 0)
+  if (!n.IsDefined() || !n.IsSequence() || n.size() == 0)
     throw Error(doc.where(n.IsDefined() ? n : doc.root(), key) +
                 fmt::format("'{}' must be a non-empty list of {}", key, what));
   return n;

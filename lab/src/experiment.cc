@@ -90,8 +90,8 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
              trials.size(), settings.size(), episodes, jobs);
   log.flush();
   // Rerunning the same command continues a stopped evaluation, as it continues the training.
-  auto results =
-      evaluate(scenarios, episodes, seed, out, {.jobs = jobs, .resume = true, .progress = true});
+  auto results = evaluate(scenarios, episodes, seed, out,
+                          {.jobs = jobs, .resume = true, .progress = true});
   if (results.size() != scenarios.size())
     throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
 
@@ -134,17 +134,15 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
 
   std::vector<RunSpec> runs;
   const YAML::Node rn = root["runs"];
-  if (!rn.IsMap() || rn.size() == 0)
+  // A const node's missing key is invalid: IsMap() would throw yaml-cpp's own error.
+  if (!rn.IsDefined() || !rn.IsMap() || rn.size() == 0)
     throw Error(doc.where(rn.IsDefined() ? rn : root, "runs") +
                 "'runs' must map run names to training configs");
+  check_unique_keys(doc, rn, "runs", "runs");
   for (const auto& kv : rn) {
     RunSpec r;
     r.name = kv.first.Scalar();
     const std::string path = "runs." + r.name;
-    // YAML keeps the last of two equal keys: one of the two runs would vanish silently.
-    for (const auto& other : runs)
-      if (other.name == r.name)
-        throw Error(doc.where(kv.first, path) + fmt::format("run '{}' is listed twice", r.name));
     r.overrides = profile;
     if (kv.second.IsScalar()) {
       r.config = resolve_relative(o.config, kv.second.Scalar());

@@ -72,6 +72,7 @@ SweepSpec parse_sweep(const ConfigDoc& doc, const YAML::Node& root) {
   if (!g.IsDefined()) return s;
   if (!g.IsMap() || g.size() == 0)
     throw Error(doc.where(g, "grid") + "grid must map override keys to lists of values");
+  check_unique_keys(doc, g, "grid", "grid");
   for (const auto& kv : g) {
     SweepSpec::Axis a;
     a.key = kv.first.Scalar();

@@ -38,15 +38,7 @@ double to_value(const TuneField& f, double x) {
 
 void check_fields(const std::vector<TuneField>& fields) {
   if (fields.empty()) throw Error("tune: no fields to search");
-  for (const auto& f : fields) {
-    if (!(f.min < f.max))
-      throw Error(fmt::format("field {}: min {} must be below max {}", f.name, f.min, f.max));
-    if (f.log && f.min <= 0)
-      throw Error(fmt::format("field {}: a log-scale field needs min > 0, got {}", f.name, f.min));
-    if (!(f.start >= f.min && f.start <= f.max))
-      throw Error(
-          fmt::format("field {}: start {} is outside [{}, {}]", f.name, f.start, f.min, f.max));
-  }
+  for (const auto& f : fields) check_tune_field(f);
 }
 
 std::string status_name(nlopt::result r) {
@@ -67,6 +59,16 @@ std::string status_name(nlopt::result r) {
 }
 
 }  // namespace
+
+void check_tune_field(const TuneField& f) {
+  if (!(f.min < f.max))
+    throw Error(fmt::format("field {}: min {} must be below max {}", f.name, f.min, f.max));
+  if (f.log && f.min <= 0)
+    throw Error(fmt::format("field {}: a log-scale field needs min > 0, got {}", f.name, f.min));
+  if (!(f.start >= f.min && f.start <= f.max))
+    throw Error(
+        fmt::format("field {}: start {} is outside [{}, {}]", f.name, f.start, f.min, f.max));
+}
 
 const std::vector<std::string>& tune_algorithms() {
   static const std::vector<std::string> names = [] {

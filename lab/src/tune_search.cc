@@ -72,20 +72,17 @@ TuneConfig parse_tune_config(const ConfigDoc& doc, const std::string& path) {
                ? f
                : (fs::path(path).parent_path() / f).lexically_normal().string();
   };
-  if (rn.IsScalar()) {
+  if (!rn.IsDefined()) {
+    throw Error(doc.where(root, "run") +
+                "'run' must name a training config (run: x.yaml or run: {config, overrides})");
+  } else if (rn.IsScalar()) {
     c.run.config = rel(rn.Scalar());
-  } else if (rn.IsMap() && rn["config"].IsScalar()) {
+  } else if (rn.IsMap()) {
+    check_keys(doc, rn, "run", "run", {"config", "overrides"});
+    if (!rn["config"].IsScalar())
+      throw Error(doc.where(rn, "run") + "run.config is required: the training config");
     c.run.config = rel(rn["config"].Scalar());
-    for (const auto& kv : rn)
-      if (kv.first.Scalar() != "config" && kv.first.Scalar() != "overrides")
-        throw Error(doc.where(kv.first, "run") + "unknown key '" + kv.first.Scalar() +
-                    "' in run; known keys: config, overrides");
-    if (rn["overrides"].IsDefined()) {
-      if (!rn["overrides"].IsSequence())
-        throw Error(doc.where(rn["overrides"], "run.overrides") +
-                    "run.overrides must be a list of key=value");
-      for (const auto& o : rn["overrides"]) c.run.overrides.push_back(o.Scalar());
-    }
+    c.run.overrides = string_list(doc, rn["overrides"], "run.overrides");
   } else {
     throw Error(doc.where(rn.IsDefined() ? rn : root, "run") +
                 "'run' must name a training config (run: x.yaml or run: {config, overrides})");
@@ -94,9 +91,10 @@ TuneConfig parse_tune_config(const ConfigDoc& doc, const std::string& path) {
   if (c.sweep.seeds.empty()) c.sweep.seeds = {1};
 
   const YAML::Node fn = root["fields"];
-  if (!fn.IsMap() || fn.size() == 0)
+  if (!fn.IsDefined() || !fn.IsMap() || fn.size() == 0)
     throw Error(doc.where(fn.IsDefined() ? fn : root, "fields") +
                 "'fields' must map override keys to {min, max, start, log, integer}");
+  check_unique_keys(doc, fn, "fields", "fields");
   for (const auto& kv : fn) {
     const std::string name = kv.first.Scalar(), fpath = "fields." + name;
     if (name.find('.') == std::string::npos)
@@ -122,6 +120,11 @@ TuneConfig parse_tune_config(const ConfigDoc& doc, const std::string& path) {
     f.start = std::isnan(start)
                   ? (f.log && f.min > 0 ? std::sqrt(f.min * f.max) : 0.5 * (f.min + f.max))
                   : start;
+    try {
+      check_tune_field(f);
+    } catch (const Error& e) {
+      throw Error(doc.where(kv.second, fpath) + e.what());
+    }
     c.fields.push_back(f);
   }
   return c;

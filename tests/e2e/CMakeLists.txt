@@ -48,3 +48,11 @@ if(TARGET render_cli_test)
   add_dependencies(render_cli_test advat)
   target_compile_definitions(render_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()
+
+# Every kind of lab config refused strictly (unknown, duplicate, mistyped, out-of-range keys,
+# missing blocks): one line with file:line:column, exit code 2.
+advat_test(config_refusals_test SOURCES config_refusals_test.cc)
+if(TARGET config_refusals_test)
+  add_dependencies(config_refusals_test advat)
+  target_compile_definitions(config_refusals_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()

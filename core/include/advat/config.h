@@ -46,7 +46,7 @@ struct Scenario {
   std::string source;  // path it was read from
   std::string profile = kDefaultProfile;
   Component world, reward, episode;
-  PerRole<Component> agent;          // agent[Role::kTracker].name is the tracker's policy
+  PerRole<Component> agent;  // agent[Role::kTracker].name is the tracker's policy
   std::vector<PluginFile> plugins;
   WorldSpec world_spec;
 };
@@ -99,11 +99,15 @@ void write_resolved(const Scenario& s, const std::string& path);
 // 'y'?); known keys: a, b".
 Error unknown_key(const ConfigDoc& doc, const YAML::Node& key_node, const std::string& key_path,
                   const std::string& owner, const std::vector<std::string>& known);
-// Throws unknown_key for the first key of `map` (at dotted `path`) not in `known`, and an
-// error if `map` is not a map.
+// Throws "FILE:L:C: duplicate key 'x' in OWNER" for the second of two equal keys of `map`:
+// YAML keeps both and map[key] finds only the first, so one would be ignored silently.
+void check_unique_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
+                       const std::string& owner);
+// Throws an error if `map` is not a map, check_unique_keys' error, and unknown_key for the
+// first key of `map` (at dotted `path`) not in `known`.
 void check_keys(const ConfigDoc& doc, const YAML::Node& map, const std::string& path,
                 const std::string& owner, const std::vector<std::string>& known);
-// A YAML list of key=value overrides at `path` (absent: none).
+// A YAML list of key=value overrides at `path` (absent: none); every item must be a string.
 std::vector<std::string> string_list(const ConfigDoc& doc, const YAML::Node& list,
                                      const std::string& path);
 // A path written in a config file is relative to that file (absolute paths stay).

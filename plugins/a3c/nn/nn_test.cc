@@ -867,8 +867,21 @@ TEST(NnSpec, ErrorsNameTheKeyAndPlace) {
   EXPECT_NE(strid.find("net.yaml:2:"), std::string::npos) << strid;
   EXPECT_NE(strid.find("unknown key 'strid' in conv layer"), std::string::npos) << strid;
   EXPECT_NE(
-      spec_error("encoder:\n  - {conv: 16, kernel: -3}\n").find("'kernel' must be an integer >= 1"),
-      std::string::npos);
+      spec_error("encoder:\n  - {conv: 16, kernel: -3}\n")
+          .find("net.yaml:2:24: conv layer key 'kernel' must be an integer in [1, 1024], got -3"),
+      std::string::npos)
+      << spec_error("encoder:\n  - {conv: 16, kernel: -3}\n");
+  // As strict as a scenario: duplicate keys, ranges, did-you-mean (core check_keys and
+  // resolve_params).
+  EXPECT_EQ(spec_error("encoder: [relu]\nlstm: 8\nlstm: 16\n"),
+            "net.yaml:3:1: duplicate key 'lstm' in network spec");
+  EXPECT_EQ(spec_error("encoder: [{fc: 8, fc: 9}]\n"),
+            "net.yaml:1:19: duplicate key 'fc' in layer encoder[0]");
+  EXPECT_NE(spec_error("encoder: [{fc: 1000000}]\n")
+                .find("fc layer key 'fc' must be an integer in [1, 65536], got 1000000"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu]\nlsmt: 8\n").find("(did you mean 'lstm'?)"),
+            std::string::npos);
   EXPECT_NE(spec_error("encoder: [relu]\nlstm: many\n").find("'lstm' must be an integer"),
             std::string::npos);
   EXPECT_NE(spec_error("encoder: [relu]\ntrp: maybe\n").find("'trp' must be true or false"),
@@ -884,7 +897,8 @@ TEST(NnSpec, ErrorsNameTheKeyAndPlace) {
             std::string::npos);
   EXPECT_NE(spec_error("encoder: [{conv: 8, kernel: 20}]\n").find("does not fit its input 1x13x13"),
             std::string::npos);
-  EXPECT_NE(spec_error("encoder: [relu\n").find("bad YAML"), std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu\n").find("net.yaml:2:1: invalid YAML"), std::string::npos)
+      << spec_error("encoder: [relu\n");
   EXPECT_EQ(spec_error("encoder: [relu]\ntracker_aware: true\n").find("no error"),
             std::string::npos);  // needs the tracker's action count
   EXPECT_NE(spec_error("encoder: [relu]\ntracker_aware: true\n").find("tracker_aware"),

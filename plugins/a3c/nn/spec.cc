@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
+#include <fstream>
+#include <sstream>
 
+#include "advat/config.h"
 #include "advat/error.h"
+#include "advat/params.h"
 
 namespace advat::a3c::nn {
 
@@ -13,12 +16,8 @@ namespace {
 const std::vector<std::string> kTopKeys = {"encoder", "body", "tracker_aware",
                                            "lstm",    "trp",  "description"};
 const std::vector<std::string> kKinds = {"conv", "maxpool", "relu", "fc"};
-
-std::string at(const std::string& source, const YAML::Node& n) {
-  const YAML::Mark m = n.Mark();
-  if (m.line < 0) return source + ": ";
-  return fmt::format("{}:{}:{}: ", source, m.line + 1, m.column + 1);
-}
+// Far above any network this CPU trainer can hold; a typo like 1600000 is refused.
+constexpr int64_t kMaxSize = 1 << 16, kMaxKernel = 1024;
 
 std::string join(const std::vector<std::string>& v) {
   std::string s;
@@ -26,37 +25,23 @@ std::string join(const std::vector<std::string>& v) {
   return s;
 }
 
-int get_int(const std::string& source, const YAML::Node& n, const std::string& key, int min) {
-  int v = 0;
-  bool ok = n.IsScalar();
-  if (ok) {
-    try {
-      v = n.as<int>();
-    } catch (const YAML::Exception&) {
-      ok = false;
-    }
-  }
-  if (!ok || v < min) {
-    throw Error(fmt::format("{}network spec: '{}' must be an integer >= {}, got '{}'",
-                            at(source, n), key, min, n.IsScalar() ? n.Scalar() : "non-scalar"));
-  }
-  return v;
+// The options of one layer kind, as the core's typed parameters (types, ranges, unknown and
+// duplicate keys are refused by resolve_params).
+ParamSpecs layer_params(const std::string& kind) {
+  if (kind == "conv")
+    return {ParamSpec::Int("conv", 0, 1, kMaxSize, "output channels"),
+            ParamSpec::Int("kernel", 0, 1, kMaxKernel, "kernel size"),
+            ParamSpec::Int("stride", 1, 1, kMaxKernel, "stride"),
+            ParamSpec::Int("padding", 0, 0, kMaxKernel, "zero padding")};
+  if (kind == "maxpool")
+    return {ParamSpec::Int("maxpool", 2, 1, kMaxKernel, "window size"),
+            ParamSpec::Int("stride", 0, 1, kMaxKernel, "stride (default: the window size)")};
+  return {ParamSpec::Int("fc", 0, 1, kMaxSize, "output features")};
 }
 
-bool get_bool(const std::string& source, const YAML::Node& n, const std::string& key) {
-  if (n.IsScalar()) {
-    try {
-      return n.as<bool>();
-    } catch (const YAML::Exception&) {
-    }
-  }
-  throw Error(fmt::format("{}network spec: '{}' must be true or false, got '{}'", at(source, n),
-                          key, n.IsScalar() ? n.Scalar() : "non-scalar"));
-}
-
-LayerSpec parse_layer(const std::string& source, const YAML::Node& n, const std::string& list) {
+LayerSpec parse_layer(const ConfigDoc& doc, const YAML::Node& n, const std::string& path) {
   LayerSpec l;
-  l.where = at(source, n);
+  l.where = doc.where(n, path);
   if (n.IsScalar()) {
     const std::string k = n.Scalar();
     if (k == "relu") {
@@ -68,22 +53,23 @@ LayerSpec parse_layer(const std::string& source, const YAML::Node& n, const std:
       throw Error(fmt::format(
           "{}network spec: unknown layer '{}' in '{}'; expected relu, maxpool or a mapping "
           "like {{conv: 16, kernel: 3}}{}",
-          l.where, k, list, did_you_mean(k, kKinds)));
+          l.where, k, path, did_you_mean(k, kKinds)));
     }
     return l;
   }
   if (!n.IsMap()) {
     throw Error(fmt::format("{}network spec: a '{}' entry must be a layer name or a mapping",
-                            l.where, list));
+                            l.where, path));
   }
+  check_unique_keys(doc, n, path, "layer " + path);
   std::string kind;
   for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = kv.first.Scalar();
     for (const auto& k : kKinds) {
       if (key != k) continue;
       if (!kind.empty()) {
         throw Error(fmt::format("{}network spec: layer has both '{}' and '{}'; one per entry",
-                                at(source, kv.first), kind, key));
+                                doc.where(kv.first, path), kind, key));
       }
       kind = key;
     }
@@ -92,54 +78,39 @@ LayerSpec parse_layer(const std::string& source, const YAML::Node& n, const std:
     throw Error(
         fmt::format("{}network spec: layer entry in '{}' names no layer type; expected "
                     "one of the keys {}",
-                    l.where, list, join(kKinds)));
+                    l.where, path, join(kKinds)));
   }
-  std::vector<std::string> options;
+  if (kind == "relu")
+    throw Error(fmt::format("{}network spec: relu takes no options; write '- relu'", l.where));
+  const Params p = resolve_params(doc, n, path, layer_params(kind), kind + " layer", {});
   if (kind == "conv") {
     l.kind = LayerSpec::Kind::kConv;
-    options = {"conv", "kernel", "stride", "padding"};
+    if (!n["kernel"].IsDefined())
+      throw Error(fmt::format("{}network spec: conv layer needs 'kernel'", l.where));
+    l.size = int(p.get_int("conv"));
+    l.kernel = int(p.get_int("kernel"));
+    l.stride = int(p.get_int("stride"));
+    l.padding = int(p.get_int("padding"));
   } else if (kind == "maxpool") {
     l.kind = LayerSpec::Kind::kMaxPool;
-    options = {"maxpool", "stride"};
-  } else if (kind == "fc") {
-    l.kind = LayerSpec::Kind::kFc;
-    options = {"fc"};
+    l.kernel = int(p.get_int("maxpool"));
+    l.stride = n["stride"].IsDefined() ? int(p.get_int("stride")) : l.kernel;
   } else {
-    throw Error(fmt::format("{}network spec: relu takes no options; write '- relu'", l.where));
+    l.kind = LayerSpec::Kind::kFc;
+    l.size = int(p.get_int("fc"));
   }
-  bool has_stride = false;
-  for (const auto& kv : n) {
-    const std::string key = kv.first.as<std::string>();
-    if (std::find(options.begin(), options.end(), key) == options.end()) {
-      throw Error(fmt::format("{}network spec: unknown key '{}' in {} layer; expected {}{}",
-                              at(source, kv.first), key, kind, join(options),
-                              did_you_mean(key, options)));
-    }
-    if (key == "conv" || key == "fc") {
-      l.size = get_int(source, kv.second, key, 1);
-    } else if (key == "kernel" || key == "maxpool") {
-      l.kernel = get_int(source, kv.second, key, 1);
-    } else if (key == "stride") {
-      l.stride = get_int(source, kv.second, key, 1);
-      has_stride = true;
-    } else if (key == "padding") {
-      l.padding = get_int(source, kv.second, key, 0);
-    }
-  }
-  if (l.kind == LayerSpec::Kind::kConv && l.kernel == 0) {
-    throw Error(fmt::format("{}network spec: conv layer needs 'kernel'", l.where));
-  }
-  if (l.kind == LayerSpec::Kind::kMaxPool && !has_stride) l.stride = l.kernel;
   return l;
 }
 
-std::vector<LayerSpec> parse_list(const std::string& source, const YAML::Node& n,
+std::vector<LayerSpec> parse_list(const ConfigDoc& doc, const YAML::Node& n,
                                   const std::string& key) {
   if (!n.IsSequence()) {
-    throw Error(fmt::format("{}network spec: '{}' must be a list of layers", at(source, n), key));
+    throw Error(
+        fmt::format("{}network spec: '{}' must be a list of layers", doc.where(n, key), key));
   }
   std::vector<LayerSpec> layers;
-  for (const auto& item : n) layers.push_back(parse_layer(source, item, key));
+  for (size_t i = 0; i < n.size(); ++i)
+    layers.push_back(parse_layer(doc, n[i], fmt::format("{}[{}]", key, i)));
   return layers;
 }
 
@@ -159,70 +130,51 @@ const char* kind_name(LayerSpec::Kind k) {
   return "?";
 }
 
-NetSpec NetSpec::from_yaml(const YAML::Node& root, const std::string& source) {
+NetSpec NetSpec::from_doc(const ConfigDoc& doc) {
+  const YAML::Node& root = doc.root();
   if (!root.IsMap()) {
-    throw Error(fmt::format("{}network spec must be a mapping with keys {}", at(source, root),
+    throw Error(fmt::format("{}network spec must be a mapping with keys {}", doc.where(root, ""),
                             join(kTopKeys)));
   }
+  check_keys(doc, root, "", "network spec", kTopKeys);
+  const Params p = resolve_params(
+      doc, root, "",
+      {ParamSpec::Bool("tracker_aware", false, "second input: the tracker's view and action"),
+       ParamSpec::Int("lstm", 0, 0, kMaxSize, "LSTM hidden size (0: none)"),
+       ParamSpec::Bool("trp", false, "tracker-reward predictor head"),
+       ParamSpec::String("description", "", "free text")},
+      "network spec", {"encoder", "body"});
+  if (!root["encoder"].IsDefined()) {
+    throw Error(fmt::format("{}network spec: missing key 'encoder'", doc.where(root, "")));
+  }
   NetSpec spec;
-  spec.source = source;
-  bool has_encoder = false;
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
-    const YAML::Node& v = kv.second;
-    if (key == "encoder") {
-      spec.encoder = parse_list(source, v, key);
-      has_encoder = true;
-    } else if (key == "body") {
-      spec.body = parse_list(source, v, key);
-      for (const LayerSpec& l : spec.body) {
-        if (l.kind != LayerSpec::Kind::kFc && l.kind != LayerSpec::Kind::kRelu) {
-          throw Error(fmt::format("{}network spec: 'body' takes fc and relu layers only, got {}",
-                                  l.where, kind_name(l.kind)));
-        }
+  spec.source = doc.source();
+  spec.encoder = parse_list(doc, root["encoder"], "encoder");
+  if (root["body"].IsDefined()) {
+    spec.body = parse_list(doc, root["body"], "body");
+    for (const LayerSpec& l : spec.body) {
+      if (l.kind != LayerSpec::Kind::kFc && l.kind != LayerSpec::Kind::kRelu) {
+        throw Error(fmt::format("{}network spec: 'body' takes fc and relu layers only, got {}",
+                                l.where, kind_name(l.kind)));
       }
-    } else if (key == "tracker_aware") {
-      spec.tracker_aware = get_bool(source, v, key);
-    } else if (key == "lstm") {
-      spec.lstm = get_int(source, v, key, 0);
-    } else if (key == "trp") {
-      spec.trp = get_bool(source, v, key);
-    } else if (key == "description") {
-      // Free text for the reader.
-    } else {
-      throw Error(fmt::format("{}network spec: unknown key '{}'; expected one of {}{}",
-                              at(source, kv.first), key, join(kTopKeys),
-                              did_you_mean(key, kTopKeys)));
     }
   }
-  if (!has_encoder) {
-    throw Error(fmt::format("{}network spec: missing key 'encoder'", at(source, root)));
-  }
+  spec.tracker_aware = p.get_bool("tracker_aware");
+  spec.lstm = int(p.get_int("lstm"));
+  spec.trp = p.get_bool("trp");
   return spec;
 }
 
 NetSpec NetSpec::parse(const std::string& text, const std::string& source) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: network spec: bad YAML: {}", source, e.mark.line + 1,
-                            e.mark.column + 1, e.msg));
-  }
-  return from_yaml(root, source);
+  return from_doc(ConfigDoc::load_string(text, source));
 }
 
 NetSpec NetSpec::load_file(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(fmt::format("{}: cannot read network spec file", path));
-  } catch (const YAML::ParserException& e) {
-    throw Error(fmt::format("{}:{}:{}: network spec: bad YAML: {}", path, e.mark.line + 1,
-                            e.mark.column + 1, e.msg));
-  }
-  return from_yaml(root, path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot read network spec file", path));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse(text.str(), path);
 }
 
 }  // namespace advat::a3c::nn

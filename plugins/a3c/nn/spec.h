@@ -5,10 +5,12 @@
 // time, so one spec serves any world.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <string>
 #include <vector>
+
+namespace advat {
+class ConfigDoc;
+}  // namespace advat
 
 namespace advat::a3c::nn {
 
@@ -30,9 +32,10 @@ struct NetSpec {
   int lstm = 0;                    // LSTM hidden size; 0 means no LSTM
   bool trp = false;                // tracker-reward predictor head
 
-  // Every error (bad YAML, unknown key, wrong type, out-of-range value) throws advat::Error
-  // starting with "SOURCE:LINE:COL: " and naming the key.
-  static NetSpec from_yaml(const YAML::Node& root, const std::string& source);
+  // Every error (bad YAML, unknown or duplicate key, wrong type, out-of-range value) throws
+  // advat::Error starting with "SOURCE:LINE:COL: " and naming the key, as the core's config
+  // readers do (check_keys, resolve_params).
+  static NetSpec from_doc(const ConfigDoc& doc);
   static NetSpec parse(const std::string& text, const std::string& source);
   static NetSpec load_file(const std::string& path);
 };

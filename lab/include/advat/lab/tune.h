@@ -53,6 +53,9 @@ class TuneStop : public Error {
 };
 
 const std::vector<std::string>& tune_algorithms();
+// Throws advat::Error "field NAME: ..." when min >= max, a log field's min <= 0 or start is
+// outside [min, max].
+void check_tune_field(const TuneField& f);
 
 // Runs the search. `objective` gets each point (fields in order) and returns its value; it
 // may throw TuneStop. `on_point` is called after every evaluation (to flush a CSV row).
