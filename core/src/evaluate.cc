@@ -1,6 +1,7 @@
 #include "advat/evaluate.h"
 
 #include <fmt/format.h>
+#include <fmt/ostream.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -177,11 +178,12 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
         reuse
             ? "done before"
             : fmt::format("{:.0f} s", std::chrono::duration<double>(Clock::now() - start).count());
-    fmt::print("evaluated {}/{}: {} ({} vs {}): AR {:.0f} ± {:.0f}, EL {:.0f} ± {:.0f}, {}\n",
+    std::ostream& log = options.log ? *options.log : std::cout;
+    fmt::print(log, "evaluated {}/{}: {} ({} vs {}): AR {:.0f} ± {:.0f}, EL {:.0f} ± {:.0f}, {}\n",
                count, n, scenario_label(s), agent_label(s.agent.tracker),
                agent_label(s.agent.target), sum.ar.mean(), sum.ar.std(), sum.el.mean(),
                sum.el.std(), when);
-    std::fflush(stdout);
+    log.flush();
   });
   if (finished.load() < n)
     throw TrainingStopped(
@@ -230,12 +232,33 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
   return results;
 }
 
-void print_summary(const std::vector<SettingResult>& results) {
+std::vector<SettingResult> read_eval_results(const std::string& eval_csv) {
+  const CsvTable t(eval_csv);
+  const size_t scenario = t.column("scenario", "the scenario label"),
+               world = t.column("world", "the world"), map = t.column("map_kind", "the map kind"),
+               tracker = t.column("tracker", "the tracker"),
+               target = t.column("target", "the target");
+  std::vector<SettingResult> results;
+  for (size_t r = 1; r < t.size(); ++r) {
+    SettingResult key{t.field(r, scenario), t.field(r, world), t.field(r, map), t.field(r, tracker),
+                      t.field(r, target)};
+    auto it = std::find_if(results.begin(), results.end(), [&](const SettingResult& x) {
+      return x.scenario == key.scenario && x.map_kind == key.map_kind;
+    });
+    if (it == results.end()) it = results.insert(results.end(), std::move(key));
+    const EpisodeStats e = episode_from_row(t, r);
+    it->stats.add(e);
+    it->episodes.push_back(e);
+  }
+  return results;
+}
+
+void print_summary(const std::vector<SettingResult>& results, std::ostream& out) {
   auto pm = [](const RunningStat& s) { return fmt::format("{:.0f} ± {:.0f}", s.mean(), s.std()); };
-  fmt::print("{:<24} {:<7} {:<14} {:<14} {:>12} {:>12} {:>8}\n", "scenario", "map", "target",
+  fmt::print(out, "{:<24} {:<7} {:<14} {:<14} {:>12} {:>12} {:>8}\n", "scenario", "map", "target",
              "tracker", "AR", "EL", "success");
   for (const auto& r : results)
-    fmt::print("{:<24} {:<7} {:<14} {:<14} {:>12} {:>12} {:>8.2f}\n", r.scenario, r.map_kind,
+    fmt::print(out, "{:<24} {:<7} {:<14} {:<14} {:>12} {:>12} {:>8.2f}\n", r.scenario, r.map_kind,
                r.target, r.tracker, pm(r.stats.ar), pm(r.stats.el), r.stats.success.mean());
 }
 

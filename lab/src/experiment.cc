@@ -91,7 +91,7 @@ std::vector<SettingResult> evaluate_trials(const std::vector<Trial>& trials,
   log.flush();
   // Rerunning the same command continues a stopped evaluation, as it continues the training.
   auto results = evaluate(scenarios, episodes, seed, out,
-                          {.jobs = jobs, .resume = true, .progress = true});
+                          {.jobs = jobs, .resume = true, .progress = true, .log = &log});
   if (results.size() != scenarios.size())
     throw Error("table.csv needs one map kind per setting; see summary.csv for the results");
 

@@ -128,7 +128,7 @@ void train(const TrainOptions& o, std::ostream& log, std::ostream& warnings) {
     fmt::print(log, "\ntest of the best {}, {} episodes per setting:\n", role_name(role),
                run.test_episodes);
     log.flush();
-    print_summary(results);
+    print_summary(results, log);
     fmt::print(log, "\nresults: {0}/eval.csv, {0}/summary.csv; training curve: {1}/metrics.csv\n",
                test_dir, out);
   }

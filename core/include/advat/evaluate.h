@@ -3,6 +3,8 @@
 #pragma once
 
 #include <functional>
+#include <iostream>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,7 +29,10 @@ struct EvaluateOptions {
   // Ctrl-C, --time-limit) then ends the evaluation between episodes with TrainingStopped,
   // every finished scenario kept.
   bool resume = false;
-  bool progress = false;  // print a line to stdout as each scenario finishes
+  bool progress = false;  // print a line as each scenario finishes ("evaluated i/n: ...")
+  // Where those lines go: the caller's stream (a program's log, Python's writer); null is the
+  // process's standard output.
+  std::ostream* log = nullptr;
 };
 
 // Plays `episodes` episodes of every scenario; episode i of every scenario uses the seed
@@ -39,6 +44,10 @@ struct EvaluateOptions {
 std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int episodes,
                                     uint64_t seed, const std::string& out_dir,
                                     const EvaluateOptions& options = {});
+// An evaluation's results read back from its eval.csv (what `advat combine` rebuilds the
+// tables of a whole experiment from): one per (scenario, map kind), in the order of their first
+// rows, the episodes in file order. Throws advat::Error naming file and line.
+std::vector<SettingResult> read_eval_results(const std::string& eval_csv);
 // The episode loop of evaluate(), for one scenario: episode i plays the seed
 // derive_seed(seed, i); `on_episode` sees each episode as it ends, with its match (for the
 // world's map kind). If `stop` is given and returns true before an episode, the loop ends
@@ -46,8 +55,8 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
 using EpisodeCallback = std::function<void(int episode, const Match& m, const EpisodeStats& e)>;
 bool play_episodes(const Scenario& s, int episodes, uint64_t seed,
                    const EpisodeCallback& on_episode, const std::function<bool()>& stop = {});
-// Prints the results as a Table-1-like text table.
-void print_summary(const std::vector<SettingResult>& results);
+// Prints the results as a Table-1-like text table on `out`.
+void print_summary(const std::vector<SettingResult>& results, std::ostream& out = std::cout);
 
 // The name result tables give an agent: its `label` parameter if set, else its policy.
 std::string agent_label(const Component& agent);
