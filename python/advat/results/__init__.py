@@ -27,13 +27,15 @@ class ResultsError(Exception):
 
 def print_written(prog, write):
     """The end of a command-line tool: runs write(), prints the paths it returns one per line
-    and gives exit status 0; a ResultsError becomes one line on stderr and exit status 1."""
+    and gives exit status 0; a ResultsError (the user's: a missing directory, not a run
+    directory, a malformed CSV) becomes one line on stderr and exit status 2, as the program's
+    user errors; a missing plotting library, one line and exit status 1."""
     try:
         for path in write():
             print(path)
     except ResultsError as e:
         print(f"{prog}: error: {e}", file=sys.stderr)
-        return 1
+        return 2
     except ImportError as e:  # matplotlib or nbformat: what to install, not a traceback
         if (e.name or "").split(".")[0] not in ("matplotlib", "nbformat", "numpy"):
             raise

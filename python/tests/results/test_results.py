@@ -328,10 +328,11 @@ class ErrorTest(TempDirCase):
         self.assertNotIn("\n", msg)
         for f in fragments:
             self.assertIn(f, msg)
-        # the CLI: one line on stderr, exit status 1, nothing written to stdout
+        # the CLI: one line on stderr, exit status 2 (a user error, as the program's),
+        # nothing written to stdout
         p = subprocess.run([PYTHON, *EXPORT, run_dir], capture_output=True, text=True,
                            env=PACKAGE_ENV)
-        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(p.returncode, 2, p.stderr)
         self.assertEqual(p.stdout, "")
         self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
         self.assertTrue(p.stderr.startswith("advat.results.export: error: "), p.stderr)
@@ -389,7 +390,7 @@ class ErrorTest(TempDirCase):
         d = make_trace(self.sub("s"))
         p = subprocess.run([PYTHON, *EXPORT, d, "--png", os.path.join(self.tmp, "no", "x.png")],
                            capture_output=True, text=True, env=PACKAGE_ENV)
-        self.assertEqual(p.returncode, 1)
+        self.assertEqual(p.returncode, 2)  # a user error: the --png given
         self.assertIn("cannot write", p.stderr)
         self.assertEqual(p.stderr.count("\n"), 1, p.stderr)
 
