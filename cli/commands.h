@@ -87,7 +87,11 @@ Command add_crossplay_command(CLI::App& app, Context& c);
 Command add_population_command(CLI::App& app, Context& c);
 Command add_export_command(CLI::App& app, Context& c);
 
-// Positional words of a scenario command, split into scenario paths and overrides.
+// The positional words of eval, trace and render (in any order): a word with '=' is a
+// key.path=value override applied to every scenario, any other word a scenario file (at least
+// one, else advat::Error). `role.checkpoint=PATH` without `role.policy=` also gets the policy
+// that reads PATH (with_checkpoint_policies). The lab's commands take one config first
+// instead (config_then_overrides).
 struct Inputs {
   std::vector<std::string> files, overrides;
   static Inputs split(const std::vector<std::string>& words);
