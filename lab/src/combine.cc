@@ -1,8 +1,10 @@
 #include "advat/lab/combine.h"
 
 #include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +14,9 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/report.h"
+#include "advat/lab/stats.h"
+#include "advat/lab/trials.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -112,66 +117,152 @@ std::vector<std::pair<std::string, std::string>> settings_of(const ExperimentPar
   return s;
 }
 
-// The parts' rows of a table in the whole experiment's order: setting-major where the table
-// has a row per setting (evaluation.csv, summary.csv, eval.csv), then part by part.
-Rows stacked(const std::vector<ExperimentPart>& parts, const std::string& name) {
-  const auto settings = settings_of(parts[0]);
-  const auto& header = table_of(parts[0], name)[0];
-  auto has = [&](const char* c) {
-    return std::find(header.begin(), header.end(), c) != header.end();
-  };
-  auto setting_of = [&](const ExperimentPart& p, const std::vector<std::string>& row) -> size_t {
-    if (has("map") && has("target")) {
-      const std::pair<std::string, std::string> s = {row.at(column({header}, "map", name)),
-                                                     row.at(column({header}, "target", name))};
-      const auto it = std::find(settings.begin(), settings.end(), s);
-      if (it == settings.end())
-        throw Error(fmt::format("{}: setting {}/{} is no setting of table.csv", path_in(p, name),
-                                s.first, s.second));
-      return size_t(it - settings.begin());
-    }
-    if (has("scenario")) {  // "<map>_<target>_<trial>"
-      const std::string& label = row.at(column({header}, "scenario", name));
-      for (size_t k = 0; k < settings.size(); ++k)
-        for (const auto& trial : p.trials)
-          if (label == fmt::format("{}_{}_{}", settings[k].first, settings[k].second, trial))
-            return k;
+// The statistics' thresholds, from trials.csv's steps_to_<t> columns.
+std::vector<double> thresholds_of(const ExperimentPart& p) {
+  std::vector<double> t;
+  for (const auto& c : table_of(p, "trials.csv")[0]) {
+    if (!c.starts_with("steps_to_")) continue;
+    char* end = nullptr;
+    t.push_back(std::strtod(c.c_str() + 9, &end));
+    if (*end || c.size() == 9)
       throw Error(
-          fmt::format("{}/{}: scenario {} is no setting of table.csv and trial of "
-                      "trials.csv",
-                      p.dir, name, label));
-    }
-    return 0;
-  };
-  std::vector<std::tuple<size_t, size_t, size_t>> order;  // setting, part, row
-  for (size_t i = 0; i < parts.size(); ++i) {
-    const Rows& t = table_of(parts[i], name);
-    for (size_t j = 1; j < t.size(); ++j) order.emplace_back(setting_of(parts[i], t[j]), i, j);
+          fmt::format("{} line 1: column {} names no threshold", path_in(p, "trials.csv"), c));
   }
-  std::sort(order.begin(), order.end());
-  Rows out = {header};
-  for (const auto& [s, i, j] : order) out.push_back(table_of(parts[i], name)[j]);
+  return t;
+}
+
+// The experiment's `statistics:` as its tables record them.
+StatsOptions stats_of(const ExperimentPart& p) {
+  StatsOptions o;
+  o.thresholds = thresholds_of(p);
+  const CsvTable arms(path_in(p, "arms.csv"));
+  if (arms.size() < 2) throw Error(path_in(p, "arms.csv") + " line 2: no arm");
+  o.bootstrap.level = arms.number(1, arms.column("level", "the confidence level"));
+  o.bootstrap.samples = int(arms.integer(1, arms.column("bootstrap_samples", "the resamples")));
+  o.bootstrap.seed = uint64_t(arms.integer(1, arms.column("bootstrap_seed", "the seed")));
+  return o;
+}
+
+// A trial of the combined experiment: which part holds it, and its row in that part's
+// trials.csv.
+struct PartTrial {
+  size_t part = 0, row = 0;
+};
+
+// The whole experiment's trial order: arms in the order they first appear, and an arm's trials
+// part after part (its seeds, when parts hold seeds of one arm), each part's in its order.
+std::vector<PartTrial> whole_order(const std::vector<ExperimentPart>& parts) {
+  std::vector<std::string> arms;
+  for (const auto& p : parts)
+    for (const auto& a : p.arms)
+      if (std::find(arms.begin(), arms.end(), a) == arms.end()) arms.push_back(a);
+  std::vector<PartTrial> order;
+  for (const auto& arm : arms)
+    for (size_t i = 0; i < parts.size(); ++i) {
+      const Rows& t = table_of(parts[i], "trials.csv");
+      const size_t c = column(t, "arm", path_in(parts[i], "trials.csv"));
+      for (size_t r = 1; r < t.size(); ++r)
+        if (t[r].at(c) == arm) order.push_back({i, r});
+    }
+  return order;
+}
+
+// The rows of eval.csv or summary.csv in the whole's order: setting-major, then trial by
+// trial (a row's scenario is "<map>_<target>_<trial>").
+Rows rows_in_order(const std::vector<ExperimentPart>& parts, const std::string& name,
+                   const std::vector<PartTrial>& order) {
+  const auto settings = settings_of(parts[0]);
+  Rows out = {table_of(parts[0], name)[0]};
+  const size_t scenario = column(out, "scenario", path_in(parts[0], name));
+  size_t rows = 0;
+  for (const auto& p : parts) rows += table_of(p, name).size() - 1;
+  for (const auto& [map, target] : settings)
+    for (const auto& t : order) {
+      const ExperimentPart& p = parts[t.part];
+      const std::string label = fmt::format("{}_{}_{}", map, target, p.trials[t.row - 1]);
+      const Rows& rows_of_part = table_of(p, name);
+      for (size_t r = 1; r < rows_of_part.size(); ++r)
+        if (rows_of_part[r].at(scenario) == label) out.push_back(rows_of_part[r]);
+    }
+  if (out.size() != rows + 1)
+    throw Error(
+        fmt::format("{}: {} of its rows are no setting of table.csv and trial of "
+                    "trials.csv",
+                    name, rows + 1 - out.size()));
   return out;
 }
 
-// table.csv: map, target, then every part's AR columns, then every part's EL columns.
-Rows table_side_by_side(const std::vector<ExperimentPart>& parts) {
-  auto columns = [](const ExperimentPart& p, const std::string& prefix) {
-    std::vector<size_t> c;
-    const auto& h = settings_table(p)[0];
-    for (size_t i = 0; i < h.size(); ++i)
-      if (h[i].starts_with(prefix)) c.push_back(i);
-    return c;
-  };
-  const Rows& first = settings_table(parts[0]);
-  Rows out(first.size());
-  for (size_t r = 0; r < first.size(); ++r) {
-    out[r] = {first[r].at(0), first[r].at(1)};
-    for (const char* prefix : {"ar_", "el_"})
-      for (const auto& p : parts)
-        for (size_t c : columns(p, prefix)) out[r].push_back(settings_table(p).at(r).at(c));
+// A resolved YAML file without the keys that differ between seeds of one arm or between
+// directories (`drop`: dotted paths); "" for a missing file.
+std::string resolved_without(const fs::path& file, const std::vector<std::string>& drop) {
+  if (!fs::is_regular_file(file)) return "";
+  YAML::Node n;
+  try {
+    n = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& e) {
+    throw Error(fmt::format("{}: {}", file.string(), e.what()));
   }
-  return out;
+  for (const auto& path : drop) {
+    const size_t dot = path.find('.');
+    if (YAML::Node block = n[path.substr(0, dot)]; block.IsMap())
+      block.remove(path.substr(dot + 1));
+  }
+  YAML::Emitter y;
+  y << n;
+  return y.c_str();
+}
+
+// What must agree between the parts that hold seeds of one arm: the training config resolved
+// (the learner's seed aside) and every evaluation setting of its trials resolved (the
+// checkpoints, which live in each part, aside). Returns (what, text) pairs.
+std::vector<std::pair<std::string, std::string>> arm_spec(const ExperimentPart& p,
+                                                          const std::string& arm) {
+  const Rows& t = table_of(p, "trials.csv");
+  const size_t a = column(t, "arm", path_in(p, "trials.csv"));
+  size_t r = 1;
+  while (t[r].at(a) != arm) ++r;
+  const std::string& trial = p.trials[r - 1];
+  std::vector<std::pair<std::string, std::string>> spec = {
+      {"its resolved training config (" + trial + "/resolved.yaml)",
+       resolved_without(fs::path(p.dir) / trial / "resolved.yaml", {"learner.seed"})}};
+  for (const auto& [map, target] : settings_of(p)) {
+    std::string file = fmt::format("resolved-{}_{}_{}.yaml", map, target, trial);
+    std::replace(file.begin(), file.end(), '/', '_');  // as the experiment names it
+    spec.push_back(
+        {fmt::format("its evaluation setting {}/{} ({})", map, target, file),
+         resolved_without(fs::path(p.dir) / file, {"tracker.checkpoint", "target.checkpoint"})});
+  }
+  return spec;
+}
+
+// Parts may hold seeds of one arm (figure 4's seeds trained apart): then no seed may be in
+// two of them, and the arm must be trained and evaluated alike in each.
+void check_split_arms(const std::vector<ExperimentPart>& parts) {
+  for (size_t i = 0; i < parts.size(); ++i)
+    for (size_t j = i + 1; j < parts.size(); ++j)
+      for (const auto& arm : parts[i].arms) {
+        if (std::find(parts[j].arms.begin(), parts[j].arms.end(), arm) == parts[j].arms.end())
+          continue;
+        const Rows& ti = table_of(parts[i], "trials.csv");
+        const size_t a = column(ti, "arm", path_in(parts[i], "trials.csv")),
+                     s = column(ti, "seed", path_in(parts[i], "trials.csv"));
+        for (size_t r = 1; r < ti.size(); ++r) {
+          if (ti[r].at(a) != arm) continue;
+          const auto& other = parts[j].trials;
+          if (std::find(other.begin(), other.end(), parts[i].trials[r - 1]) == other.end())
+            continue;
+          throw Error(fmt::format(
+              "arm {} has {} in both {} and {}: parts may share an arm only with other seeds", arm,
+              ti[r].at(s).empty() ? "its one trial" : "seed " + ti[r].at(s), parts[i].dir,
+              parts[j].dir));
+        }
+        const auto a_spec = arm_spec(parts[i], arm), b_spec = arm_spec(parts[j], arm);
+        for (size_t k = 0; k < a_spec.size(); ++k)
+          if (a_spec[k].second != b_spec[k].second)
+            throw Error(
+                fmt::format("arm {} differs between {} and {} in {}: they are not seeds of one arm",
+                            arm, parts[i].dir, parts[j].dir, a_spec[k].first));
+      }
 }
 
 std::string absolute_dir(const std::string& dir) {
@@ -214,15 +305,7 @@ void check_parts(const std::vector<ExperimentPart>& parts) {
     require_same(parts, fmt::format("the bootstrap options of {}", name),
                  [&](const ExperimentPart& p) { return bootstrap_options(p, name); });
   require_same(parts, "the evaluation episodes and their seeds (eval.csv)", evaluation_episodes);
-  std::vector<std::pair<std::string, std::string>> seen;  // arm, part
-  for (const auto& p : parts)
-    for (const auto& arm : p.arms) {
-      for (const auto& [a, dir] : seen)
-        if (a == arm)
-          throw Error(fmt::format("arm {} is in both {} and {}: train each arm in one part", arm,
-                                  dir, p.dir));
-      seen.emplace_back(arm, p.dir);
-    }
+  check_split_arms(parts);
 }
 
 std::vector<std::string> combine_experiments(const std::string& out,
@@ -234,40 +317,8 @@ std::vector<std::string> combine_experiments(const std::string& out,
   if (fs::exists(o / "trials.csv"))
     throw Error(out + " already holds an experiment (trials.csv); choose a new directory");
   make_dirs(out);
-  std::vector<std::string> written;
-  auto write = [&](const std::string& name, const Rows& rows) {
-    write_table((o / name).string(), rows);
-    written.push_back((o / name).string());
-  };
-  for (const auto& name : combined_tables()) write(name, stacked(parts, name));
-  write("table.csv", table_side_by_side(parts));
-  // The learning-curve bands are per arm, and every arm lives in one part: the parts' rows
-  // stacked are the whole's. Experiments from before curves.csv combine without it.
-  if (std::all_of(parts.begin(), parts.end(), [](const ExperimentPart& p) {
-        return fs::is_regular_file(fs::path(p.dir) / "curves.csv");
-      })) {
-    Rows curves;
-    for (const auto& p : parts) {
-      const Rows t = read_table(path_in(p, "curves.csv"));
-      if (curves.empty()) curves.push_back(t.at(0));
-      if (t.at(0) != curves[0])
-        throw Error(path_in(p, "curves.csv") + ": its columns differ from " +
-                    path_in(parts[0], "curves.csv") + "'s");
-      curves.insert(curves.end(), t.begin() + 1, t.end());
-    }
-    write("curves.csv", curves);
-  }
-  Rows origin = {{"trial", "part"}};
-  for (const auto& p : parts)
-    for (const auto& t : p.trials) origin.push_back({t, absolute_dir(p.dir)});
-  write("parts.csv", origin);
+  const std::vector<PartTrial> order = whole_order(parts);
   for (const auto& p : parts) {
-    for (const auto& t : p.trials) {
-      fs::create_directories(o / t);
-      for (const auto& f : kTrialFiles)
-        if (fs::is_regular_file(fs::path(p.dir) / t / f))
-          fs::copy_file(fs::path(p.dir) / t / f, o / t / f, fs::copy_options::overwrite_existing);
-    }
     std::vector<std::string> resolved;
     for (const auto& e : fs::directory_iterator(p.dir)) {
       const std::string f = e.path().filename().string();
@@ -277,6 +328,54 @@ std::vector<std::string> combine_experiments(const std::string& out,
     for (const auto& f : resolved)
       fs::copy_file(fs::path(p.dir) / f, o / f, fs::copy_options::overwrite_existing);
   }
+  // The whole's trials, their metrics.csv copied into OUT: the tables are computed again from
+  // them and from the test episodes, as one run with every trial writes them.
+  std::vector<Trial> trials;
+  Rows origin = {{"trial", "part"}};
+  for (const auto& [i, r] : order) {
+    const ExperimentPart& p = parts[i];
+    const Rows& t = table_of(p, "trials.csv");
+    const std::string path = path_in(p, "trials.csv");
+    Trial trial{.name = t[r].at(column(t, "trial", path)),
+                .arm = t[r].at(column(t, "arm", path)),
+                .run = t[r].at(column(t, "run", path))};
+    if (const std::string& seed = t[r].at(column(t, "seed", path)); !seed.empty())
+      trial.seed = std::stoull(seed);
+    trial.dir = (o / trial.name).string();
+    fs::create_directories(trial.dir);
+    for (const auto& f : kTrialFiles)
+      if (fs::is_regular_file(fs::path(p.dir) / trial.name / f))
+        fs::copy_file(fs::path(p.dir) / trial.name / f, fs::path(trial.dir) / f,
+                      fs::copy_options::overwrite_existing);
+    origin.push_back({trial.name, absolute_dir(p.dir)});
+    trials.push_back(std::move(trial));
+  }
+  std::vector<std::string> written;
+  auto write = [&](const std::string& name, const Rows& rows) {
+    write_table((o / name).string(), rows);
+    written.push_back((o / name).string());
+  };
+  write("eval.csv", rows_in_order(parts, "eval.csv", order));
+  write("summary.csv", rows_in_order(parts, "summary.csv", order));
+  write("parts.csv", origin);
+
+  std::vector<SettingLabel> labels;
+  for (const auto& [map, target] : settings_of(parts[0])) labels.push_back({map, target});
+  const std::vector<SettingResult> results = read_eval_results((o / "eval.csv").string());
+  if (results.size() != labels.size() * trials.size())
+    throw Error(
+        fmt::format("{}: {} results, expected one per setting and trial ({} x {}); "
+                    "a setting with several map kinds cannot be combined",
+                    (o / "eval.csv").string(), results.size(), labels.size(), trials.size()));
+  std::vector<std::vector<SettingResult>> by_setting(labels.size());
+  for (size_t s = 0; s < labels.size(); ++s)
+    by_setting[s].assign(results.begin() + long(s * trials.size()),
+                         results.begin() + long((s + 1) * trials.size()));
+  std::ostream discard(nullptr);  // the tables are the result; the CLI prints their paths
+  write_sweep_report(trials, labels, by_setting, stats_of(parts[0]), out, discard);
+  for (const char* name : {"table.csv", "trials.csv", "arms.csv", "paired.csv", "curves.csv",
+                           "evaluation.csv", "evaluation_paired.csv"})
+    written.push_back((o / name).string());
   return written;
 }
 

@@ -228,15 +228,41 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
     EXPECT_EQ(deterministic_part(dir / "combined" / t / "metrics.csv"),
               deterministic_part(dir / "whole" / t / "metrics.csv"))
         << t;
-  // Arms of different parts are not paired: no part holds both.
-  EXPECT_EQ(advat::read_csv((dir / "combined" / "paired.csv").string()).size(), 1u);
+  // Arms of different parts are paired by seed, as in the whole.
   EXPECT_GT(advat::read_csv((dir / "whole" / "paired.csv").string()).size(), 1u);
+  EXPECT_EQ(deterministic_part(dir / "combined" / "paired.csv"),
+            deterministic_part(dir / "whole" / "paired.csv"));
   EXPECT_GT(fs::file_size(dir / "combined" / "evaluation.png"), 10000u);
+
+  // Figure 4's way: the seeds of every arm trained in output directories of their own, then
+  // combined, give the tables of the run with every seed.
+  ASSERT_EQ(sh(experiment_of(dir / "seed1", " 'seeds=[1]'"), log), 0) << slurp(log);
+  ASSERT_EQ(sh(experiment_of(dir / "seed2", " 'seeds=[2]'"), log), 0) << slurp(log);
+  ASSERT_EQ(sh(combine + (dir / "by_seed").string() + " " + (dir / "seed1").string() + " " +
+                   (dir / "seed2").string(),
+               log),
+            0)
+      << slurp(log);
+  for (const char* f : {"table.csv", "trials.csv", "arms.csv", "paired.csv", "curves.csv",
+                        "evaluation.csv", "evaluation_paired.csv", "summary.csv", "eval.csv"}) {
+    SCOPED_TRACE(f);
+    const Rows whole = deterministic_part(dir / "whole" / f);
+    ASSERT_GT(whole.size(), 1u);
+    EXPECT_EQ(deterministic_part(dir / "by_seed" / f), whole);
+  }
+  EXPECT_EQ(sh(combine + (dir / "seed_twice").string() + " " + (dir / "seed1").string() + " " +
+                   (dir / "a").string(),
+               log),
+            2);
+  EXPECT_NE(slurp(log).find("arm zero_sum has seed 1 in both " + (dir / "seed1").string() +
+                            " and " + (dir / "a").string()),
+            std::string::npos)
+      << slurp(log);
 
   EXPECT_EQ(sh(combine + (dir / "combined").string() + parts, log), 2);
   EXPECT_NE(slurp(log).find("already holds an experiment"), std::string::npos) << slurp(log);
   EXPECT_EQ(sh(combine + (dir / "twice").string() + " " + (dir / "a").string() + parts, log), 2);
-  EXPECT_NE(slurp(log).find("arm zero_sum is in both"), std::string::npos) << slurp(log);
+  EXPECT_NE(slurp(log).find("arm zero_sum has seed 1 in both"), std::string::npos) << slurp(log);
   // A part evaluated with other episode seeds is not a part of the same experiment.
   fs::copy(dir / "b", dir / "b_other", fs::copy_options::recursive);
   auto eval = advat::read_csv((dir / "b_other" / "eval.csv").string());
@@ -251,8 +277,7 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
                    (dir / "b_other").string(),
                log),
             2);
-  EXPECT_NE(slurp(log).find("differ in the evaluation episodes and their seeds"),
-            std::string::npos)
+  EXPECT_NE(slurp(log).find("differ in the evaluation episodes and their seeds"), std::string::npos)
       << slurp(log);
 
   // A part must name the run whose target a setting plays, and names are checked.
