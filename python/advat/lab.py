@@ -1,6 +1,7 @@
-"""The experiment layer from Python: `advat experiment`, `advat exploit`, `advat crossplay`
-and `advat nash` as functions running the same C++ (libadvat_lab) as the program, and
-load_results, the CSV tables of a run or experiment directory as arrays. See docs/python.md."""
+"""The experiment layer from Python: `advat experiment`, `advat exploit`, `advat crossplay`,
+`advat nash`, `advat tune`, `advat population` and `advat combine` as functions running the
+same C++ (libadvat_lab) as the program, and load_results, the CSV tables of a run or
+experiment directory as arrays. See docs/python.md."""
 
 import os
 import shutil
@@ -12,7 +13,8 @@ import numpy as np
 from . import _advat
 from ._advat import Error
 
-__all__ = ["experiment", "exploit", "crossplay", "nash", "load_results", "find_program"]
+__all__ = ["experiment", "exploit", "crossplay", "nash", "tune", "population", "combine",
+           "load_results", "find_program"]
 
 
 def _writer(quiet):
@@ -127,9 +129,7 @@ def experiment(config, out="runs/experiment", jobs=1, workers=None, budget=None,
     out = os.fspath(out)
     shard_text = "" if shard is None else str(shard)
     jobs = _count(1 if jobs is None else jobs, "jobs", 1)
-    minutes = 0.0 if time_limit is None else float(time_limit)
-    if time_limit is not None and not minutes > 0:
-        raise ValueError(f"time_limit must be a positive number of minutes, not {time_limit}")
+    minutes = _minutes(time_limit)
     exe = find_program(program)
     tables = _advat._experiment(
         os.fspath(config), _words(overrides, "overrides"), out, jobs,
@@ -163,9 +163,7 @@ def exploit(config, out="runs/exploit", jobs=1, workers=None, budget=None, overr
     """
     out = os.fspath(out)
     jobs = _count(1 if jobs is None else jobs, "jobs", 1)
-    minutes = 0.0 if time_limit is None else float(time_limit)
-    if time_limit is not None and not minutes > 0:
-        raise ValueError(f"time_limit must be a positive number of minutes, not {time_limit}")
+    minutes = _minutes(time_limit)
     exe = find_program(program)
     _advat._exploit(
         os.fspath(config), _words(overrides, "overrides"), out, bool(target), jobs,
@@ -174,18 +172,97 @@ def exploit(config, out="runs/exploit", jobs=1, workers=None, budget=None, overr
     return out
 
 
-def _draw_plots(d, quiet):
-    """As the program's draw_sweep_plots: the plots fail softly (the tables are written)."""
-    png = os.path.join(d, "learning_curves.png")
-    notebook = os.path.join(d, "experiment.ipynb")
+def _minutes(time_limit):
+    minutes = 0.0 if time_limit is None else float(time_limit)
+    if time_limit is not None and not minutes > 0:
+        raise ValueError(f"time_limit must be a positive number of minutes, not {time_limit}")
+    return minutes
+
+
+def tune(config, out="runs/tune", jobs=1, workers=None, budget=None, overrides=(),
+         program=None, plugins=(), time_limit=None, quiet=False):
+    """Runs a tune config as `advat tune CONFIG [OVERRIDES] --out OUT --jobs JOBS --workers W
+    --budget B` does and returns the output directory OUT, which then holds trials.csv (one
+    row per point: its field values, objective and interval) and points/ (each point a small
+    sweep). As for experiment(), each training is a child process `advat train ...` of the
+    advat program that find_program(program) picks, `jobs` trials of a point at once;
+    workers/budget: None keeps the config's own; time_limit=MIN is --time-limit. Resumable:
+    call it again with the same arguments. Progress on sys.stdout (quiet=True: not); the GIL
+    is released while it runs. Raises advat.Error with the program's one-line message, and
+    advat.TrainingStopped after Ctrl-C / SIGTERM / the time limit stopped it cleanly."""
+    out = os.fspath(out)
+    jobs = _count(1 if jobs is None else jobs, "jobs", 1)
+    minutes = _minutes(time_limit)
+    exe = find_program(program)
+    _advat._tune(os.fspath(config), _words(overrides, "overrides"), out, jobs,
+                 _count(workers, "workers", 1), _count(budget, "budget", 1), exe,
+                 _words(plugins, "plugins"), minutes, _isatty(), _writer(quiet))
+    return out
+
+
+def population(run, out=None, scenario=None, overrides=(), episodes=20, jobs=1, every=1, seed=1,
+               z=2.0, plots=True, quiet=False):
+    """One training run's snapshots against each other, as `advat population RUN [OVERRIDES]
+    --out OUT --scenario S --episodes N --jobs J --every M --seed S --z Z` does; returns the
+    output directory (default RUN/population), which then holds payoff.csv, crossplay.csv,
+    nash_over_time.csv, cycling.csv and, with plots=True and matplotlib/nbformat installed,
+    population.png and population.ipynb. Resumable cell by cell. In this process, with the
+    GIL released; progress on sys.stdout (quiet=True: not). Raises advat.Error like the
+    program."""
+    for name, value, minimum in (("episodes", episodes, 2), ("jobs", jobs, 1),
+                                 ("every", every, 1), ("seed", seed, 0)):
+        _count(value, name, minimum)
+    if not float(z) > 0:
+        raise ValueError(f"z must be a positive number, not {z}")
+    run = os.fspath(run)
+
+    def draw(d, png, notebook, what):
+        _export_plots(d, png, notebook, what, quiet)
+
+    written = _advat._population(run, "" if out is None else os.fspath(out),
+                                 "" if scenario is None else os.fspath(scenario),
+                                 _words(overrides, "overrides"), episodes, jobs, every, seed,
+                                 float(z), draw if plots else None, _writer(quiet))
+    return written or (os.path.join(run, "population") if out is None else os.fspath(out))
+
+
+def combine(out, parts, plots=True, quiet=False):
+    """Puts the parts of one experiment together as `advat combine OUT PART...` does (each
+    part an experiment directory of `advat experiment ... --only RUN` or of its own seeds) and
+    returns OUT, which then holds the tables of the whole, parts.csv and, with plots=True,
+    learning_curves.png, evaluation.png and experiment.ipynb. Prints the files written on
+    sys.stdout (quiet=True: not). Raises advat.Error with the program's one-line message
+    (parts that are not of one experiment, an arm's seed in two parts, an OUT already
+    used)."""
+    out = os.fspath(out)
+    written = _advat._combine(out, _words(parts, "parts"))
+    if plots:
+        _draw_plots(out, quiet)
+    if not quiet:
+        for f in written + [os.path.join(out, n) for n in
+                            ("learning_curves.png", "evaluation.png", "experiment.ipynb")]:
+            if os.path.exists(f):
+                print(f)
+    return out
+
+
+def _export_plots(d, png, notebook, what, quiet):
+    """As the program's draw_exported_plots: the plots fail softly (the tables are
+    written)."""
     try:
         from .results import export
 
         export.export(d, png, notebook)
     except Exception as e:  # noqa: BLE001 - a missing plotting library must not fail the run
         if not quiet:
-            print(f"learning curves not drawn ({e}) (the tables are written); retry with: "
+            print(f"{what} not drawn ({e}) (the tables are written); retry with: "
                   f"advat export {d} --png {png} --notebook {notebook}")
+
+
+def _draw_plots(d, quiet):
+    """As the program's draw_sweep_plots."""
+    _export_plots(d, os.path.join(d, "learning_curves.png"),
+                  os.path.join(d, "experiment.ipynb"), "learning curves", quiet)
 
 
 def crossplay(config, out="runs/crossplay", jobs=1, overrides=(), quiet=False):

@@ -1,7 +1,8 @@
 // The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat exploit`,
-// `advat crossplay` and `advat nash` as functions. advat/__init__.py wraps them (program
-// lookup, plots, results as dicts). Each call runs with the GIL released; its progress goes to a
-// Python callable, one line at a time, with the GIL taken only for that line.
+// `advat crossplay`, `advat nash`, `advat tune`, `advat population` and `advat combine` as
+// functions. advat/lab.py wraps them (program lookup, plots, results as dicts). Each call runs
+// with the GIL released; its progress goes to a Python callable, one line at a time, with the
+// GIL taken only for that line.
 #include "lab.h"
 
 #include <pybind11/functional.h>
@@ -18,11 +19,14 @@
 #include <vector>
 
 #include "advat/error.h"
+#include "advat/lab/combine.h"
 #include "advat/lab/crossplay.h"
 #include "advat/lab/experiment.h"
 #include "advat/lab/exploit.h"
 #include "advat/lab/mpi.h"
 #include "advat/lab/nash_report.h"
+#include "advat/lab/population_report.h"
+#include "advat/lab/tune_search.h"
 #include "advat/learner.h"
 #include "advat/plugin.h"
 
@@ -186,6 +190,50 @@ void exploit(const std::string& config, const std::vector<std::string>& override
                        [&](std::ostream& log) { lab::run_exploit(o, log); });
 }
 
+// `advat tune`: every point a small sweep trained by child `advat train` processes.
+void tune(const std::string& config, const std::vector<std::string>& overrides,
+          const std::string& out, int jobs, int workers, int64_t budget, const std::string& program,
+          const std::vector<std::string>& plugins, double time_limit_minutes, bool tty,
+          py::object write) {
+  lab::TuneSearchOptions o{
+      config, overrides, out,
+      pool_options(jobs, workers, budget, program, plugins, time_limit_minutes, tty)};
+  run_training_command(plugins, time_limit_minutes, std::move(write),
+                       [&](std::ostream& log) { lab::run_tune(o, log); });
+}
+
+// `advat population`; `draw(dir, png, notebook, what)` (or None) draws the plots in Python,
+// with the GIL taken for it, before the closing lines that say whether they were drawn.
+std::string population(const std::string& run_dir, const std::string& out,
+                       const std::string& scenario, const std::vector<std::string>& overrides,
+                       int episodes, int jobs, int every, uint64_t seed, double z, py::object draw,
+                       py::object write) {
+  lab::PopulationOptions o;
+  o.run_dir = run_dir, o.out = out, o.scenario = scenario, o.overrides = overrides;
+  o.episodes = episodes, o.jobs = jobs, o.every = every, o.seed = seed, o.z = z;
+  std::string written;
+  o.draw_plots = [&](const std::string& dir, const std::string& png, const std::string& notebook,
+                     const std::string& what) {
+    written = dir;
+    py::gil_scoped_acquire gil;
+    if (!draw.is_none()) draw(dir, png, notebook, what);
+  };
+  PythonLineBuf buf(std::move(write));
+  py::gil_scoped_release release;
+  user_errors([&] {
+    std::ostream log(&buf);
+    lab::run_population(o, log);
+    log.flush();
+    return 0;
+  });
+  return written;
+}
+
+std::vector<std::string> combine(const std::string& out, const std::vector<std::string>& parts) {
+  py::gil_scoped_release release;
+  return user_errors([&] { return lab::combine_experiments(out, parts); });
+}
+
 void crossplay(const std::string& config, const std::vector<std::string>& overrides,
                const std::string& out, int jobs, py::object write) {
   lab::CrossplayOptions o;
@@ -237,6 +285,13 @@ void bind_lab(py::module_& m) {
         py::arg("write"));
   m.def("_crossplay", &crossplay, py::arg("config"), py::arg("overrides"), py::arg("out"),
         py::arg("jobs"), py::arg("write"));
+  m.def("_tune", &tune, py::arg("config"), py::arg("overrides"), py::arg("out"), py::arg("jobs"),
+        py::arg("workers"), py::arg("budget"), py::arg("program"), py::arg("plugins"),
+        py::arg("time_limit_minutes"), py::arg("tty"), py::arg("write"));
+  m.def("_population", &population, py::arg("run_dir"), py::arg("out"), py::arg("scenario"),
+        py::arg("overrides"), py::arg("episodes"), py::arg("jobs"), py::arg("every"),
+        py::arg("seed"), py::arg("z"), py::arg("draw"), py::arg("write"));
+  m.def("_combine", &combine, py::arg("out"), py::arg("parts"));
   m.def("_nash", &nash, py::arg("payoff"), py::arg("out"), py::arg("metric"), py::arg("game"),
         py::arg("target_metric"), py::arg("where"), py::arg("bootstrap"), py::arg("episodes_csv"),
         py::arg("seed"), py::arg("write"));

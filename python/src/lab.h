@@ -5,7 +5,8 @@
 
 namespace advat::python {
 
-// _experiment, _crossplay, _nash and the exception TrainingStopped (a subclass of Error).
+// _experiment, _exploit, _crossplay, _nash, _tune, _population, _combine and the exception
+// TrainingStopped (a subclass of Error).
 void bind_lab(pybind11::module_& m);
 
 }  // namespace advat::python

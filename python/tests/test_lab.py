@@ -1,8 +1,11 @@
-"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, load_results)
-against the program: the same config through the API and through `advat ...` gives the same tables,
-errors are the program's one-line messages, and the C++ runs without the GIL."""
+"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, tune,
+population, combine, load_results) against the program: the same config through the API and
+through `advat ...` gives the same tables, errors are the program's one-line messages, the C++
+runs without the GIL and prints nothing on file descriptor 1 itself."""
 
+import contextlib
 import csv
+import io
 import os
 import signal
 import subprocess
@@ -462,3 +465,103 @@ def test_bad_exploit_config_is_the_programs_error(tmp_path, advat_bin):
     assert not (tmp_path / "out").exists() and not (tmp_path / "out_cli").exists()
     with pytest.raises(ValueError, match="jobs"):
         advat.exploit(EXPLOIT, tmp_path / "out", jobs=0)
+
+
+def test_nothing_reaches_file_descriptor_1_unless_asked(experiments, capfd):
+    # The evaluation's "evaluated i/n" lines go through the caller's stream like the rest:
+    # quiet, nothing reaches fd 1; else they reach sys.stdout, and still not fd 1 itself.
+    capfd.readouterr()
+    advat.experiment(experiments.config, experiments.api, jobs=2, plots=False, quiet=True,
+                     **ARGS)
+    assert capfd.readouterr().out == ""
+    mine = io.StringIO()
+    with contextlib.redirect_stdout(mine):
+        advat.experiment(experiments.config, experiments.api, jobs=2, plots=False, **ARGS)
+    assert capfd.readouterr().out == ""
+    assert "evaluated 1/8: " in mine.getvalue(), mine.getvalue()
+    assert "results: " + str(experiments.api / "table.csv") in mine.getvalue()
+
+
+# tests/e2e/tiny_tune.yaml, smaller: 2 points of 20 updates.
+TUNE_ARGS = dict(workers=1, budget=20,
+                 overrides=["points=2", "run.overrides=[validation.episodes=2, validation.every=10]"])
+
+
+def test_tune_gives_the_programs_table(tmp_path, advat_bin, capfd):
+    config = ROOT / "tests" / "e2e" / "tiny_tune.yaml"
+    out = advat.tune(config, tmp_path / "api", quiet=True, **TUNE_ARGS)
+    assert out == str(tmp_path / "api")
+    assert capfd.readouterr().out == ""
+    cli(advat_bin, "tune", config, *TUNE_ARGS["overrides"], "--out", tmp_path / "cli",
+        "--workers", 1, "--budget", 20)
+    a = deterministic_part(tmp_path / "api" / "trials.csv")
+    assert len(a) == 1 + 2
+    seconds = a[0].index("seconds") if "seconds" in a[0] else None
+    b = deterministic_part(tmp_path / "cli" / "trials.csv")
+    if seconds is not None:
+        a = [r[:seconds] + r[seconds + 1:] for r in a]
+        b = [r[:seconds] + r[seconds + 1:] for r in b]
+    assert a == b
+    # Resumed: every point read back, the same table; its progress on sys.stdout.
+    advat.tune(config, tmp_path / "api", **TUNE_ARGS)
+    assert "NLopt ended" in capfd.readouterr().out
+    bad = tmp_path / "t.yaml"
+    bad.write_text(config.read_text().replace("points: 3", "point: 3"))
+    with pytest.raises(advat.Error) as e:
+        advat.tune(bad, tmp_path / "bad")
+    r = cli(advat_bin, "tune", bad, "--out", tmp_path / "bad_cli", check=False)
+    assert r.returncode == 2 and error_line(r.stderr) == str(e.value)
+    assert "unknown key 'point' in tune config (did you mean 'points'?)" in str(e.value)
+    with pytest.raises(ValueError, match="jobs"):
+        advat.tune(config, tmp_path / "x", jobs=0)
+
+
+def test_population_gives_the_programs_tables(tmp_path, advat_bin, capfd):
+    run = tmp_path / "run"
+    cli(advat_bin, "train", "configs/quick_2d.yaml", "--budget", 6, "--workers", 1,
+        "learner.snapshot_every=2", "validation.episodes=1", "validation.every=3",
+        "episode.max_steps=30", "--out", run)
+    out = advat.population(run, tmp_path / "api", episodes=2, jobs=2, plots=False, quiet=True)
+    assert out == str(tmp_path / "api")
+    assert capfd.readouterr().out == ""
+    cli(advat_bin, "population", run, "--episodes", 2, "--out", tmp_path / "cli")
+    for name in ["payoff.csv", "crossplay.csv", "nash_over_time.csv", "cycling.csv"]:
+        a = (tmp_path / "api" / name).read_bytes()
+        assert a.count(b"\n") > 1, name
+        assert a == (tmp_path / "cli" / name).read_bytes(), name
+    # The default output directory, and the program's errors.
+    assert advat.population(run, episodes=2, plots=False, quiet=True) == str(run / "population")
+    with pytest.raises(advat.Error) as e:
+        advat.population(tmp_path / "nothing", quiet=True)
+    r = cli(advat_bin, "population", tmp_path / "nothing", check=False)
+    assert r.returncode == 2 and error_line(r.stderr) == str(e.value)
+    with pytest.raises(ValueError, match="episodes"):
+        advat.population(run, episodes=1)
+
+
+def test_combine_gives_the_programs_tables(experiments, tmp_path, advat_bin, capfd):
+    # The tiny experiment's seeds as two parts of their own, combined by the API and by the
+    # program: the tables of the run with both seeds.
+    parts = []
+    for seed in (1, 2):
+        parts.append(advat.experiment(experiments.config, tmp_path / f"seed{seed}", jobs=2,
+                                      overrides=[f"seeds=[{seed}]"], plots=False, quiet=True,
+                                      **ARGS))
+    capfd.readouterr()
+    out = advat.combine(tmp_path / "api", parts, plots=False, quiet=True)
+    assert out == str(tmp_path / "api")
+    assert capfd.readouterr().out == ""
+    r = cli(advat_bin, "combine", tmp_path / "cli", *parts)
+    assert str(tmp_path / "cli" / "arms.csv") in r.stdout
+    for name in ["trials.csv", "arms.csv", "paired.csv", "curves.csv", "evaluation.csv",
+                 "evaluation_paired.csv", "table.csv", "summary.csv", "eval.csv"]:
+        whole = deterministic_part(experiments.cli / name)
+        # Arms with seeds are compared over seeds: evaluation_paired.csv has its header only.
+        assert len(whole) > 1 or name == "evaluation_paired.csv", name
+        assert deterministic_part(tmp_path / "api" / name) == whole, name
+        assert deterministic_part(tmp_path / "cli" / name) == whole, name
+    with pytest.raises(advat.Error) as e:
+        advat.combine(tmp_path / "twice", [parts[0], parts[0]], quiet=True)
+    r = cli(advat_bin, "combine", tmp_path / "twice_cli", parts[0], parts[0], check=False)
+    assert r.returncode == 2 and error_line(r.stderr) == str(e.value)
+    assert str(e.value).startswith("arm zero_sum has seed 1 in both"), str(e.value)
