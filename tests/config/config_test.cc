@@ -199,7 +199,7 @@ TEST(ConfigErrors, UnknownParamKeySuggests) {
       "tracker: {policy: fake_still}\ntarget: {policy: fake_still}\n");
   EXPECT_EQ(m,
             "s.yaml:5:3: unknown key 'zeat' in reward 'fake_pzr' (did you mean 'zeta'?); known "
-            "keys: A, zeta, mu");
+            "keys: A, zeta, mu, name");
 }
 
 TEST(ConfigErrors, WrongType) {

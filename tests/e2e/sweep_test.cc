@@ -247,7 +247,8 @@ TEST(Sweep, PartsRunWithOnlyCombineIntoTheTablesOfTheWhole) {
                         "evaluation.csv", "evaluation_paired.csv", "summary.csv", "eval.csv"}) {
     SCOPED_TRACE(f);
     const Rows whole = deterministic_part(dir / "whole" / f);
-    ASSERT_GT(whole.size(), 1u);
+    // Arms with seeds are compared over seeds: evaluation_paired.csv has its header only.
+    if (std::string(f) != "evaluation_paired.csv") ASSERT_GT(whole.size(), 1u);
     EXPECT_EQ(deterministic_part(dir / "by_seed" / f), whole);
   }
   EXPECT_EQ(sh(combine + (dir / "seed_twice").string() + " " + (dir / "seed1").string() + " " +

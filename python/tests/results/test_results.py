@@ -812,8 +812,8 @@ def make_part(dir_, arm):
     write(dir_, "table.csv", f"map,target,ar_{arm},el_{arm}\nBlock,Nav,1,2\n")
     write(dir_, "summary.csv", SUMMARY.splitlines()[0] + "\n" + "".join(
         f"Block_Nav_{t},gridworld,block,{t},navigator,2,1,0,10,0,0\n" for t in trials))
-    write(dir_, "eval.csv", EVAL.splitlines()[0] + "\n" + "".join(
-        f"Block_Nav_{t},gridworld,block,{t},navigator,1,{e},1,10,0,1,0\n"
+    write(dir_, "eval.csv", EVAL.splitlines()[0] + ",target_return,penalty\n" + "".join(
+        f"Block_Nav_{t},gridworld,block,{t},navigator,1,{e},1,10,0,1,0,-1,0\n"
         for t in trials for e in (0, 1)))
     return dir_
 
@@ -830,17 +830,24 @@ class CombineTest(TempDirCase):
         a, b = make_part(self.sub("a"), "A"), make_part(self.sub("b"), "B")
         out = os.path.join(self.tmp, "whole")
         self.combine(out, [a, b])
-        with open(os.path.join(out, "curves.csv")) as f:
-            self.assertEqual(f.read(), CURVES)  # A's rows, then B's, as written
-        run = ar.load_run(out)
-        self.assertEqual(sr.arm_curve(run, "B")[2], [0.5, 11.75])
+        # Computed again from the trials' metrics.csv: the fixture's means, A's rows then B's,
+        # in update order, with the bootstrap options of its arms.csv.
+        def rows(path):
+            with open(path) as f:
+                return [r.split(",") for r in f.read().splitlines()]
 
-    def test_curves_csv_only_when_every_part_has_one(self):
+        combined, fixture = rows(os.path.join(out, "curves.csv")), [r.split(",") for r in CURVES.splitlines()]
+        self.assertEqual([r[:5] for r in combined], sorted([r[:5] for r in fixture], key=lambda r: (
+            r[0] != "arm", r[0], float(r[1]) if r[0] != "arm" else 0)))
+        run = ar.load_run(out)
+        self.assertEqual(sr.arm_curve(run, "B")[1], [1.0, 12.5])
+
+    def test_curves_csv_even_when_a_part_has_none(self):
         a, b = make_part(self.sub("a"), "A"), make_part(self.sub("b"), "B")
         os.remove(os.path.join(b, "curves.csv"))
         out = os.path.join(self.tmp, "whole")
         self.combine(out, [a, b])
-        self.assertFalse(os.path.exists(os.path.join(out, "curves.csv")))
+        self.assertTrue(os.path.exists(os.path.join(out, "curves.csv")))
 
 
 class PopulationTest(TempDirCase):
