@@ -16,6 +16,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   # bug 105329, fixed in GCC 13).
   add_compile_options(-Wno-restrict)
 endif()
+# Sanitizer builds (cmake/sanitize.cmake): -DADVAT_SANITIZE=address,undefined or =thread.
+include(cmake/sanitize.cmake)
 # The instruction-set level (cmake/isa.cmake): the best one the compiler and this machine's
 # CPU share (x86-64-v4 with AVX-512, else x86-64-v3 with AVX2 + FMA), or the one pinned with
 # -DADVAT_ISA=x86-64-v3. Results are bit-identical for the same build, level and seed.
