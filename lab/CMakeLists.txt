@@ -6,6 +6,7 @@ add_library(advat_lab SHARED
   src/stats.cc
   src/trials.cc
   src/runner.cc
+  src/claim.cc
   src/report.cc
   src/experiment.cc
   src/paired.cc
@@ -46,6 +47,7 @@ if(ADVAT_BUILD_TESTS)
 endif()
 advat_test(lab_test SOURCES stats_test.cc tune_test.cc trials_test.cc report_test.cc
                             combine_test.cc experiment_test.cc population_test.cc
+                            claim_test.cc
            LIBS advat_lab)
 advat_test(nash_test SOURCES nash_test.cc LIBS advat_lab_testing)
 advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)

@@ -19,6 +19,7 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/claim.h"
 #include "advat/lab/stats.h"
 #include "advat/metrics.h"
 #include "advat/parallel.h"
@@ -264,6 +265,11 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
              spec.trackers.size(), spec.targets.size(), spec.settings.size(), cells.size(),
              episodes, done, jobs);
   log.flush();
+  // This process owns every cell it will play: a second crossplay into `out` refuses, naming
+  // it, before anything is played twice.
+  std::vector<DirectoryClaim> claims;
+  for (const auto& c : cells)
+    if (!fs::exists(cell_done_path(c))) claims.push_back(claim_directory(c.dir));
   play_cells(cells, labels, episodes, seed, jobs, log);
 
   // Gather the cells in config order.

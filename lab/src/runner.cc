@@ -5,7 +5,7 @@
 #include <fmt/ostream.h>
 #include <fmt/ranges.h>
 #include <signal.h>
-#include <spawn.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -19,6 +19,7 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/claim.h"
 #include "advat/learner.h"
 
 extern char** environ;
@@ -110,18 +111,45 @@ int ChildProcessRunner::start(const Trial& t, std::optional<double> minutes_left
     std::fprintf(f, "$ %s\n", fmt::format("{}", fmt::join(args, " ")).c_str());
     std::fclose(f);
   }
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
   std::vector<char*> argv;
   for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
   argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, o.program.c_str(), &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw Error(fmt::format("cannot start a training process: {}", std::strerror(rc)));
+  // The trial's lock (run_trials claimed it) goes to the child, which works in the trial as
+  // its owner: the lock stays held until both are gone.
+  const int claim_fd = held_claim_fd(t.dir);
+  std::vector<std::string> env_text;
+  for (char** e = environ; *e; ++e)
+    if (std::strncmp(*e, kInheritedClaimVariable, std::strlen(kInheritedClaimVariable)) != 0 ||
+        (*e)[std::strlen(kInheritedClaimVariable)] != '=')
+      env_text.push_back(*e);
+  if (claim_fd >= 0) env_text.push_back(fmt::format("{}={}", kInheritedClaimVariable, claim_fd));
+  std::vector<char*> envp;
+  for (auto& s : env_text) envp.push_back(s.data());
+  envp.push_back(nullptr);
+  const std::string exec_failed = fmt::format("advat: cannot start {}\n", o.program);
+  const pid_t parent = ::getpid();
+  // fork + exec rather than posix_spawn, for the death signal: between the two only
+  // async-signal-safe calls (this process may have threads), everything else is ready above.
+  const pid_t pid = ::fork();
+  if (pid < 0)
+    throw Error(fmt::format("cannot start a training process: {}", std::strerror(errno)));
+  if (pid == 0) {
+    // Killed with its parent, however the parent ends (kill -9 too), rather than an orphan
+    // that keeps writing the trial. The signal comes when the forking *thread* ends:
+    // run_trials waits for its children on this thread. getppid() closes the race of a
+    // parent that died before prctl.
+    if (::prctl(PR_SET_PDEATHSIG, SIGKILL) != 0 || ::getppid() != parent) ::_exit(127);
+    const int in = ::open("/dev/null", O_RDONLY);
+    const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if (in < 0 || out < 0 || ::dup2(in, 0) < 0 || ::dup2(out, 1) < 0 || ::dup2(out, 2) < 0)
+      ::_exit(127);
+    if (in > 2) ::close(in);
+    if (out > 2) ::close(out);
+    if (claim_fd >= 0) ::fcntl(claim_fd, F_SETFD, 0);  // inherited across exec
+    ::execve(o.program.c_str(), argv.data(), envp.data());
+    [[maybe_unused]] const ssize_t n = ::write(2, exec_failed.data(), exec_failed.size());
+    ::_exit(127);
+  }
   return int(pid);
 }
 
@@ -209,6 +237,11 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
   const int jobs = std::max(1, o.jobs);
   Progress progress(trials.size(), trials.size() - todo.size(), jobs, o.tty, log);
   if (todo.empty()) return result;
+  // This process owns every trial it will train from now on: another sweep (or `advat train`)
+  // on one of them refuses before anything starts (shares of a sweep own disjoint trials).
+  std::vector<DirectoryClaim> claims;
+  claims.reserve(todo.size());
+  for (const Trial* t : todo) claims.push_back(claim_directory(t->dir));
   if (jobs > 1 && o.workers == 0)
     fmt::print(log,
                "note: --jobs {} without --workers: every trial runs its config's learner.workers "

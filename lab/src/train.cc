@@ -9,6 +9,7 @@
 #include "advat/csv.h"
 #include "advat/error.h"
 #include "advat/evaluate.h"
+#include "advat/lab/claim.h"
 #include "advat/learner.h"
 #include "advat/plugin.h"
 #include "advat/registry.h"
@@ -65,7 +66,11 @@ void warn_if_built_differently(const std::string& out, const YAML::Node& resolve
 
 }  // namespace
 
-TrainRun train_only(TrainOptions o, std::ostream& log, std::ostream& warnings) {
+namespace {
+
+// train_only, leaving the run directory's claim in `claim` for the caller.
+TrainRun train_claimed(TrainOptions o, std::ostream& log, std::ostream& warnings,
+                       DirectoryClaim& claim) {
   if (!o.resume.empty()) load_command(o);
   if (o.config.empty() || o.more_configs)
     throw Error("advat train takes exactly one training config (then key.path=value overrides)");
@@ -75,6 +80,9 @@ TrainRun train_only(TrainOptions o, std::ostream& log, std::ostream& warnings) {
   TrainRun run = load_train_config(o.config, o.overrides);
   run.out_dir = o.out;
   run.resume = !o.resume.empty();
+  // One process trains a run directory at a time (a second `advat train` or a sweep's trial
+  // refuses, naming the owner); train() holds the same claim through the test episodes.
+  claim = claim_directory(o.out);
   if (!run.resume && fs::exists(fs::path(o.out) / "last.ckpt")) {
     if (!o.overwrite)
       throw Error(
@@ -102,8 +110,16 @@ TrainRun train_only(TrainOptions o, std::ostream& log, std::ostream& warnings) {
   return run;
 }
 
+}  // namespace
+
+TrainRun train_only(TrainOptions o, std::ostream& log, std::ostream& warnings) {
+  DirectoryClaim claim;
+  return train_claimed(std::move(o), log, warnings, claim);
+}
+
 void train(const TrainOptions& o, std::ostream& log, std::ostream& warnings) {
-  TrainRun run = train_only(o, log, warnings);
+  DirectoryClaim claim;  // held through the test episodes too
+  TrainRun run = train_claimed(o, log, warnings, claim);
   const std::string best = (fs::path(run.out_dir) / "best.ckpt").string();
   const std::string out = run.out_dir;
   if (!run.test.empty()) {

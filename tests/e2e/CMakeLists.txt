@@ -48,3 +48,11 @@ if(TARGET render_cli_test)
   add_dependencies(render_cli_test advat)
   target_compile_definitions(render_cli_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()
+
+# Owner locks of run directories, sweep trials and crossplay cells, and a killed sweep's
+# trainings dying with it.
+advat_test(ownership_test SOURCES ownership_test.cc)
+if(TARGET ownership_test)
+  add_dependencies(ownership_test advat)
+  target_compile_definitions(ownership_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()
