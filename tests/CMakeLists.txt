@@ -24,3 +24,13 @@ add_test(NAME layering_catches_violations
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.sh violations)
 add_test(NAME layering_fails_on_errors
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering_selftest.sh errors)
+
+# The random-kill harness, short form (docs/testing.md has the long one): SIGKILLs of train,
+# experiment, crossplay and exploit at seeded moments, reruns, outputs against one sitting.
+if(TARGET advat)
+  add_test(NAME kill_harness
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/kill_harness.py
+                   --advat $<TARGET_FILE:advat> --kills 2 --seed 1
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(kill_harness PROPERTIES LABELS kill TIMEOUT 900)
+endif()
