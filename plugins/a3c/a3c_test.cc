@@ -200,6 +200,24 @@ TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
   fs::remove_all(dir);
 }
 
+// Several Hogwild workers on one set of shared weights: the run reaches its update count, its
+// validations and checkpoints are whole, and the weights learned stay finite. (The TSan
+// build runs this with the shared Adam step suppressed, .ci/tsan.supp: everything else the
+// workers share must be synchronised.)
+TEST(A3cTraining, SeveralWorkersShareTheWeightsAndFinishTheRun) {
+  auto dir = temp_dir("hogwild");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 60);
+  train_into(cfg, dir / "a", false, {"learner.workers=3"});
+  const auto rows = metrics_without_time(dir / "a");
+  ASSERT_EQ(rows.size(), 4u);  // header + validations at updates 20, 40, 60
+  EXPECT_EQ(rows[3][0], "60");
+  Checkpoint last = load_checkpoint((dir / "a" / "last.ckpt").string());
+  EXPECT_EQ(last.global_updates, 60);
+  ASSERT_NE(last.find("tracker"), nullptr);
+  for (float w : last.find("tracker")->params) ASSERT_TRUE(std::isfinite(w));
+  fs::remove_all(dir);
+}
+
 // The value of column `name` in every data row of metrics.csv; a file without data rows is a
 // failure, so that the loops over the values below cannot pass on nothing.
 std::vector<double> metrics_column(const fs::path& dir, const std::string& name) {
