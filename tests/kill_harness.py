@@ -22,6 +22,7 @@ Usage: tests/kill_harness.py --advat build/advat [--kills N] [--seed S] [--only 
 
 import argparse
 import csv
+import fcntl
 import io
 import os
 import random
@@ -79,6 +80,25 @@ def files_under(d):
     return out
 
 
+def locks_free(d, seconds=10):
+    """Every owner.lock under d is free within `seconds`: no process of the killed one (a
+    sweep's child training) outlived it."""
+    for rel, p in files_under(d).items():
+        if os.path.basename(rel) != "owner.lock":
+            continue
+        with open(p) as f:
+            deadline = time.monotonic() + seconds
+            while True:
+                try:
+                    fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                    fcntl.flock(f, fcntl.LOCK_UN)
+                    break
+                except BlockingIOError:
+                    if time.monotonic() > deadline:
+                        raise Failure(f"{p} is still held {seconds} s after the kill")
+                    time.sleep(0.05)
+
+
 def check_whole(d):
     """No CSV half-written: whole lines, each with the header's field count."""
     for rel, p in files_under(d).items():
@@ -123,7 +143,7 @@ def killed_runs(job, out, kills, rng, log):
             p.send_signal(signal.SIGKILL)  # the process only: its children die with it
             p.wait()
             landed += 1
-            time.sleep(0.3)  # its children, killed with it, are gone
+            locks_free(out)  # its children, killed with it, are gone
             check_whole(out)
             snapshots.append({rel: open(p_, "rb").read() for rel, p_ in files_under(out).items()})
             continue

@@ -203,7 +203,7 @@ TEST(A3cTraining, OneWorkerSameSeedGivesIdenticalMetrics) {
 // Several Hogwild workers on one set of shared weights: the run reaches its update count, its
 // validations and checkpoints are whole, and the weights learned stay finite. (The TSan
 // build runs this with the shared Adam step suppressed, .ci/tsan.supp: everything else the
-// workers share must be synchronised.)
+// workers share must be synchronised; CI does not run it there yet, too slow at this size.)
 TEST(A3cTraining, SeveralWorkersShareTheWeightsAndFinishTheRun) {
   auto dir = temp_dir("hogwild");
   const std::string cfg = write_config(dir, "{policy: a3c}", 60);
