@@ -223,6 +223,23 @@ TEST(A3cTraining, WarmStartBeginsFromTheCheckpointsWeights) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("holds no target"), std::string::npos) << e.what();
   }
+}
+
+// Several Hogwild workers on one set of shared weights: the run reaches its update count, its
+// validations and checkpoints are whole, and the weights learned stay finite. (The TSan
+// build runs this with the shared Adam step suppressed, .ci/tsan.supp: everything else the
+// workers share must be synchronised; CI does not run it there yet, too slow at this size.)
+TEST(A3cTraining, SeveralWorkersShareTheWeightsAndFinishTheRun) {
+  auto dir = temp_dir("hogwild");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 60);
+  train_into(cfg, dir / "a", false, {"learner.workers=3"});
+  const auto rows = metrics_without_time(dir / "a");
+  ASSERT_EQ(rows.size(), 4u);  // header + validations at updates 20, 40, 60
+  EXPECT_EQ(rows[3][0], "60");
+  Checkpoint last = load_checkpoint((dir / "a" / "last.ckpt").string());
+  EXPECT_EQ(last.global_updates, 60);
+  ASSERT_NE(last.find("tracker"), nullptr);
+  for (float w : last.find("tracker")->params) ASSERT_TRUE(std::isfinite(w));
   fs::remove_all(dir);
 }
 

@@ -70,3 +70,11 @@ if(TARGET config_refusals_test)
   add_dependencies(config_refusals_test advat)
   target_compile_definitions(config_refusals_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
 endif()
+
+# Owner locks of run directories, sweep trials and crossplay cells, and a killed sweep's
+# trainings dying with it.
+advat_test(ownership_test SOURCES ownership_test.cc)
+if(TARGET ownership_test)
+  add_dependencies(ownership_test advat)
+  target_compile_definitions(ownership_test PRIVATE ADVAT_BIN="$<TARGET_FILE:advat>")
+endif()
