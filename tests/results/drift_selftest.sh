@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # check_results.py shown to fail: on a copy of docs/results.md and docs/data, a number of the
-# figure 4 table changed, a paired cell unbolded, a table's marker removed, an episode's AR and a
-# part's mean changed must each be reported with the place named.
+# figure 4 table changed, a paired cell unbolded, a table's marker removed, and an episode's
+# AR changed (combine and paired remake every table from the episodes) must each be reported
+# with the place named.
 set -euo pipefail
 advat=$1 root=$2 python=$3
 tmp=$(mktemp -d) && trap 'rm -rf "$tmp"' EXIT
@@ -23,6 +24,5 @@ expect_failure bold "Urban/Ram AD-VAT - Ram says '+28 [+6, +52]', the data gives
 fresh; sed -i '0,/^<!-- data: none/{/^<!-- data: none/d}' "$tmp/copy/docs/results.md"
 expect_failure marker "table without a '<!-- data: ... -->' marker above it" --text-only
 fresh; sed -i '2s/,1,0,419\./,1,0,519./' "$tmp/copy/docs/data/figure4_150k/scripted/eval.csv"
+expect_failure episodes "docs/data/figure4_150k/evaluation.csv: differs from what advat combine/paired make"
 expect_failure episodes "docs/data/figure4_150k/evaluation_paired.csv: differs from what advat combine/paired make"
-fresh; sed -i '2s/^DR-Room,Nav,Ram,ar,100,373\./DR-Room,Nav,Ram,ar,100,383./' "$tmp/copy/docs/data/figure4_150k/scripted/evaluation.csv"
-expect_failure part "docs/data/figure4_150k/evaluation.csv: differs from what advat combine/paired make"
