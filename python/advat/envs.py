@@ -59,7 +59,32 @@ def _check_action(space, agent, action):
     return int(action)
 
 
-class _MatchEnv:
+class _CallerRandom:
+    """The numpy Generator Gymnasium gives an env for the caller's own randomness
+    (gymnasium.Env.np_random, VectorEnv.np_random): seeded by reset(seed=S), else drawn
+    from fresh entropy on first use; and `unwrapped`, the env itself. The subclass sets
+    self._np_random, self._np_random_seed = None, None in __init__ and both in reset(seed)."""
+
+    @property
+    def np_random(self):
+        if self._np_random is None:
+            self._np_random = np.random.default_rng()
+        return self._np_random
+
+    @np_random.setter
+    def np_random(self, value):
+        self._np_random = value
+
+    @property
+    def np_random_seed(self):
+        return -1 if self._np_random_seed is None else self._np_random_seed
+
+    @property
+    def unwrapped(self):
+        return self
+
+
+class _MatchEnv(_CallerRandom):
     """What ParallelEnv and SingleAgentEnv share: the scenario, seeding, infos, pictures."""
 
     metadata = _METADATA
@@ -109,26 +134,6 @@ class _MatchEnv:
         if view == "top_down":
             return self._env.top_down()
         return self._env.view(view)
-
-    @property
-    def np_random(self):
-        """A numpy Generator for the caller's own randomness, as gymnasium.Env.np_random:
-        seeded by reset(seed=S), else drawn from fresh entropy on first use."""
-        if self._np_random is None:
-            self._np_random = np.random.default_rng()
-        return self._np_random
-
-    @np_random.setter
-    def np_random(self, value):
-        self._np_random = value
-
-    @property
-    def np_random_seed(self):
-        return -1 if self._np_random_seed is None else self._np_random_seed
-
-    @property
-    def unwrapped(self):
-        return self
 
     def close(self):
         pass
@@ -302,7 +307,7 @@ class VectorEnv:
         pass
 
 
-class GymVectorEnv(_VectorEnvBase):
+class GymVectorEnv(_CallerRandom, _VectorEnvBase):
     """The learning role of a VectorEnv (role "tracker" or "target") with the
     gymnasium.vector.VectorEnv API: batched observation_space and action_space, the
     single_* spaces of one env, reset(seed=, options=) and step(actions) with the same
@@ -328,24 +333,6 @@ class GymVectorEnv(_VectorEnvBase):
         self.action_space = MultiDiscrete([self.single_action_space.n] * n)
         self.closed = False
         self._np_random, self._np_random_seed = None, None
-
-    @property
-    def np_random(self):
-        if self._np_random is None:
-            self._np_random = np.random.default_rng()
-        return self._np_random
-
-    @np_random.setter
-    def np_random(self, value):
-        self._np_random = value
-
-    @property
-    def np_random_seed(self):
-        return -1 if self._np_random_seed is None else self._np_random_seed
-
-    @property
-    def unwrapped(self):
-        return self
 
     def reset(self, *, seed=None, options=None):
         """seed: an int, env i then plays episodes i, i + num_envs, ... of that seed's

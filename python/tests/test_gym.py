@@ -37,7 +37,8 @@ def test_which_classes():
         assert vec.metadata["autoreset_mode"] == gymnasium.vector.AutoresetMode.SAME_STEP
     else:
         assert isinstance(single.observation_space, advat.Box)
-        assert type(vec).__mro__[1] is object
+        assert all(c.__module__.split(".")[0] == "advat" or c is object
+                   for c in type(vec).__mro__), type(vec).__mro__
     if pettingzoo is not None:
         assert isinstance(par, pettingzoo.ParallelEnv)
     assert par.observation_spaces["tracker"] is par.observation_space("tracker")
