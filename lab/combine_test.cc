@@ -191,7 +191,16 @@ TEST_F(Combine, RefusesWhatIsNotPartsOfOneExperiment) {
   const fs::path s1 = experiment("s1", {"X"}, {1}), s12 = experiment("s12", {"X"}, {1, 2});
   EXPECT_EQ(fails({s1, s12}), "arm X has seed 1 in both " + s1.string() + " and " + s12.string() +
                                   ": parts may share an arm only with other seeds");
+  // Trained from another checkout by another build: still seeds of one arm.
   const fs::path s2 = experiment("s2", {"X"}, {2});
+  std::ofstream(s2 / "X" / "seed2" / "resolved.yaml")
+      << "scenario_source: /elsewhere/a.yaml\nlearner: {lr: 0.001, seed: 2}\n"
+         "validation: {episodes: 2, scenario_source: /elsewhere/b.yaml}\n"
+         "build: {commit: 0123abc}\n";
+  std::ofstream(s1 / "X" / "seed1" / "resolved.yaml", std::ios::app)
+      << "validation: {episodes: 2, scenario_source: /here/b.yaml}\n";
+  EXPECT_EQ(fails({s1, s2}, "out_s12"), "");
+  std::ofstream(s1 / "X" / "seed1" / "resolved.yaml") << "learner: {lr: 0.001, seed: 1}\n";
   std::ofstream(s2 / "X" / "seed2" / "resolved.yaml") << "learner: {lr: 0.01, seed: 2}\n";
   EXPECT_EQ(fails({s1, s2}), "arm X differs between " + s1.string() + " and " + s2.string() +
                                  " in its resolved training config (X/seed1/resolved.yaml): "

@@ -204,7 +204,9 @@ std::string resolved_without(const fs::path& file, const std::vector<std::string
   }
   for (const auto& path : drop) {
     const size_t dot = path.find('.');
-    if (YAML::Node block = n[path.substr(0, dot)]; block.IsMap())
+    if (dot == std::string::npos)
+      n.remove(path);
+    else if (YAML::Node block = n[path.substr(0, dot)]; block.IsMap())
       block.remove(path.substr(dot + 1));
   }
   YAML::Emitter y;
@@ -213,8 +215,10 @@ std::string resolved_without(const fs::path& file, const std::vector<std::string
 }
 
 // What must agree between the parts that hold seeds of one arm: the training config resolved
-// (the learner's seed aside) and every evaluation setting of its trials resolved (the
-// checkpoints, which live in each part, aside). Returns (what, text) pairs.
+// (the learner's seed aside, and where its scenario files were and which build trained it:
+// parts come from other checkouts and machines, figure 4's from two commits) and every
+// evaluation setting of its trials resolved (the checkpoints, which live in each part,
+// aside). Returns (what, text) pairs.
 std::vector<std::pair<std::string, std::string>> arm_spec(const ExperimentPart& p,
                                                           const std::string& arm) {
   const Rows& t = table_of(p, "trials.csv");
@@ -224,7 +228,9 @@ std::vector<std::pair<std::string, std::string>> arm_spec(const ExperimentPart& 
   const std::string& trial = p.trials[r - 1];
   std::vector<std::pair<std::string, std::string>> spec = {
       {"its resolved training config (" + trial + "/resolved.yaml)",
-       resolved_without(fs::path(p.dir) / trial / "resolved.yaml", {"learner.seed"})}};
+       resolved_without(
+           fs::path(p.dir) / trial / "resolved.yaml",
+           {"learner.seed", "scenario_source", "validation.scenario_source", "build"})}};
   for (const auto& [map, target] : settings_of(p)) {
     std::string file = fmt::format("resolved-{}_{}_{}.yaml", map, target, trial);
     std::replace(file.begin(), file.end(), '/', '_');  // as the experiment names it
