@@ -1,0 +1,4 @@
+config: configs/advat_2d.yaml
+overrides:
+  - learner.seed=2
+  - learner.workers=2
