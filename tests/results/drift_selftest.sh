@@ -6,23 +6,28 @@
 set -euo pipefail
 advat=$1 root=$2 python=$3
 tmp=$(mktemp -d) && trap 'rm -rf "$tmp"' EXIT
-expect_failure() {  # name, expected text, [--text-only]
-  if out=$("$python" "$root/tests/results/check_results.py" "$advat" "$tmp/copy" ${3:-} 2>&1); then
-    echo "FAIL ($1): the check passed"; exit 1
+expect_failure() {  # name, check_results.py's extra flag ("" or --text-only), expected texts...
+  local name=$1 flag=$2 text
+  shift 2
+  if out=$("$python" "$root/tests/results/check_results.py" "$advat" "$tmp/copy" $flag 2>&1); then
+    echo "FAIL ($name): the check passed"; exit 1
   fi
-  grep -qF -- "$2" <<<"$out" || { echo "FAIL ($1): no '$2' in:"; echo "$out"; exit 1; }
-  echo "ok ($1)"
+  for text in "$@"; do
+    grep -qF -- "$text" <<<"$out" || { echo "FAIL ($name): no '$text' in:"; echo "$out"; exit 1; }
+  done
+  echo "ok ($name)"
 }
 fresh() { rm -rf "$tmp/copy"; mkdir -p "$tmp/copy/docs"; cp -r "$root/docs/results.md" "$root/docs/data" "$tmp/copy/docs/"; }
 
 fresh; "$python" "$root/tests/results/check_results.py" "$advat" "$tmp/copy" >/dev/null
 echo "ok (the unchanged copy passes)"
 fresh; sed -i 's/| DR room | Nav | 374 \[350, 395\]/| DR room | Nav | 375 [350, 395]/' "$tmp/copy/docs/results.md"
-expect_failure number "DR room/Nav AR Ram says '375 [350, 395]', the data gives '374 [350, 395]'" --text-only
+expect_failure number --text-only "DR room/Nav AR Ram says '375 [350, 395]', the data gives '374 [350, 395]'"
 fresh; sed -i 's/| \*\*+28 \[+6, +52\]\*\* |/| +28 [+6, +52] |/' "$tmp/copy/docs/results.md"
-expect_failure bold "Urban/Ram AD-VAT - Ram says '+28 [+6, +52]', the data gives '**+28 [+6, +52]**'" --text-only
+expect_failure bold --text-only "Urban/Ram AD-VAT - Ram says '+28 [+6, +52]', the data gives '**+28 [+6, +52]**'"
 fresh; sed -i '0,/^<!-- data: none/{/^<!-- data: none/d}' "$tmp/copy/docs/results.md"
-expect_failure marker "table without a '<!-- data: ... -->' marker above it" --text-only
+expect_failure marker --text-only "table without a '<!-- data: ... -->' marker above it"
 fresh; sed -i '2s/,1,0,419\./,1,0,519./' "$tmp/copy/docs/data/figure4_150k/scripted/eval.csv"
-expect_failure episodes "docs/data/figure4_150k/evaluation.csv: differs from what advat combine/paired make"
-expect_failure episodes "docs/data/figure4_150k/evaluation_paired.csv: differs from what advat combine/paired make"
+expect_failure episodes "" \
+  "docs/data/figure4_150k/evaluation.csv: differs from what advat combine/paired make" \
+  "docs/data/figure4_150k/evaluation_paired.csv: differs from what advat combine/paired make"
