@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace advat {
@@ -22,16 +23,23 @@ TEST(ForEachIndex, EveryIndexRunsOnceOnAnyNumberOfThreads) {
 }
 
 TEST(ForEachIndex, AFailureStopsNewIndicesAndIsRethrown) {
-  std::atomic<size_t> started{0};
-  EXPECT_THROW(for_each_index(1000, 3,
-                              [&](size_t i) {
-                                started++;
-                                if (i == 5) throw std::runtime_error("cell 5");
-                              }),
-               std::runtime_error);
-  // Indices are taken in order; after index 5 throws, at most the other threads' current
-  // ones (and the ones they had already taken) start.
-  EXPECT_LT(started.load(), 100u);
+  // Every index from 5 on throws, so a thread stops at the first such index it takes: its own
+  // throw is seen by its own next loop check, whatever the scheduler does. With indices taken
+  // in order, indices 0-4 run and each thread starts at most one index >= 5.
+  for (int jobs : {1, 3}) {
+    std::atomic<size_t> started{0};
+    try {
+      for_each_index(1000, jobs, [&](size_t i) {
+        started++;
+        if (i >= 5) throw std::runtime_error("cell " + std::to_string(i));
+      });
+      ADD_FAILURE() << "no exception with jobs " << jobs;
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("cell ", 0), 0u) << e.what();
+    }
+    EXPECT_GE(started.load(), 6u) << "jobs " << jobs;
+    EXPECT_LE(started.load(), 5u + size_t(jobs)) << "jobs " << jobs;
+  }
 }
 
 }  // namespace
