@@ -4,7 +4,7 @@ add_library(advat_cli OBJECT program.cc run_commands.cc list_command.cc
             eval_command.cc render_command.cc train_command.cc experiment_command.cc
             paired_command.cc combine_command.cc tune_command.cc exploit_command.cc psro_command.cc
             nash_command.cc crossplay_command.cc population_command.cc export_command.cc
-            exporter.cc)
+            report_command.cc exporter.cc)
 target_link_libraries(advat_cli PUBLIC advat_core advat_lab CLI11::CLI11)
 target_include_directories(advat_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # Plots are drawn by the Python package advat.results installed beside the program

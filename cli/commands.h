@@ -88,6 +88,7 @@ Command add_nash_command(CLI::App& app, Context& c);
 Command add_crossplay_command(CLI::App& app, Context& c);
 Command add_population_command(CLI::App& app, Context& c);
 Command add_export_command(CLI::App& app, Context& c);
+Command add_report_command(CLI::App& app, Context& c);
 
 // The positional words of eval, trace and render (in any order): a word with '=' is a
 // key.path=value override applied to every scenario, any other word a scenario file (at least

@@ -183,7 +183,7 @@ Program make_program() {
        {add_list_command, add_eval_command, add_trace_command, add_render_command,
         add_train_command, add_experiment_command, add_paired_command, add_combine_command,
         add_tune_command, add_exploit_command, add_psro_command, add_nash_command,
-        add_crossplay_command, add_population_command, add_export_command})
+        add_crossplay_command, add_population_command, add_export_command, add_report_command})
     p.commands.push_back(add(app, *p.context));
   return p;
 }

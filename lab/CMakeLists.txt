@@ -8,6 +8,7 @@ add_library(advat_lab SHARED
   src/runner.cc
   src/claim.cc
   src/report.cc
+  src/html_report.cc
   src/experiment.cc
   src/paired.cc
   src/combine.cc
@@ -78,7 +79,7 @@ if(ADVAT_BUILD_TESTS)
 endif()
 advat_test(lab_test SOURCES stats_test.cc tune_test.cc trials_test.cc report_test.cc
                             combine_test.cc experiment_test.cc population_test.cc
-                            claim_test.cc
+                            claim_test.cc html_report_test.cc
            LIBS advat_lab)
 advat_test(nash_test SOURCES nash_test.cc LIBS advat_lab_testing)
 advat_test(video_test SOURCES video_test.cc LIBS advat_lab)

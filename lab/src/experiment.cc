@@ -16,6 +16,7 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/lab/episode_video.h"
+#include "advat/lab/html_report.h"
 #include "advat/lab/report.h"
 #include "advat/lab/runner.h"
 #include "advat/lab/trials.h"
@@ -244,6 +245,7 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
       "{0}/evaluation_paired.csv, {0}/learning_curves.png, {0}/evaluation.png, {0}/summary.csv, "
       "{0}/eval.csv; training curves: {0}/<trial>/metrics.csv\n",
       o.out);
+  fmt::print(log, "report: {} (open it in a browser)\n", write_html_report(o.out));
 }
 
 }  // namespace advat::lab

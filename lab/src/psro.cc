@@ -18,6 +18,7 @@
 #include "advat/evaluate.h"
 #include "advat/lab/best_response.h"
 #include "advat/lab/crossplay.h"
+#include "advat/lab/html_report.h"
 #include "advat/lab/report.h"
 #include "advat/lab/trials.h"
 #include "advat/learner.h"
@@ -508,6 +509,7 @@ void run_psro(const PsroOptions& given, std::ostream& log) {
              "\nresults: {0}/psro.csv (per iteration), {0}/meta_strategies.csv, "
              "{0}/tracker_mixture.yaml and {0}/target_mixture.yaml (the final Nash mixtures)\n",
              o.out);
+  fmt::print(log, "report: {} (open it in a browser)\n", write_html_report(o.out));
 }
 
 }  // namespace advat::lab
