@@ -20,8 +20,9 @@ namespace advat::lab {
 namespace fs = std::filesystem;
 namespace {
 
-constexpr size_t kMaxTableRows = 60;  // a longer table is cut, with a link to all of it
-constexpr size_t kMaxFigures = 48;    // a frames directory is not a report
+constexpr size_t kMaxTableRows = 60;   // a longer table is cut, with a link to all of it
+constexpr size_t kOpenTableRows = 24;  // a longer one is folded (<details>)
+constexpr size_t kMaxFigures = 48;     // a frames directory is not a report
 constexpr size_t kMaxConfigBytes = 200000;
 constexpr const char* kPageName = "report.html";
 
@@ -418,7 +419,12 @@ void add_plain_table(Page& page, const std::vector<std::string>& header, Rows ro
     }
     t += "</tr>\n";
   }
-  page.body += t + "</tbody></table></div>\n" + fixed + note;
+  t += "</tbody></table></div>\n";
+  // A long table folded away, so that the tables after it stay in sight.
+  if (rows.size() > kOpenTableRows)
+    t = fmt::format("<details><summary>the table ({} rows)</summary>\n{}</details>\n", rows.size(),
+                    t);
+  page.body += t + fixed + note;
 }
 
 void add_table(Page& page, const fs::path& root, const TableSpec& spec) {
@@ -609,7 +615,7 @@ void add_csv_links(Page& page, const fs::path& root, const Inventory& inv) {
 constexpr const char* kStyle = R"(
 body { font: 15px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif;
        color: #1d232b; background: #fff; margin: 0; }
-main { max-width: 1180px; margin: 0 auto; padding: 18px 28px 48px; }
+main { max-width: 1500px; margin: 0 auto; padding: 18px 28px 48px; }
 h1 { font-size: 26px; margin: 8px 0 2px; }
 h2 { font-size: 20px; margin: 34px 0 8px; padding-bottom: 4px; border-bottom: 2px solid #d8dee6; }
 h3 { font-size: 16px; margin: 26px 0 2px; }
@@ -627,7 +633,7 @@ thead th { background: #eef2f7; position: sticky; top: 0; }
 tbody th { background: #f6f8fa; font-weight: 600; }
 tbody tr:nth-child(even) td { background: #f8fafc; }
 td.num { text-align: right; font-variant-numeric: tabular-nums; }
-.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(360px, 1fr)); gap: 18px; }
+.figures { display: grid; grid-template-columns: repeat(auto-fill, minmax(520px, 1fr)); gap: 18px; }
 figure { margin: 0; }
 figure img, figure video { width: 100%; height: auto; border: 1px solid #d8dee6; background: #fafafa; }
 figcaption { font-size: 13px; color: #4a5563; margin-top: 3px; }
@@ -720,16 +726,16 @@ std::string html_report(const std::string& dir) {
   std::string name = fs::absolute(root, ec).lexically_normal().filename().string();
   if (name.empty()) name = root.string();
 
-  Page page;
-  add_tables(page, root, inv);
-  const std::set<std::string> videos = [&] {
-    Page v;
-    auto files = add_videos(v, root, inv);
-    add_figures(page, inv, files);
-    page.body += v.body;
-    page.sections.insert(page.sections.end(), v.sections.begin(), v.sections.end());
-    return files;
-  }();
+  // Plots first: with Table 1 they are the page's first screen.
+  Page page, tables, media;
+  const std::set<std::string> videos = add_videos(media, root, inv);
+  add_figures(page, inv, videos);
+  add_tables(tables, root, inv);
+  for (Page* part : {&tables, &media}) {
+    page.body += part->body;
+    page.sections.insert(page.sections.end(), part->sections.begin(), part->sections.end());
+  }
+  page.tables = tables.tables;
   add_configs(page, root, inv);
   add_csv_links(page, root, inv);
 
