@@ -1,6 +1,6 @@
 """The experiment layer from Python: `advat experiment`, `advat exploit`, `advat crossplay`,
-`advat nash`, `advat tune`, `advat population` and `advat combine` as functions running the
-same C++ (libadvat_lab) as the program, and load_results, the CSV tables of a run or
+`advat nash`, `advat tune`, `advat population`, `advat combine` and `advat report` as
+functions running the same C++ (libadvat_lab) as the program, and load_results, the CSV tables of a run or
 experiment directory as arrays. See docs/python.md."""
 
 import os
@@ -14,7 +14,7 @@ from . import _advat
 from ._advat import Error
 
 __all__ = ["experiment", "exploit", "crossplay", "nash", "tune", "population", "combine",
-           "load_results", "find_program"]
+           "report", "load_results", "find_program"]
 
 
 def _writer(quiet):
@@ -142,6 +142,7 @@ def experiment(config, out="runs/experiment", jobs=1, workers=None, budget=None,
         _writer(quiet))
     if tables and plots:
         _draw_plots(tables, quiet)
+        report(tables)  # again, now with the plots
     return out
 
 
@@ -247,6 +248,14 @@ def combine(out, parts, plots=True, quiet=False):
             if os.path.exists(f):
                 print(f)
     return out
+
+
+def report(dir):
+    """Writes DIR/report.html as `advat report DIR` does: one static page of a result
+    directory (its tables with intervals, plots, videos, resolved configuration and a link to
+    every CSV, by relative paths; no script, no network) and returns its path. experiment(),
+    exploit() write it at their end. Raises advat.Error if DIR is not a directory."""
+    return _advat._report(os.fspath(dir))
 
 
 def _export_plots(d, png, notebook, what, quiet):

@@ -1,8 +1,8 @@
 // The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat exploit`,
-// `advat crossplay`, `advat nash`, `advat tune`, `advat population` and `advat combine` as
-// functions. advat/lab.py wraps them (program lookup, plots, results as dicts). Each call runs
-// with the GIL released; its progress goes to a Python callable, one line at a time, with the
-// GIL taken only for that line.
+// `advat crossplay`, `advat nash`, `advat tune`, `advat population`, `advat combine` and
+// `advat report` as functions. advat/lab.py wraps them (program lookup, plots, results as dicts).
+// Each call runs with the GIL released; its progress goes to a Python callable, one line at a time,
+// with the GIL taken only for that line.
 #include "lab.h"
 
 #include <pybind11/functional.h>
@@ -23,6 +23,7 @@
 #include "advat/lab/crossplay.h"
 #include "advat/lab/experiment.h"
 #include "advat/lab/exploit.h"
+#include "advat/lab/html_report.h"
 #include "advat/lab/mpi.h"
 #include "advat/lab/nash_report.h"
 #include "advat/lab/population_report.h"
@@ -234,6 +235,11 @@ std::vector<std::string> combine(const std::string& out, const std::vector<std::
   return user_errors([&] { return lab::combine_experiments(out, parts); });
 }
 
+std::string report(const std::string& dir) {
+  py::gil_scoped_release release;
+  return user_errors([&] { return lab::write_html_report(dir); });
+}
+
 void crossplay(const std::string& config, const std::vector<std::string>& overrides,
                const std::string& out, int jobs, py::object write) {
   lab::CrossplayOptions o;
@@ -292,6 +298,7 @@ void bind_lab(py::module_& m) {
         py::arg("overrides"), py::arg("episodes"), py::arg("jobs"), py::arg("every"),
         py::arg("seed"), py::arg("z"), py::arg("draw"), py::arg("write"));
   m.def("_combine", &combine, py::arg("out"), py::arg("parts"));
+  m.def("_report", &report, py::arg("dir"));
   m.def("_nash", &nash, py::arg("payoff"), py::arg("out"), py::arg("metric"), py::arg("game"),
         py::arg("target_metric"), py::arg("where"), py::arg("bootstrap"), py::arg("episodes_csv"),
         py::arg("seed"), py::arg("write"));

@@ -165,6 +165,18 @@ def test_experiment_resumes_prints_its_progress_and_draws(experiments, capfd):
         assert png.stat().st_size > 1000
         assert (experiments.api / "experiment.ipynb").exists()
         assert (experiments.cli / "learning_curves.png").exists()
+        # report.html written again once the plots are drawn, so that it shows them.
+        assert '<img src="learning_curves.png"' in (experiments.api / "report.html").read_text()
+
+
+def test_report(tmp_path):
+    (tmp_path / "summary.csv").write_text("scenario,ar_mean\n<b>x</b>,1.5\n")
+    page = advat.report(tmp_path)
+    assert page == str(tmp_path / "report.html")
+    text = (tmp_path / "report.html").read_text()
+    assert "&lt;b&gt;x&lt;/b&gt;" in text and '<a href="summary.csv">' in text
+    with pytest.raises(advat.Error, match="not a directory"):
+        advat.report(tmp_path / "missing")
 
 
 def test_time_limit(experiments, tmp_path):
