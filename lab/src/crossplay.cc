@@ -23,6 +23,7 @@
 #include "advat/lab/stats.h"
 #include "advat/metrics.h"
 #include "advat/parallel.h"
+#include "advat/text_table.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -278,8 +279,9 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
                 {"tracker", "target", "scenario", "n", "ar_mean", "ar_sd", "ar_se",
                  "target_return_mean", "target_return_sd", "target_return_se", "penalty_mean",
                  "penalty_sd", "penalty_se", "el_mean", "el_sd", "el_se"});
-  fmt::print(log, "\n{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", "scenario", "tracker", "target",
-             "AR ± se", "target ± se", "EL ± se");
+  // Printed once every cell is read, with columns as wide as the longest label.
+  TextTable printed{{"scenario", "tracker", "target", "AR ± se", "target ± se", "EL ± se"},
+                    {false, false, false, true, true, true}};
   std::vector<CrossplayCell> result;
   for (size_t c = 0; c < cells.size(); ++c) {
     const auto rows = read_csv(cell_rows_path(cells[c]));
@@ -301,11 +303,12 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
     auto row = pay.row();
     row << labels[c][0] << labels[c][1] << labels[c][2] << episodes;
     for (const auto& x : m) row << x.s.mean() << x.sd() << x.se();
-    fmt::print(log, "{:<16} {:<16} {:<16} {:>18} {:>18} {:>14}\n", labels[c][2], labels[c][0],
-               labels[c][1], fmt::format("{:.1f} ± {:.1f}", m[0].s.mean(), m[0].se()),
-               fmt::format("{:.1f} ± {:.1f}", m[1].s.mean(), m[1].se()),
-               fmt::format("{:.0f} ± {:.0f}", m[3].s.mean(), m[3].se()));
+    printed.rows.push_back({labels[c][2], labels[c][0], labels[c][1],
+                            fmt::format("{:.1f} ± {:.1f}", m[0].s.mean(), m[0].se()),
+                            fmt::format("{:.1f} ± {:.1f}", m[1].s.mean(), m[1].se()),
+                            fmt::format("{:.0f} ± {:.0f}", m[3].s.mean(), m[3].se())});
   }
+  fmt::print(log, "\n{}", printed.str());
   return result;
 }
 

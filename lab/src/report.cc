@@ -166,6 +166,19 @@ void write_table1_csv(const std::vector<std::string>& arms, const ArmStats& g,
   }
 }
 
+// Every line of `text` after `indent`.
+std::string indented(const std::string& text, const std::string& indent) {
+  std::string out;
+  size_t begin = 0;
+  while (begin < text.size()) {
+    const size_t end = text.find('\n', begin);
+    out += indent + text.substr(begin, end == std::string::npos ? end : end + 1 - begin);
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return out;
+}
+
 void print_table1(const std::vector<std::string>& arms, const std::vector<SettingLabel>& settings,
                   const std::vector<std::vector<Interval>>& ar,
                   const std::vector<std::vector<Interval>>& el, std::ostream& out) {
@@ -400,14 +413,15 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
   print_table1(g.arms, settings, ar, el, log);
 
   fmt::print(log, "\nper arm (validation curve; mean [{}% interval] over seeds):\n", level);
-  fmt::print(log, "  {:<24} {:>22} {:>22} {:>22}\n", "arm", "auc_val_ar", "best_val_ar",
-             "final_val_ar");
+  TextTable per_arm{{"arm", "auc_val_ar", "best_val_ar", "final_val_ar"},
+                    {false, true, true, true}};
   for (size_t a = 0; a < g.arms.size(); ++a) {
-    fmt::print(log, "  {:<24}", g.arms[a]);
+    std::vector<std::string> row = {g.arms[a]};
     for (const char* k : {"auc_val_ar", "best_val_ar", "final_val_ar"})
-      fmt::print(log, " {:>22}", interval_text(bootstrap_mean(pick(m.get(k), g.members[a]), bo)));
-    fmt::print(log, "\n");
+      row.push_back(interval_text(bootstrap_mean(pick(m.get(k), g.members[a]), bo)));
+    per_arm.rows.push_back(std::move(row));
   }
+  fmt::print(log, "{}", indented(per_arm.str(), "  "));
   fmt::print(log, "\npaired differences (same seeds), resolved: the {}% interval excludes 0\n",
              level);
   if (resolved.empty()) fmt::print(log, "  none\n");
