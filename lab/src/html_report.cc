@@ -596,9 +596,9 @@ void add_csv_links(Page& page, const fs::path& root, const Inventory& inv) {
   std::string top, below;
   size_t n_below = 0;
   for (const auto& c : inv.csv) {
-    const size_t lines = line_count(root / c);
-    const std::string item = fmt::format("<li>{} <span class=\"note\">({} rows)</span></li>\n",
-                                         link(c), lines > 0 ? lines - 1 : 0);
+    const size_t lines = line_count(root / c), rows = lines > 0 ? lines - 1 : 0;
+    const std::string item = fmt::format("<li>{} <span class=\"note\">({} row{})</span></li>\n",
+                                         link(c), rows, rows == 1 ? "" : "s");
     if (top_level(c))
       top += item;
     else
