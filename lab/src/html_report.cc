@@ -49,12 +49,12 @@ struct TableSpec {
 const std::vector<TableSpec> kTables = {
     {"table.csv", "Table 1",
      "AR and EL of every arm's best trackers per setting, mean ± std over all its test episodes",
-     Pivot{{"arm"}, {"map", "target"}, "mean", "metric"}},
+     Pivot{{"arm"}, {"map", "target"}, "mean", "metric", ""}},
     {"evaluation.csv", "Table 1 with intervals",
      "the mean over seeds (or over the episodes of an arm's one trial) with its bootstrap interval",
-     Pivot{{"arm"}, {"map", "target"}, "mean", "metric"}},
+     Pivot{{"arm"}, {"map", "target"}, "mean", "metric", ""}},
     {"arms.csv", "Arms", "every arm's mean over its trials, with the bootstrap interval over seeds",
-     Pivot{{"metric"}, {"arm"}, "mean", ""}},
+     Pivot{{"metric"}, {"arm"}, "mean", "", ""}},
     {"paired.csv", "Paired differences between arms",
      "a - b on the same seeds, with the bootstrap interval; bold: resolved (the interval excludes "
      "0)",
@@ -62,23 +62,27 @@ const std::vector<TableSpec> kTables = {
     {"evaluation_paired.csv", "Arms compared on the same test episodes",
      "a - b over the episodes, with the bootstrap interval; bold: resolved",
      Pivot{{"arm_a", "arm_b"}, {"map", "target"}, "mean_diff", "metric", "resolved"}},
-    {"trials.csv", "Trials", "one row per trial"},
+    {"trials.csv", "Trials", "one row per trial", std::nullopt},
     {"curves.csv", "Learning curves",
-     "each arm's mean validation AR, with the interval over trials"},
-    {"summary.csv", "Evaluation summary", "one row per setting"},
-    {"exploit.csv", "Exploitability", "how far best responses exploit each frozen agent"},
-    {"best_responses.csv", "Best responses", "each best response against its frozen agent"},
-    {"psro.csv", "PSRO iterations", "the meta-game value and NashConv of every iteration"},
-    {"meta_strategies.csv", "Meta-strategies", "the mixture of every iteration"},
-    {"nash.csv", "Nash equilibrium", "the equilibrium mixtures"},
-    {"value.csv", "Value", "the game's value and its certificate"},
-    {"nash_over_time.csv", "Nash over time", "the meta-Nash of the first k snapshots"},
-    {"cycling.csv", "Cycling test", "the paired cycling test"},
+     "each arm's mean validation AR, with the interval over trials", std::nullopt},
+    {"summary.csv", "Evaluation summary", "one row per setting", std::nullopt},
+    {"exploit.csv", "Exploitability", "how far best responses exploit each frozen agent",
+     std::nullopt},
+    {"best_responses.csv", "Best responses", "each best response against its frozen agent",
+     std::nullopt},
+    {"psro.csv", "PSRO iterations", "the meta-game value and NashConv of every iteration",
+     std::nullopt},
+    {"meta_strategies.csv", "Meta-strategies", "the mixture of every iteration", std::nullopt},
+    {"nash.csv", "Nash equilibrium", "the equilibrium mixtures", std::nullopt},
+    {"value.csv", "Value", "the game's value and its certificate", std::nullopt},
+    {"nash_over_time.csv", "Nash over time", "the meta-Nash of the first k snapshots",
+     std::nullopt},
+    {"cycling.csv", "Cycling test", "the paired cycling test", std::nullopt},
     {"payoff.csv", "Payoff matrix",
      "the tracker's AR per cell (payoff.csv ar_mean ± ar_sd over its episodes), trackers down, "
      "targets across",
-     Pivot{{"tracker"}, {"target"}, "ar_mean", "scenario"}},
-    {"videos.csv", "Videos", "the episodes shown under Videos"},
+     Pivot{{"tracker"}, {"target"}, "ar_mean", "scenario", ""}},
+    {"videos.csv", "Videos", "the episodes shown under Videos", std::nullopt},
     {"metrics.csv", "Training curve", "the latest rows", std::nullopt, true},
 };
 
@@ -466,7 +470,7 @@ void add_tables(Page& page, const fs::path& root, const Inventory& inv) {
     add_table(page, root, spec);
   }
   for (const auto& c : top)
-    if (!done.count(c)) add_table(page, root, {c, c, ""});
+    if (!done.count(c)) add_table(page, root, {c, c, "", std::nullopt});
 }
 
 std::string figure(const std::string& media, const std::string& caption) {
