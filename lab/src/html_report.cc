@@ -361,7 +361,7 @@ bool add_pivot(Page& page, const std::vector<std::string>& header, const Rows& r
   if (!value || std::any_of(down.begin(), down.end(), bad) ||
       std::any_of(across.begin(), across.end(), bad) || (!p.split.empty() && !split))
     return false;
-  ShownColumn col{header[*value], *value};
+  ShownColumn col{header[*value], *value, std::nullopt, std::nullopt, std::nullopt};
   for (const auto& sc : shown_columns(header))
     if (sc.value == *value) col = sc;
   for (auto c : {col.lo, col.hi, col.spread})
