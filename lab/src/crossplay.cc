@@ -281,7 +281,7 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
                  "penalty_sd", "penalty_se", "el_mean", "el_sd", "el_se"});
   // Printed once every cell is read, with columns as wide as the longest label.
   TextTable printed{{"scenario", "tracker", "target", "AR ± se", "target ± se", "EL ± se"},
-                    {false, false, false, true, true, true}};
+                    {false, false, false, true, true, true}, {}};
   std::vector<CrossplayCell> result;
   for (size_t c = 0; c < cells.size(); ++c) {
     const auto rows = read_csv(cell_rows_path(cells[c]));
