@@ -414,7 +414,7 @@ void write_sweep_report(const std::vector<Trial>& trials, const std::vector<Sett
 
   fmt::print(log, "\nper arm (validation curve; mean [{}% interval] over seeds):\n", level);
   TextTable per_arm{{"arm", "auc_val_ar", "best_val_ar", "final_val_ar"},
-                    {false, true, true, true}};
+                    {false, true, true, true}, {}};
   for (size_t a = 0; a < g.arms.size(); ++a) {
     std::vector<std::string> row = {g.arms[a]};
     for (const char* k : {"auc_val_ar", "best_val_ar", "final_val_ar"})
