@@ -1,5 +1,6 @@
 #include "advat/csv.h"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -34,17 +35,60 @@ std::string csv_escape(const std::string& field) {
   return out + "\"";
 }
 
+namespace {
+
+// Writes all of text to fd; false (errno set) when the disk is full or the write fails.
+bool write_all(int fd, const std::string& text) {
+  size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      if (n == 0) errno = EIO;
+      return false;
+    }
+    done += size_t(n);
+  }
+  return true;
+}
+
+}  // namespace
+
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> header, bool append)
     : path_(path), header_(std::move(header)) {
   bool continuing = false;
   if (append && std::filesystem::exists(path) && std::filesystem::file_size(path) > 0) {
+    drop_partial_line();
     auto rows = read_csv(path);
     if (!rows.empty() && rows[0] != header_) upgrade_columns(rows);
-    continuing = true;
+    continuing = !rows.empty();
   }
-  f_ = std::fopen(path.c_str(), continuing ? "a" : "w");
-  if (!f_) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-  if (!continuing) write(header_);
+  // O_APPEND: every row lands at the end, also after a truncation cut a failed one off.
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (continuing ? 0 : O_TRUNC),
+               0666);
+  if (fd_ < 0) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  if (continuing) {
+    size_ = std::max<off_t>(0, ::lseek(fd_, 0, SEEK_END));
+    return;
+  }
+  try {
+    write(header_);
+  } catch (...) {
+    ::close(fd_);  // no destructor after a throwing constructor
+    throw;
+  }
+}
+
+// A last line without its newline is a row a failed write or a crash cut short (rows are
+// appended whole or truncated back, so only a power loss or an older advat leaves one): it
+// is not a finished row, and appending after it would glue two rows together.
+void CsvWriter::drop_partial_line() const {
+  const std::string text = read_file(path_);
+  if (text.empty() || text.back() == '\n') return;
+  const size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (::truncate(path_.c_str(), off_t(keep)) != 0)
+    throw Error(
+        fmt::format("{}: cannot drop its unfinished last line: {}", path_, std::strerror(errno)));
 }
 
 // A file written by an older advat, whose columns are all still in header_: rewrite it with
@@ -75,8 +119,9 @@ void CsvWriter::upgrade_columns(const std::vector<std::vector<std::string>>& row
   write_file_atomic(path_, text);
 }
 
+// Rows go out with write(2) as they come, nothing is buffered: close cannot lose data here.
 CsvWriter::~CsvWriter() {
-  if (f_) std::fclose(f_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void CsvWriter::write(const std::vector<std::string>& fields) {
@@ -89,8 +134,14 @@ void CsvWriter::write(const std::vector<std::string>& fields) {
     line += csv_escape(fields[i]);
   }
   line += '\n';
-  if (std::fwrite(line.data(), 1, line.size(), f_) != line.size() || std::fflush(f_) != 0)
-    throw Error(fmt::format("{}: write failed: {}", path_, std::strerror(errno)));
+  if (!write_all(fd_, line)) {
+    // A full disk may take part of the row: cut it off, so that the file keeps whole rows
+    // only and a resume appends after the last finished one.
+    const int err = errno;
+    [[maybe_unused]] const int t = ::ftruncate(fd_, size_);
+    throw Error(fmt::format("{}: write failed: {}", path_, std::strerror(err)));
+  }
+  size_ += off_t(line.size());
 }
 
 CsvWriter::Row& CsvWriter::Row::operator<<(const std::string& s) {
@@ -147,19 +198,21 @@ std::vector<std::vector<std::string>> read_csv(const std::string& path) {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) throw Error(fmt::format("{}: write failed", path));
+  // On any failure the temporary file goes (a full disk keeps no half copy) and the old file
+  // at path stays as it was.
+  const auto fail = [&](const char* what, int err) {
+    ::unlink(tmp.c_str());
+    throw Error(fmt::format("{}: {}: {}", path, what, std::strerror(err)));
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (fd < 0) throw Error(fmt::format("{}: cannot write: {}", path, std::strerror(errno)));
+  if (!write_all(fd, content)) {
+    const int err = errno;
+    ::close(fd);
+    fail("write failed", err);
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw Error(fmt::format("{}: cannot move into place: {}", path, ec.message()));
-  }
+  if (::close(fd) != 0) fail("write failed", errno);  // NFS reports a full disk only here
+  if (::rename(tmp.c_str(), path.c_str()) != 0) fail("cannot move into place", errno);
 }
 
 std::string read_file(const std::string& path) {

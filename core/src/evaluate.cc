@@ -153,7 +153,8 @@ std::vector<SettingResult> evaluate(const std::vector<Scenario>& scenarios, int 
                                     const EvaluateOptions& options) {
   using Clock = std::chrono::steady_clock;
   const fs::path settings = fs::path(out_dir) / "settings";
-  if (!options.resume) fs::remove_all(settings);
+  if (std::error_code ec; !options.resume && (fs::remove_all(settings, ec), ec))
+    throw Error(fmt::format("{}: cannot remove: {}", settings.string(), ec.message()));
   make_dirs(settings.string());
   const size_t n = scenarios.size();
   std::vector<SettingDir> dirs;

@@ -46,9 +46,13 @@ void write_png(const std::string& path, const Image& image) {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info || setjmp(png_jmpbuf(png))) {
+    // libpng's default writer stops here too when fwrite comes up short (a full disk).
+    const int err = errno;
+    const bool io = std::ferror(f) != 0;
     png_destroy_write_struct(&png, &info);
     std::fclose(f);
     std::filesystem::remove(tmp);
+    if (io) throw Error(fmt::format("{}: write failed: {}", path, std::strerror(err)));
     throw Error(path + ": PNG encoding failed");
   }
   png_init_io(png, f);
@@ -59,10 +63,18 @@ void write_png(const std::string& path, const Image& image) {
     png_write_row(png, const_cast<png_bytep>(&image.pixels[size_t(y) * image.width * 3]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
-  if (std::fclose(f) != 0) throw Error(path + ": write failed");
   std::error_code ec;
+  if (std::fclose(f) != 0) {  // the last buffered bytes go out here
+    const int err = errno;
+    std::filesystem::remove(tmp, ec);
+    throw Error(fmt::format("{}: write failed: {}", path, std::strerror(err)));
+  }
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("{}: cannot move into place: {}", path, ec.message()));
+  if (ec) {
+    const std::string why = ec.message();
+    std::filesystem::remove(tmp, ec);
+    throw Error(fmt::format("{}: cannot move into place: {}", path, why));
+  }
 }
 
 }  // namespace advat

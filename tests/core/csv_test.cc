@@ -1,9 +1,12 @@
 #include "advat/csv.h"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "advat/error.h"
 
@@ -138,6 +141,82 @@ TEST(WriteFileAtomic, ReplacesWholeFile) {
   EXPECT_EQ(s, "second");
   std::filesystem::remove(path);
   EXPECT_THROW(write_file_atomic("/nonexistent_dir/x.txt", "x"), Error);
+}
+
+std::string contents(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), {});
+}
+
+// Files of this process may grow to `bytes` at most while it lives (RLIMIT_FSIZE): a write
+// past it is cut short, the next fails with EFBIG, as a disk that fills up mid-write. ctest
+// runs each test in its own process; the limit goes back at the end of the scope.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    ::getrlimit(RLIMIT_FSIZE, &old_);
+    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit r = old_;
+    r.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_FSIZE, &r);
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &old_);
+    std::signal(SIGXFSZ, old_handler_);
+  }
+
+ private:
+  rlimit old_{};
+  void (*old_handler_)(int) = nullptr;
+};
+
+TEST(Csv, ARowThatDoesNotFitIsCutOffAndTheNextOneAppendsWhole) {
+  const std::string path = temp_path("advat_csv_full.csv");
+  CsvWriter w(path, {"a", "b"});
+  w.row() << 1 << 2;
+  ASSERT_EQ(contents(path), "a,b\n1,2\n");
+  {
+    FileSizeLimit limit(std::filesystem::file_size(path) + 4);  // "1234" of "12345,678\n"
+    EXPECT_EQ(error_of([&] { w.row() << 12345 << 678; }), path + ": write failed: File too large");
+  }
+  EXPECT_EQ(contents(path), "a,b\n1,2\n") << "no half row left for a resume to keep";
+  w.row() << 3 << 4;
+  EXPECT_EQ(contents(path), "a,b\n1,2\n3,4\n");
+  std::filesystem::remove(path);
+}
+
+TEST(Csv, AppendingDropsAnUnfinishedLastLine) {
+  const std::string path = temp_path("advat_csv_torn.csv");
+  std::ofstream(path, std::ios::binary) << "a,b\n1,2\n3,";
+  {
+    CsvWriter w(path, {"a", "b"}, true);
+    w.row() << 5 << 6;
+  }
+  EXPECT_EQ(contents(path), "a,b\n1,2\n5,6\n");
+  std::ofstream(path, std::ios::binary) << "a,";  // not even the header: a fresh file
+  {
+    CsvWriter w(path, {"a", "b"}, true);
+    w.row() << 7 << 8;
+  }
+  EXPECT_EQ(contents(path), "a,b\n7,8\n");
+  std::filesystem::remove(path);
+}
+
+TEST(WriteFileAtomic, AFailedWriteKeepsTheOldFileAndNoTemporary) {
+  const std::filesystem::path dir = temp_path("advat_atomic_full");
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "last.ckpt").string();
+  write_file_atomic(path, "old");
+  {
+    FileSizeLimit limit(8);
+    EXPECT_EQ(error_of([&] { write_file_atomic(path, "a new text longer than the limit"); }),
+              path + ": write failed: File too large");
+  }
+  EXPECT_EQ(contents(path), "old");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 1)
+      << "the temporary file is left";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -2,7 +2,8 @@
 // run that dies keeps every finished row. Fields are quoted when they need it (RFC 4180).
 #pragma once
 
-#include <cstdio>
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@ namespace advat {
 class CsvWriter {
  public:
   // Creates (or, with append, continues) the file. Throws advat::Error naming the path.
+  // A row that cannot be written whole (full disk) throws and leaves the file as it was.
   // When appending to a non-empty file its header must equal `header`, or be a subset of
   // it (a file from an older advat): then the file is rewritten with `header`, the added
   // columns "nan" in its rows.
@@ -44,9 +46,11 @@ class CsvWriter {
 
  private:
   void upgrade_columns(const std::vector<std::vector<std::string>>& rows) const;
+  void drop_partial_line() const;
   std::string path_;
   std::vector<std::string> header_;
-  std::FILE* f_ = nullptr;
+  int fd_ = -1;
+  off_t size_ = 0;  // bytes of whole rows: a failed write is cut back to it
 };
 
 // Shortest decimal text that reads back to the same double ("%.17g" trimmed).
