@@ -10,12 +10,14 @@
 #include <charconv>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 
 #include "advat/build.h"
 #include "advat/error.h"
 #include "advat/lab/mpi.h"
+#include "advat/lab/runner.h"
 #include "advat/plugin.h"
 #include "commands.h"
 #include "exporter.h"
@@ -31,6 +33,19 @@ extern "C" void on_stop_signal(int) {
       "\nadvat: stopping after the current updates or episodes; the run stays resumable (again "
       "to kill)\n";
   [[maybe_unused]] ssize_t n = ::write(2, msg, sizeof msg - 1);
+}
+
+// The final error line, to stderr and, when a sweep started this process, to the pool's
+// pipe too (lab/runner.h): a full disk cannot take it into the trial's log.
+void print_error(const char* kind, const char* what) {
+  std::fprintf(stderr, "advat: %s%s\n", kind, what);
+  const char* fd_text = std::getenv(lab::kErrorFdVariable);
+  int fd = -1;
+  if (!fd_text || std::from_chars(fd_text, fd_text + std::strlen(fd_text), fd).ec != std::errc() ||
+      fd < 0)
+    return;
+  const std::string line = fmt::format("{}{}\n", kind, what);
+  [[maybe_unused]] const ssize_t n = ::write(fd, line.data(), line.size());
 }
 
 template <class T>
@@ -224,13 +239,13 @@ int run_advat(int argc, char** argv) {
     std::fprintf(stderr, "advat: %s\n", e.what());
     return training_stopped_by_time_limit() ? kExitTimeLimit : kExitInterrupted;
   } catch (const Error& e) {
-    std::fprintf(stderr, "advat: error: %s\n", e.what());
+    print_error("error: ", e.what());
     return 2;
   } catch (const YAML::Exception& e) {
-    std::fprintf(stderr, "advat: error: %s\n", e.what());
+    print_error("error: ", e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "advat: internal error: %s\n", e.what());
+    print_error("internal error: ", e.what());
     return 3;
   }
   return 0;

@@ -44,8 +44,16 @@ void write_table(const std::string& path, const Rows& rows) {
     for (size_t i = 0; i < r.size(); ++i) text += (i ? "," : "") + csv_escape(r[i]);
     text += '\n';
   }
-  std::ofstream f(path, std::ios::binary);
-  if (!(f << text)) throw Error(path + ": cannot write");
+  write_file_atomic(path, text);  // checks the write and the close, keeps no half table
+}
+
+// A full disk or a read-only OUT is one line naming the file, as every other write.
+void copy_into(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::copy_file(from, to, fs::copy_options::overwrite_existing, ec);
+  if (ec)
+    throw Error(
+        fmt::format("{}: cannot copy {} there: {}", to.string(), from.string(), ec.message()));
 }
 
 size_t column(const Rows& t, const std::string& name, const std::string& path) {
@@ -331,8 +339,7 @@ std::vector<std::string> combine_experiments(const std::string& out,
       if (f.starts_with("resolved-") && f.ends_with(".yaml")) resolved.push_back(f);
     }
     std::sort(resolved.begin(), resolved.end());
-    for (const auto& f : resolved)
-      fs::copy_file(fs::path(p.dir) / f, o / f, fs::copy_options::overwrite_existing);
+    for (const auto& f : resolved) copy_into(fs::path(p.dir) / f, o / f);
   }
   // The whole's trials, their metrics.csv copied into OUT: the tables are computed again from
   // them and from the test episodes, as one run with every trial writes them.
@@ -348,11 +355,10 @@ std::vector<std::string> combine_experiments(const std::string& out,
     if (const std::string& seed = t[r].at(column(t, "seed", path)); !seed.empty())
       trial.seed = std::stoull(seed);
     trial.dir = (o / trial.name).string();
-    fs::create_directories(trial.dir);
+    make_dirs(trial.dir);
     for (const auto& f : kTrialFiles)
       if (fs::is_regular_file(fs::path(p.dir) / trial.name / f))
-        fs::copy_file(fs::path(p.dir) / trial.name / f, fs::path(trial.dir) / f,
-                      fs::copy_options::overwrite_existing);
+        copy_into(fs::path(p.dir) / trial.name / f, fs::path(trial.dir) / f);
     origin.push_back({trial.name, absolute_dir(p.dir)});
     trials.push_back(std::move(trial));
   }

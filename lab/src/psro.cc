@@ -447,8 +447,11 @@ void write_tables(const std::string& out, const std::vector<PsroIteration>& rows
           m.row() << r.iteration << role_name(role) << labels[i] << p(Eigen::Index(i));
       }
   }
-  fs::rename(psro + ".tmp", psro);
-  fs::rename(meta + ".tmp", meta);
+  for (const std::string& f : {psro, meta}) {
+    std::error_code ec;
+    fs::rename(f + ".tmp", f, ec);
+    if (ec) throw Error(fmt::format("{}: cannot move into place: {}", f, ec.message()));
+  }
 }
 
 }  // namespace

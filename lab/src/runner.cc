@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -85,6 +86,9 @@ std::vector<std::string> child_args(const Trial& t, const PoolOptions& o,
 class ChildProcessRunner : public TrialRunner {
  public:
   explicit ChildProcessRunner(PoolOptions o) : o_(std::move(o)) {}
+  ~ChildProcessRunner() override {
+    for (const auto& [id, fd] : error_fds_) ::close(fd);
+  }
   std::string log_path(const Trial& t) const override {
     return (fs::path(t.dir) / "train.log").string();
   }
@@ -92,12 +96,40 @@ class ChildProcessRunner : public TrialRunner {
   std::optional<int> poll(int id) override {
     int status = 0;
     if (::waitpid(pid_t(id), &status, WNOHANG) == 0) return std::nullopt;
+    collect_error(id);
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
   void stop(int id, int signal) override { ::kill(pid_t(id), signal); }
+  std::string error_line(int id) override {
+    const auto it = errors_.find(id);
+    if (it == errors_.end()) return "";
+    std::string line = std::move(it->second);
+    errors_.erase(it);
+    return line;
+  }
 
  private:
+  // What the ended child wrote to its error pipe (non-blocking: a process it started may
+  // still hold the other end).
+  void collect_error(int id) {
+    const auto it = error_fds_.find(id);
+    if (it == error_fds_.end()) return;
+    std::string text;
+    char buf[4096];
+    ssize_t n;
+    while ((n = ::read(it->second, buf, sizeof buf)) > 0) text.append(buf, size_t(n));
+    ::close(it->second);
+    error_fds_.erase(it);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    const size_t nl = text.rfind('\n');
+    if (nl != std::string::npos) text = text.substr(nl + 1);
+    if (text.rfind("error: ", 0) == 0) text = text.substr(7);  // the parent says it once
+    if (!text.empty()) errors_[id] = text;
+  }
+
   PoolOptions o_;
+  std::map<int, int> error_fds_;  // pid -> read end of its error pipe
+  std::map<int, std::string> errors_;
 };
 
 int ChildProcessRunner::start(const Trial& t, std::optional<double> minutes_left) {
@@ -107,9 +139,12 @@ int ChildProcessRunner::start(const Trial& t, std::optional<double> minutes_left
   const auto args = child_args(t, o, minutes_left);
   {
     std::FILE* f = std::fopen(log.c_str(), "a");
-    if (!f) throw Error(log + ": cannot write");
-    std::fprintf(f, "$ %s\n", fmt::format("{}", fmt::join(args, " ")).c_str());
-    std::fclose(f);
+    if (!f) throw Error(fmt::format("{}: cannot write: {}", log, std::strerror(errno)));
+    const bool written =
+        std::fprintf(f, "$ %s\n", fmt::format("{}", fmt::join(args, " ")).c_str()) > 0;
+    const int err = errno;
+    if (std::fclose(f) != 0 || !written)
+      throw Error(fmt::format("{}: write failed: {}", log, std::strerror(written ? errno : err)));
   }
   std::vector<char*> argv;
   for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
@@ -123,6 +158,16 @@ int ChildProcessRunner::start(const Trial& t, std::optional<double> minutes_left
         (*e)[std::strlen(kInheritedClaimVariable)] != '=')
       env_text.push_back(*e);
   if (claim_fd >= 0) env_text.push_back(fmt::format("{}={}", kInheritedClaimVariable, claim_fd));
+  int error_pipe[2];
+  if (::pipe2(error_pipe, O_CLOEXEC) != 0)
+    throw Error(fmt::format("cannot start a training process: {}", std::strerror(errno)));
+  ::fcntl(error_pipe[0], F_SETFL, O_NONBLOCK);
+  env_text.erase(std::remove_if(env_text.begin(), env_text.end(),
+                                [](const std::string& e) {
+                                  return e.rfind(std::string(kErrorFdVariable) + "=", 0) == 0;
+                                }),
+                 env_text.end());
+  env_text.push_back(fmt::format("{}={}", kErrorFdVariable, error_pipe[1]));
   std::vector<char*> envp;
   for (auto& s : env_text) envp.push_back(s.data());
   envp.push_back(nullptr);
@@ -131,8 +176,11 @@ int ChildProcessRunner::start(const Trial& t, std::optional<double> minutes_left
   // fork + exec rather than posix_spawn, for the death signal: between the two only
   // async-signal-safe calls (this process may have threads), everything else is ready above.
   const pid_t pid = ::fork();
-  if (pid < 0)
-    throw Error(fmt::format("cannot start a training process: {}", std::strerror(errno)));
+  if (pid < 0) {
+    const int err = errno;
+    ::close(error_pipe[0]), ::close(error_pipe[1]);
+    throw Error(fmt::format("cannot start a training process: {}", std::strerror(err)));
+  }
   if (pid == 0) {
     // Killed with its parent, however the parent ends (kill -9 too), rather than an orphan
     // that keeps writing the trial. The signal comes when the forking *thread* ends:
@@ -146,10 +194,13 @@ int ChildProcessRunner::start(const Trial& t, std::optional<double> minutes_left
     if (in > 2) ::close(in);
     if (out > 2) ::close(out);
     if (claim_fd >= 0) ::fcntl(claim_fd, F_SETFD, 0);  // inherited across exec
+    ::fcntl(error_pipe[1], F_SETFD, 0);
     ::execve(o.program.c_str(), argv.data(), envp.data());
     [[maybe_unused]] const ssize_t n = ::write(2, exec_failed.data(), exec_failed.size());
     ::_exit(127);
   }
+  ::close(error_pipe[1]);
+  error_fds_[int(pid)] = error_pipe[0];
   return int(pid);
 }
 
@@ -289,10 +340,13 @@ PoolResult run_trials(const std::vector<const Trial*>& trials, const PoolOptions
         result.stopped = true;
         progress.note(fmt::format("trial {} stopped, resumable ({})", c.trial->name, trial_log));
       } else {
+        std::string why = runner.error_line(c.id);
+        if (why.empty()) why = last_line(trial_log);
+        if (result.failed.empty()) result.first_failure = why;
         result.failed.push_back(c.trial->name);
         progress.failed();
-        progress.note(fmt::format("trial {} FAILED (exit {}): {} [{}]", c.trial->name, code,
-                                  last_line(trial_log), trial_log));
+        progress.note(
+            fmt::format("trial {} FAILED (exit {}): {} [{}]", c.trial->name, code, why, trial_log));
       }
     }
     if (!running.empty() || next < todo.size())
@@ -326,8 +380,11 @@ bool train_share(const std::vector<Trial>& trials, const PoolOptions& pool, cons
     throw TrainingStopped(
         "sweep stopped; every finished trial is kept, rerun the same command to continue", 0);
   if (!trained.failed.empty())
-    throw Error(fmt::format("{} trial(s) failed: {} (see their train.log)", trained.failed.size(),
-                            fmt::join(trained.failed, ", ")));
+    // Ends with the first failure's own line: after a full disk it names the file.
+    throw Error(
+        fmt::format("{} trial(s) failed: {} (see their train.log); {}: {}", trained.failed.size(),
+                    fmt::join(trained.failed, ", "), trained.failed.front(),
+                    trained.first_failure.empty() ? "no error line" : trained.first_failure));
   if (ranks && ranks->rank() != 0) return false;
   const bool sharded = share.source == "--shard" || share.source == "Slurm array";
   std::vector<std::string> missing;

@@ -34,7 +34,14 @@ class TrialRunner {
   virtual void stop(int id, int signal) = 0;
   // Where a trial's output goes, for the failure message.
   virtual std::string log_path(const Trial& t) const = 0;
+  // The error line an ended training reported besides its log ("" if none): a full disk
+  // cannot take it into the log.
+  virtual std::string error_line(int /*id*/) { return ""; }
 };
+
+// The environment variable naming the file descriptor to which an advat child writes its
+// final error line as well (the pool's pipe, read whatever the disk holds).
+inline constexpr const char* kErrorFdVariable = "ADVAT_ERROR_FD";
 
 struct PoolOptions {
   int jobs = 1;                            // trials trained at once
@@ -52,6 +59,7 @@ std::unique_ptr<TrialRunner> child_process_runner(const PoolOptions& o);
 
 struct PoolResult {
   std::vector<std::string> failed;  // trial names whose training failed (see their train.log)
+  std::string first_failure;        // the first failed trial's error line
   bool stopped = false;             // Ctrl-C, SIGTERM or --time-limit: trials left resumable
 };
 // Trains every trial that is not done, `jobs` at a time, and marks it done when it exits 0.
