@@ -33,4 +33,10 @@ if(TARGET advat)
                    --advat $<TARGET_FILE:advat> --kills 2 --seed 1
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(kill_harness PROPERTIES LABELS kill TIMEOUT 900)
+  # Full disk and read-only --out (docs/testing.md): mounts tmpfs, skipped (77) without root.
+  add_test(NAME full_disk
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/full_disk_test.py
+                   --advat $<TARGET_FILE:advat>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(full_disk PROPERTIES LABELS disk TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
