@@ -104,7 +104,8 @@ def main():
     ok, why = mount_tmpfs(probe, "1m")
     if not ok:
         shutil.rmtree(work, ignore_errors=True)
-        print(f"SKIP: cannot mount a tmpfs ({why or 'not root?'}); the full-disk test needs root")
+        why = " ".join(why.split()) or "not root?"
+        print(f"SKIP: cannot mount a tmpfs ({why}); the full-disk test needs root")
         return SKIP
     umount(probe)
 

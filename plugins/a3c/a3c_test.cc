@@ -243,6 +243,32 @@ TEST(A3cTraining, SeveralWorkersShareTheWeightsAndFinishTheRun) {
   fs::remove_all(dir);
 }
 
+// Hogwild at a size ThreadSanitizer runs in seconds (.ci/run): two workers, tiny networks for
+// a learning tracker and target, 40 short rollouts and two validations, so that the lock-free Adam
+// steps race each other and the validations' snapshots (without .ci/tsan.supp TSan reports
+// SharedParams::adam_update's race here). Every other race fails the TSan build.
+TEST(A3cTraining, HogwildTinyNetworksTwoWorkers) {
+  auto dir = temp_dir("hogwild_tiny");
+  write(dir / "tiny.yaml",
+        "encoder:\n  - {conv: 4, kernel: 3, stride: 2}\n  - relu\n  - {fc: 8}\nlstm: 8\n");
+  const std::string net = (dir / "tiny.yaml").string();
+  const std::string cfg = write_config(dir, "{policy: a3c, network: " + net + "}", 40);
+  train_into(cfg, dir / "a", false,
+             {"learner.workers=2", "learner.rollout_steps=5", "validation.every=20",
+              "validation.episodes=1", "tracker.network=" + net, "episode.max_steps=30"});
+  const auto rows = metrics_without_time(dir / "a");
+  ASSERT_EQ(rows.size(), 3u);  // header + validations at updates 20 and 40
+  EXPECT_EQ(rows[1][0], "20");
+  EXPECT_EQ(rows[2][0], "40");
+  Checkpoint last = load_checkpoint((dir / "a" / "last.ckpt").string());
+  EXPECT_EQ(last.global_updates, 40);
+  for (const char* role : {"tracker", "target"}) {
+    ASSERT_NE(last.find(role), nullptr) << role;
+    for (float w : last.find(role)->params) ASSERT_TRUE(std::isfinite(w)) << role;
+  }
+  fs::remove_all(dir);
+}
+
 // The value of column `name` in every data row of metrics.csv; a file without data rows is a
 // failure, so that the loops over the values below cannot pass on nothing.
 std::vector<double> metrics_column(const fs::path& dir, const std::string& name) {
