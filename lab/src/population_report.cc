@@ -158,7 +158,8 @@ void run_population(const PopulationOptions& o, std::ostream& log) {
   const std::string verdict =
       write_cycling(load_episode_table((out / "crossplay.csv").string(), ar), o.z, out);
   const fs::path png = out / "population.png";
-  fs::remove(png);  // so that a stale plot is not reported as drawn
+  if (std::error_code ec; fs::remove(png, ec), ec)  // so that a stale plot is not reported as drawn
+    throw Error(fmt::format("{}: cannot remove: {}", png.string(), ec.message()));
   if (o.draw_plots)
     o.draw_plots(out.string(), png.string(), (out / "population.ipynb").string(),
                  "population plots");

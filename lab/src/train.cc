@@ -89,10 +89,11 @@ TrainRun train_claimed(TrainOptions o, std::ostream& log, std::ostream& warnings
           fmt::format("{} already holds a training run; continue it with --resume {}, "
                       "replace it with --overwrite, or choose another --out",
                       o.out, o.out));
-    for (const char* f : {"last.ckpt", "best.ckpt", "metrics.csv", "done"})
-      fs::remove(fs::path(o.out) / f);
-    fs::remove_all(fs::path(o.out) / "test");
-    fs::remove_all(fs::path(o.out) / "snapshots");
+    // Error codes: a read-only --out is one line, not a std::filesystem exception.
+    std::error_code ec;
+    for (const char* f : {"last.ckpt", "best.ckpt", "metrics.csv", "done", "test", "snapshots"})
+      if (fs::remove_all(fs::path(o.out) / f, ec), ec)
+        throw Error(fmt::format("{}/{}: cannot remove: {}", o.out, f, ec.message()));
   }
   make_dirs(o.out);
   if (!run.resume) save_command(o);
