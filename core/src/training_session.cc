@@ -230,7 +230,29 @@ void TrainingSession::validate(int64_t update) {
   p.best_validation_ar = best_ar_;
   p.validations = validations_;
   if (best) snap->save((fs::path(run_.out_dir) / "best.ckpt").string(), p);
-  snap->save((fs::path(run_.out_dir) / "last.ckpt").string(), p);
+  // last.ckpt must not get ahead of metrics.csv: a resume continues after its update and
+  // would never write this validation's row. Until the row is written the previous
+  // last.ckpt keeps a second name (a hard link: no space), and comes back if the row cannot
+  // be written (a full disk).
+  const std::string last = (fs::path(run_.out_dir) / "last.ckpt").string();
+  const std::string previous = last + ".prev";
+  std::error_code ec;
+  fs::remove(previous, ec);
+  const bool had_last = fs::exists(last, ec);
+  const bool linked = had_last && ::link(last.c_str(), previous.c_str()) == 0;
+  const auto roll_back = [&] {
+    if (linked)
+      fs::rename(previous, last, ec);
+    else if (!had_last)
+      fs::remove(last, ec);
+    fs::remove(previous, ec);  // rename leaves both names when last.ckpt was not replaced
+  };
+  try {
+    snap->save(last, p);
+  } catch (...) {
+    roll_back();
+    throw;
+  }
   last_val_ar_ = val.ar.mean();
   last_val_el_ = val.el.mean();
   validated_once_ = true;
@@ -273,7 +295,13 @@ void TrainingSession::validate(int64_t update) {
       row.push_back(format_number(st == statistics.end() ? NAN : mean_or_nan(st->second)));
     }
   }
-  metrics_->write(row);
+  try {
+    metrics_->write(row);
+  } catch (...) {
+    roll_back();
+    throw;
+  }
+  if (linked) fs::remove(previous, ec);
 }
 
 void TrainingSession::progress_line(bool final) {

@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest-spi.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -266,6 +268,76 @@ TEST(A3cTraining, HogwildTinyNetworksTwoWorkers) {
     ASSERT_NE(last.find(role), nullptr) << role;
     for (float w : last.find(role)->params) ASSERT_TRUE(std::isfinite(w)) << role;
   }
+  fs::remove_all(dir);
+}
+
+// Files of this process may grow to `bytes` at most while it lives (RLIMIT_FSIZE): a write
+// past it fails with EFBIG, as on a disk that fills up. ctest runs each test in its own
+// process; the limit goes back at the end of the scope.
+class FileSizeLimit {
+ public:
+  explicit FileSizeLimit(rlim_t bytes) {
+    ::getrlimit(RLIMIT_FSIZE, &old_);
+    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
+    rlimit r = old_;
+    r.rlim_cur = bytes;
+    ::setrlimit(RLIMIT_FSIZE, &r);
+  }
+  ~FileSizeLimit() {
+    ::setrlimit(RLIMIT_FSIZE, &old_);
+    std::signal(SIGXFSZ, old_handler_);
+  }
+
+ private:
+  rlimit old_{};
+  void (*old_handler_)(int) = nullptr;
+};
+
+// A validation whose metrics row cannot be written leaves last.ckpt at the previous
+// validation: a resume starting after the lost row would never write it. Here the row fails
+// (metrics.csv padded past a file-size limit the checkpoints stay under) and the rerun after
+// the limit is gone writes it.
+TEST(A3cTraining, LastCheckpointDoesNotGetAheadOfAMetricsRowThatFailed) {
+  auto dir = temp_dir("row_fails");
+  write(dir / "tiny.yaml", "encoder:\n  - {conv: 4, kernel: 3, stride: 2}\n  - {fc: 8}\n");
+  const std::string net = (dir / "tiny.yaml").string();
+  const std::string cfg = write_config(dir, "{policy: navigator}", 20);
+  const std::vector<std::string> small = {"tracker.network=" + net, "learner.rollout_steps=5",
+                                          "validation.every=10", "validation.episodes=1"};
+  const fs::path out = dir / "a";
+  train_into(cfg, out, false, small);
+  const fs::path metrics = out / "metrics.csv", last = out / "last.ckpt";
+  // Copies of the first row in front make metrics.csv larger than a checkpoint.
+  auto rows = read_csv(metrics.string());
+  ASSERT_EQ(rows.size(), 3u);
+  std::string text = read_all(metrics);
+  const size_t header_end = text.find('\n') + 1;
+  const std::string first = text.substr(header_end, text.find('\n', header_end) + 1 - header_end);
+  std::string padding;
+  while (padding.size() < fs::file_size(last) + 4096) padding += first;
+  text.insert(header_end, padding);
+  write(metrics, text);
+  const std::string last_before = read_all(last);
+  auto resumed = small;
+  resumed.push_back("learner.global_updates=30");
+  {
+    FileSizeLimit limit(fs::file_size(metrics) + 8);
+    std::string error;
+    try {
+      train_into(cfg, out, true, resumed);
+    } catch (const Error& e) {
+      error = e.what();
+    }
+    EXPECT_NE(error.find(metrics.string() + ": write failed: File too large"), std::string::npos)
+        << error;
+  }
+  EXPECT_EQ(read_all(metrics), text) << "no part of the failed row is kept";
+  EXPECT_TRUE(read_all(last) == last_before) << "last.ckpt is no longer the one of update 20";
+  EXPECT_FALSE(fs::exists(out / "last.ckpt.prev"));
+  train_into(cfg, out, true, resumed);
+  const auto after = read_csv(metrics.string());
+  EXPECT_EQ(after.back()[0], "30");
+  EXPECT_EQ(load_checkpoint(last.string()).global_updates, 30);
   fs::remove_all(dir);
 }
 
