@@ -115,7 +115,7 @@ def main():
                          if os.path.exists(os.path.join(out, "last.ckpt")) else
                          [advat, "train", "configs/quick_2d.yaml", *small, "--budget", "60",
                           "--workers", "1", "--out", out])
-    experiment = lambda out: [advat, "experiment", "tests/e2e/tiny_sweep.yaml", "--budget", "60",
+    experiment = lambda out: [advat, "experiment", "tests/e2e/tiny_sweep.yaml", "--budget", "20",
                               "--workers", "1", "--jobs", "1", "--out", out]
     crossplay_cfg = os.path.join(work, "crossplay.yaml")
     with open(crossplay_cfg, "w") as f:
