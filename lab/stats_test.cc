@@ -132,5 +132,48 @@ TEST(Stats, ReadValidationCurveNamesFileAndLine) {
   std::filesystem::remove_all(dir);
 }
 
+// A made-up metrics.csv: 12 validations every 5K updates, read back as a training writes it.
+std::vector<CurvePoint> curve_from_metrics(const std::string& name, double (*ar)(int)) {
+  const auto dir = std::filesystem::temp_directory_path() / "advat_trend_test";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / (name + ".csv")).string();
+  {
+    std::ofstream f(path);
+    f << "global_updates,env_steps,wall_seconds,val_ar_mean,val_el_mean\n";
+    for (int i = 1; i <= 12; ++i) f << i * 5000 << "," << i * 80000 << ",1," << ar(i) << ",100\n";
+  }
+  auto c = read_validation_curve(path);
+  std::filesystem::remove_all(dir);
+  return c;
+}
+
+TEST(Stats, EndTrendIsTheSlopeOfTheLastQuarterPer10KUpdates) {
+  // Falling by 2 AR per validation (5K updates) in the last quarter, after a plateau: -4 per
+  // 10K, the plateau before it ignored; a small wobble keeps se above 0.
+  const auto falling = curve_from_metrics(
+      "falling", [](int i) { return i <= 9 ? 50.0 : 50.0 - 2 * (i - 9) + (i % 2 ? 0.1 : -0.1); });
+  const CurveTrend f = end_trend(falling);
+  EXPECT_EQ(f.points, 3);
+  EXPECT_NEAR(f.slope, -4, 0.15);
+  EXPECT_GT(f.se, 0);
+  EXPECT_TRUE(f.moving(-1));  // still falling
+  EXPECT_FALSE(f.moving(+1));
+  // Flat but noisy: a slope near 0 within its error, moving neither way.
+  const auto flat = curve_from_metrics("flat", [](int i) { return 30.0 + (i % 2 ? 1.0 : -1.0); });
+  const CurveTrend g = end_trend(flat);
+  EXPECT_NEAR(g.slope, 0, 4);
+  EXPECT_FALSE(g.moving(-1));
+  EXPECT_FALSE(g.moving(+1));
+  // The quarter is at least 3 validations; below 3 there is no slope. NaN rows are left out.
+  EXPECT_EQ(end_trend(curve({{1, 1}, {2, 2}, {3, 3}, {4, 4}})).points, 3);
+  EXPECT_NEAR(end_trend(curve({{1, 1}, {2, 2}, {3, 3}, {4, 4}})).slope, 100, 1e-9);  // 1 per 100
+  EXPECT_TRUE(std::isnan(end_trend(curve({{1, 1}, {2, 2}})).slope));
+  EXPECT_TRUE(std::isnan(end_trend(curve({{1, 1}, {2, 2}, {3, std::nan("")}})).slope));
+  EXPECT_FALSE(end_trend(curve({{1, 1}, {2, 2}})).moving(+1));
+  std::vector<CurvePoint> sixteen;
+  for (int i = 0; i < 16; ++i) sixteen.push_back({double(i) * 100, 0, 0, i < 12 ? 0.0 : i, 0});
+  EXPECT_EQ(end_trend(sixteen).points, 4);
+}
+
 }  // namespace
 }  // namespace advat::lab

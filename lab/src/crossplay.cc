@@ -23,6 +23,7 @@
 #include "advat/lab/stats.h"
 #include "advat/metrics.h"
 #include "advat/parallel.h"
+#include "advat/registry.h"
 
 namespace advat::lab {
 namespace fs = std::filesystem;
@@ -66,16 +67,108 @@ std::vector<std::string> expand_glob(const std::string& pattern, const std::stri
   return out;
 }
 
+// A member block of a composite entry as the scenario will read it: a relative checkpoint
+// made relative to the config file, and a checkpoint without a policy given the policy that
+// reads it; nested members likewise.
+YAML::Node member_block(const ConfigDoc& doc, const YAML::Node& m, const std::string& path) {
+  if (!m.IsMap())
+    throw Error(doc.where(m, path) + path + " must be a policy block {policy: ..., ...}");
+  YAML::Node out = YAML::Clone(m);
+  if (m["checkpoint"].IsDefined() && m["checkpoint"].IsScalar()) {
+    const std::string f = resolve_relative(doc.source(), m["checkpoint"].Scalar());
+    out["checkpoint"] = f;
+    if (!m["policy"].IsDefined()) {
+      try {
+        out["policy"] = checkpoint_policy(f);
+      } catch (const Error& e) {
+        throw Error(doc.where(m["checkpoint"], path + ".checkpoint") + e.what());
+      }
+    }
+  }
+  if (m["members"].IsDefined() && m["members"].IsSequence())
+    for (size_t i = 0; i < m["members"].size(); ++i)
+      out["members"][i] =
+          member_block(doc, m["members"][i], fmt::format("{}.members[{}]", path, i));
+  return out;
+}
+
+// An entry whose policy is made of policies (a mixture): its parameters and `members:` are
+// written inline, so the agent is the whole block as one `role=` override. Its `label` is
+// also the policy's label parameter when it has one (the name in eval.csv's member column).
+Agent composite_agent(const ConfigDoc& doc, const YAML::Node& entry, const std::string& path,
+                      const std::string& role, const PolicyEntry& e) {
+  ParamSpecs specs = e.params;
+  for (const char* key : {"label", "checkpoint"})
+    if (std::none_of(specs.begin(), specs.end(), [&](const ParamSpec& s) { return s.name == key; }))
+      specs.push_back(ParamSpec::String(key, "", ""));
+  check_keys(doc, entry, path, path, [&] {
+    std::vector<std::string> known = {"policy", "members", "overrides"};
+    for (const auto& s : specs) known.push_back(s.name);
+    return known;
+  }());
+  const YAML::Node label = entry["label"];
+  if (!label.IsDefined() || !label.IsScalar() || label.Scalar().empty())
+    throw Error(doc.where(entry, path) + path + ".label is required");
+  if (entry["checkpoint"].IsDefined())
+    throw Error(
+        doc.where(entry["checkpoint"], path + ".checkpoint") +
+        fmt::format("a '{}' entry takes no checkpoint; give its members checkpoints", e.name));
+  const YAML::Node members = entry["members"];
+  if (!members.IsDefined() || !members.IsSequence() || members.size() == 0)
+    throw Error(doc.where(members.IsDefined() ? members : entry, path + ".members") +
+                fmt::format("{}: policy '{}' needs members:, a non-empty list of policy blocks",
+                            path, e.name));
+  YAML::Node block(YAML::NodeType::Map);
+  for (const auto& kv : entry) {
+    const std::string key = kv.first.Scalar();
+    if (key == "overrides" || key == "members") continue;
+    if (key == "label" && std::none_of(e.params.begin(), e.params.end(),
+                                       [](const ParamSpec& s) { return s.name == "label"; }))
+      continue;
+    block[key] = YAML::Clone(kv.second);
+  }
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (size_t i = 0; i < members.size(); ++i)
+    list.push_back(member_block(doc, members[i], fmt::format("{}.members[{}]", path, i)));
+  block["members"] = list;
+  Agent a{label.Scalar(), {agent_override(role, block)}};
+  for (const auto& o : string_list(doc, entry["overrides"], path + ".overrides"))
+    a.overrides.push_back(role + "." + o);
+  return a;
+}
+
 }  // namespace
 
+std::string agent_override(const std::string& role, const YAML::Node& block) {
+  YAML::Emitter y;
+  y.SetMapFormat(YAML::Flow);
+  y.SetSeqFormat(YAML::Flow);
+  y << block;
+  return role + "=" + y.c_str();
+}
+
 // trackers: / targets: entries {label, policy, checkpoint, overrides}; a checkpoint pattern
-// gives one agent per matching file, labelled label@stem.
+// gives one agent per matching file, labelled label@stem. An entry whose policy has members
+// (a mixture) takes them and the policy's parameters inline.
 std::vector<Agent> read_crossplay_agents(const ConfigDoc& doc, const std::string& role) {
   const std::string key = role + "s";
   const YAML::Node list = nonempty_list(doc, doc.root()[key], key, "{label, policy, checkpoint}");
   std::vector<Agent> out;
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string path = fmt::format("{}[{}]", key, i);
+    const YAML::Node policy_name =
+        list[i].IsMap() && list[i]["policy"].IsDefined() ? list[i]["policy"] : YAML::Node();
+    if (policy_name.IsScalar() && Registry::global().policies.has(policy_name.Scalar()) &&
+        Registry::global().policies.get(policy_name.Scalar()).has_members) {
+      Agent a = composite_agent(doc, list[i], path, role,
+                                Registry::global().policies.get(policy_name.Scalar()));
+      for (const auto& b : out)
+        if (b.label == a.label)
+          throw Error(doc.where(list[i], path) +
+                      fmt::format("duplicated {} label '{}'", role, a.label));
+      out.push_back(std::move(a));
+      continue;
+    }
     const Params p = resolve_params(
         doc, list[i], path,
         {ParamSpec::String("label", "", "name in the tables (required)"),

@@ -94,6 +94,35 @@ double normalised_area(const std::vector<CurvePoint>& c) {
   return area / span;
 }
 
+CurveTrend end_trend(const std::vector<CurvePoint>& curve) {
+  std::vector<const CurvePoint*> finite;
+  for (const auto& p : curve)
+    if (std::isfinite(p.ar) && std::isfinite(p.global_updates)) finite.push_back(&p);
+  const size_t n = finite.size();
+  CurveTrend t;
+  if (n < 3) return t;
+  const size_t k = std::max<size_t>(3, (n + 3) / 4);
+  double mx = 0, my = 0;
+  for (size_t i = n - k; i < n; ++i) mx += finite[i]->global_updates, my += finite[i]->ar;
+  mx /= double(k), my /= double(k);
+  double sxx = 0, sxy = 0;
+  for (size_t i = n - k; i < n; ++i) {
+    const double dx = finite[i]->global_updates - mx;
+    sxx += dx * dx, sxy += dx * (finite[i]->ar - my);
+  }
+  if (!(sxx > 0)) return t;  // every validation at one update count: no slope
+  const double b = sxy / sxx;
+  double ssr = 0;
+  for (size_t i = n - k; i < n; ++i) {
+    const double r = finite[i]->ar - my - b * (finite[i]->global_updates - mx);
+    ssr += r * r;
+  }
+  t.points = int(k);
+  t.slope = b * kTrendUpdates;
+  t.se = std::sqrt(ssr / double(k - 2) / sxx) * kTrendUpdates;
+  return t;
+}
+
 CurveSummary summarize_curve(const std::vector<CurvePoint>& c,
                              const std::vector<double>& thresholds) {
   CurveSummary s;

@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "advat/csv.h"
@@ -306,6 +307,97 @@ TEST_F(AnalysisCli, ExploitTrainsBestResponsesAndFeedsNash) {
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.out.find("4 done before"), std::string::npos) << again.out;
   EXPECT_EQ(again.out.find("running"), std::string::npos) << again.out;
+}
+
+// `advat exploit` of a mixed strategy: a frozen `mixture` entry (a scripted tracker and a
+// tiny trained one whose checkpoint is relative to the config) trained against by best
+// responses, then cross-played as one agent whose episodes name the member that played.
+TEST_F(AnalysisCli, ExploitAttacksAMixture) {
+  const fs::path tracker = dir_ / "tracker";
+  ASSERT_EQ(advat("train configs/ram_2d.yaml --budget 20 --workers 1 episode.max_steps=50 "
+                  "validation.episodes=2 validation.every=10 --out " +
+                  tracker.string())
+                .code,
+            0);
+  const std::string root = fs::current_path().string();
+  const std::string config = file("mix.yaml", "exploit: tracker\ntrain: " + root +
+                                                  "/configs/advat_2d.yaml\n"
+                                                  "overrides: [learner.global_updates=200, "
+                                                  "learner.workers=1, episode.max_steps=100,\n"
+                                                  "  validation.episodes=2, validation.every=50, "
+                                                  "\"test.scenarios=[]\"]\n"
+                                                  "seeds: 2\nepisodes: 6\nscenarios:\n"
+                                                  "  - {label: Block, scenario: " +
+                                                  root +
+                                                  "/scenarios/grid_block_nav.yaml, overrides: "
+                                                  "[episode.max_steps=100]}\n"
+                                                  "trackers:\n"
+                                                  "  - label: Mix\n"
+                                                  "    policy: mixture\n"
+                                                  "    weights: [0.5, 0.5]\n"
+                                                  "    members:\n"
+                                                  "      - {policy: oracle}\n"
+                                                  "      - {checkpoint: tracker/best.ckpt, "
+                                                  "label: Tiny}\n"
+                                                  "targets:\n  - {label: Nav, policy: navigator}\n"
+                                                  "statistics: {bootstrap: 200, seed: 3}\n");
+  const fs::path out = dir_ / "mix_exploit";
+  const Result r = advat("exploit " + config + " --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err << r.out;
+
+  // Each best response trained against the whole mixture, its checkpoint member found.
+  for (const char* seed : {"seed1", "seed2"}) {
+    const YAML::Node y =
+        YAML::LoadFile((out / "train" / "Mix" / seed / "resolved.yaml").string())["scenario"];
+    ASSERT_EQ(y["tracker"]["policy"].as<std::string>(), "mixture") << seed;
+    ASSERT_EQ(y["tracker"]["members"].size(), 2u) << seed;
+    EXPECT_EQ(y["tracker"]["members"][0]["policy"].as<std::string>(), "oracle");
+    EXPECT_EQ(fs::path(y["tracker"]["members"][1]["checkpoint"].as<std::string>()),
+              fs::path(dir_ / "tracker" / "best.ckpt"));
+    EXPECT_EQ(y["target"]["policy"].as<std::string>(), "a3c") << seed;
+  }
+  const auto pay = read_csv((out / "payoff.csv").string());
+  ASSERT_EQ(pay.size(), 1u + 3);  // Mix x {Nav, BR-Mix@seed1, BR-Mix@seed2}
+  EXPECT_EQ(pay[1][0], "Mix");
+  EXPECT_EQ(pay[2][1], "BR-Mix@seed1");
+  // Both members played some episodes, and eval's member column names them.
+  const auto episodes = read_csv((out / "crossplay.csv").string());
+  ASSERT_EQ(episodes.size(), 1u + 3 * 6);
+  const size_t member = size_t(std::find(episodes[0].begin(), episodes[0].end(), "tracker_member") -
+                               episodes[0].begin());
+  std::set<std::string> played;
+  for (size_t i = 1; i < episodes.size(); ++i) played.insert(episodes[i][member]);
+  EXPECT_EQ(played, (std::set<std::string>{"0:oracle", "1:Tiny"}));
+
+  // The worst best response is the lowest of its two cells; each best response's curve
+  // slope is over its last 3 validations (4 of them: 50, 100, 150, 200 updates).
+  auto col = [](const std::vector<std::string>& h, const char* name) {
+    return size_t(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  const auto ex = read_csv((out / "exploit.csv").string());
+  ASSERT_EQ(ex.size(), 2u);
+  advat::testing::expect_documented_header("exploit.csv", ex[0]);
+  const double br1 = std::stod(pay[2][4]), br2 = std::stod(pay[3][4]);
+  EXPECT_NEAR(std::stod(ex[1][col(ex[0], "br_ar_worst")]), std::min(br1, br2), 1e-9);
+  EXPECT_EQ(ex[1][col(ex[0], "br_worst_seed")], br2 < br1 ? "2" : "1");
+  const auto br = read_csv((out / "best_responses.csv").string());
+  ASSERT_EQ(br.size(), 3u);
+  advat::testing::expect_documented_header("best_responses.csv", br[0]);
+  int improving = 0;
+  for (size_t i = 1; i < br.size(); ++i) {
+    EXPECT_EQ(br[i][col(br[0], "curve_points")], "3");
+    const double slope = std::stod(br[i][col(br[0], "curve_slope")]);
+    const double se = std::stod(br[i][col(br[0], "curve_slope_se")]);
+    ASSERT_TRUE(std::isfinite(slope) && std::isfinite(se)) << br[i][col(br[0], "curve_slope")];
+    // A best-response target improves while the tracker's AR falls.
+    const bool still = -slope > 2 * se;
+    EXPECT_EQ(br[i][col(br[0], "still_improving")], still ? "1" : "0");
+    improving += still;
+  }
+  EXPECT_EQ(ex[1][col(ex[0], "br_still_improving")], std::to_string(improving));
+  EXPECT_NE(r.out.find("(seed " + ex[1][col(ex[0], "br_worst_seed")] + ")"), std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("BR-Mix@seed2"), std::string::npos) << r.out;
 }
 
 TEST_F(AnalysisCli, ExploitBadInputIsOneLine) {

@@ -4,6 +4,8 @@
 // resumable one by one, into crossplay.csv and payoff.csv (what `advat nash` reads).
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -16,8 +18,12 @@ namespace advat::lab {
 
 struct CrossplayAgent {
   std::string label;
-  std::vector<std::string> overrides;  // role.key=value, role.policy first
+  // role.key=value, role.policy first; or role=BLOCK (a mixture entry's whole policy block,
+  // agent_override), then role.key=value
+  std::vector<std::string> overrides;
 };
+// "role=BLOCK": a whole policy block as one override, in flow YAML.
+std::string agent_override(const std::string& role, const YAML::Node& block);
 struct CrossplaySetting {
   std::string label, scenario;
   std::vector<std::string> overrides;

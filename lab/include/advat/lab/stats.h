@@ -47,6 +47,20 @@ CurveSummary summarize_curve(const std::vector<CurvePoint>& curve,
 // higher even when both end at the same level.
 double normalised_area(const std::vector<CurvePoint>& curve);
 
+// How far a validation curve was still moving at its end: the least-squares slope of the
+// validation AR over global updates through the last quarter of its validations (rows with
+// a NaN AR left out; at least 3 validations, so the last max(3, ceil(n/4)) of n), in AR per
+// 10K global updates, with its standard error. slope and se are NaN below 3 validations.
+struct CurveTrend {
+  int points = 0;  // validations the slope was fitted to (0 below 3)
+  double slope = std::nan(""), se = std::nan("");
+  // The slope points the way `sign` (+1: AR rising, -1: falling) by more than two standard
+  // errors: the curve was still improving that way at its end.
+  bool moving(int sign) const { return points > 0 && sign * slope > 2 * se; }
+};
+constexpr double kTrendUpdates = 10000;  // CurveTrend::slope is AR per this many updates
+CurveTrend end_trend(const std::vector<CurvePoint>& curve);
+
 struct BootstrapOptions {
   int samples = 10000;  // B resamples
   uint64_t seed = 1;    // every interval draws from advat::Rng(seed), afresh
