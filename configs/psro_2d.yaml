@@ -27,6 +27,8 @@ best_response:
   # Each best response from scratch: what it finds is then owed to the mixture alone.
   warm_start: scratch
   # For both roles' trainings (key=value); PSRO drops their test phase itself, since
-  # cross-play evaluates every best response.
-  overrides: []
+  # cross-play evaluates every best response. The budget is the paper's 150K global updates
+  # per best response (as nav_2d and advat_2d), said here so that it is one place; --budget
+  # shortens it.
+  overrides: [learner.global_updates=150000]
 statistics: {bootstrap: 1000, seed: 1, level: 0.95}
