@@ -15,7 +15,8 @@ Command add_export_command(CLI::App& app, Context&) {
   auto o = std::make_shared<Options>();
   auto* c = app.add_subcommand(
       "export", "draw a run directory's plots and write a notebook that redraws them");
-  c->add_option("RUN_DIR", o->dir, "directory of advat train, eval, trace, experiment or population")
+  c->add_option("RUN_DIR", o->dir,
+                "directory of advat train, eval, trace, experiment, population or psro")
       ->required();
   c->add_option("--png", o->png, "plot path (default RUN_DIR/<plot>.png)");
   c->add_option("--notebook", o->notebook, "notebook path (default RUN_DIR/<plot>.ipynb)");

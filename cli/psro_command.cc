@@ -36,6 +36,7 @@ Command add_psro_command(CLI::App& app, Context& c) {
             o.config = config, o.overrides = overrides;
             o.iterations = s->iterations;
             o.pool = pool_options(s->jobs, s->workers, s->budget, c);
+            o.draw_plots = draw_exported_plots;
             lab::run_psro(o, std::cout);
             return 0;
           },

@@ -7,7 +7,8 @@
 # program finds it there, cli/exporter.cc) and with `--component python` to site-packages.
 set(python_sources advat/__init__.py advat/spaces.py advat/envs.py advat/lab.py
                    advat/results/__init__.py
-                   advat/results/sweep.py advat/results/population.py advat/results/export.py)
+                   advat/results/sweep.py advat/results/population.py advat/results/psro.py
+                   advat/results/export.py)
 foreach(f ${python_sources})
   configure_file(${f} ${PROJECT_BINARY_DIR}/python/${f} COPYONLY)
 endforeach()

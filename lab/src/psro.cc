@@ -121,6 +121,10 @@ YAML::Node agent_block(const CrossplayAgent& a, Role role) {
   YAML::Node block(YAML::NodeType::Map);
   for (const auto& ov : a.overrides) {
     const size_t eq = ov.find('=');
+    if (eq == prefix.size() - 1 && ov.compare(0, eq, role_name(role)) == 0) {
+      block = YAML::Load(ov.substr(eq + 1));  // a whole block (a mixture entry)
+      continue;
+    }
     if (ov.rfind(prefix, 0) != 0 || eq == std::string::npos)
       throw Error(fmt::format("psro: {} '{}': cannot make a mixture member of '{}'",
                               role_name(role), a.label, ov));
@@ -167,14 +171,6 @@ std::vector<std::string> labels_of(const std::vector<CrossplayAgent>& agents) {
   return out;
 }
 
-std::string flow(YAML::Node n) {
-  YAML::Emitter y;
-  y.SetMapFormat(YAML::Flow);
-  y.SetSeqFormat(YAML::Flow);
-  y << n;
-  return y.c_str();
-}
-
 std::string block_text(const YAML::Node& n) {
   YAML::Emitter y;
   y << n;
@@ -193,7 +189,7 @@ Trial best_response_trial(const PsroPlan& plan, const std::string& out, int k, R
   // The cross-play evaluates every best response: its test phase would be wasted.
   if (ConfigDoc::load_file(t.config).root()["test"].IsDefined())
     t.overrides.insert(t.overrides.begin(), "test.scenarios=[]");
-  t.overrides.push_back(std::string(role_name(other(learning))) + "=" + flow(opponent));
+  t.overrides.push_back(agent_override(role_name(other(learning)), opponent));
   t.overrides.push_back("validation.opponent=training");
   t.overrides.push_back(fmt::format("learner.seed={}", k));
   if (plan.warm_start && k > 1)
@@ -504,9 +500,15 @@ void run_psro(const PsroOptions& given, std::ostream& log) {
                     role_name(role), o.out, role_name(role), role_name(role)) +
             block_text(mixture_block(oracle.agents(role), p, role, label)));
   }
+  if (o.draw_plots) {
+    log.flush();
+    o.draw_plots(o.out, (fs::path(o.out) / "psro.png").string(),
+                 (fs::path(o.out) / "psro.ipynb").string(), "psro.png");
+  }
   fmt::print(log,
              "\nresults: {0}/psro.csv (per iteration), {0}/meta_strategies.csv, "
-             "{0}/tracker_mixture.yaml and {0}/target_mixture.yaml (the final Nash mixtures)\n",
+             "{0}/tracker_mixture.yaml and {0}/target_mixture.yaml (the final Nash mixtures), "
+             "{0}/psro.png (NashConv and meta-strategies)\n",
              o.out);
 }
 

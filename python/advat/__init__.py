@@ -1,7 +1,7 @@
 """advat from Python: the tracker/target worlds, rewards and scripted opponents of the advat
 toolkit as a PettingZoo-style parallel environment, a Gymnasium-style single-agent
 environment and a batched vector environment stepped in C++ threads; the experiment layer
-(experiment, exploit, crossplay, nash, tune, population, combine, load_results) as the
+(experiment, exploit, crossplay, nash, tune, psro, population, combine, load_results) as the
 program runs it; advat.results reads and plots the CSV files of run directories. See
 docs/python.md."""
 
@@ -17,14 +17,14 @@ _LAZY = {"Error": "._advat", "derive_seed": "._advat", "load_plugin": "._advat",
          "ParallelEnv": ".envs", "SingleAgentEnv": ".envs", "VectorEnv": ".envs",
          "HAVE_GYMNASIUM": ".spaces", "Box": ".spaces", "Discrete": ".spaces",
          "TrainingStopped": "._advat", "experiment": ".lab", "exploit": ".lab",
-         "crossplay": ".lab", "nash": ".lab", "tune": ".lab", "population": ".lab",
+         "crossplay": ".lab", "nash": ".lab", "tune": ".lab", "psro": ".lab", "population": ".lab",
          "combine": ".lab",
          "load_results": ".lab", "find_program": ".lab"}
 
 __all__ = ["Error", "load_plugin", "derive_seed", "parallel_env", "single_agent_env",
            "vector_env", "ParallelEnv", "SingleAgentEnv", "VectorEnv", "Box", "Discrete",
            "HAVE_GYMNASIUM", "TrainingStopped", "experiment", "exploit", "crossplay", "nash",
-           "tune", "population", "combine", "load_results", "find_program", "write_video"]
+           "tune", "psro", "population", "combine", "load_results", "find_program", "write_video"]
 
 
 def __getattr__(name):

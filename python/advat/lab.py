@@ -1,5 +1,6 @@
 """The experiment layer from Python: `advat experiment`, `advat exploit`, `advat crossplay`,
-`advat nash`, `advat tune`, `advat population` and `advat combine` as functions running the
+`advat nash`, `advat tune`, `advat psro`, `advat population` and `advat combine` as functions
+running the
 same C++ (libadvat_lab) as the program, and load_results, the CSV tables of a run or
 experiment directory as arrays. See docs/python.md."""
 
@@ -13,7 +14,7 @@ import numpy as np
 from . import _advat
 from ._advat import Error
 
-__all__ = ["experiment", "exploit", "crossplay", "nash", "tune", "population", "combine",
+__all__ = ["experiment", "exploit", "crossplay", "nash", "tune", "psro", "population", "combine",
            "load_results", "find_program"]
 
 
@@ -200,6 +201,38 @@ def tune(config, out="runs/tune", jobs=1, workers=None, budget=None, overrides=(
     _advat._tune(os.fspath(config), _words(overrides, "overrides"), out, jobs,
                  _count(workers, "workers", 1), _count(budget, "budget", 1), exe,
                  _words(plugins, "plugins"), minutes, _isatty(), _writer(quiet))
+    return out
+
+
+def psro(config, out="runs/psro", iterations=None, jobs=1, workers=None, budget=None,
+         overrides=(), program=None, plugins=(), time_limit=None, plots=True, quiet=False):
+    """Runs a PSRO config as `advat psro CONFIG [OVERRIDES] --out OUT --iterations N --jobs
+    JOBS --workers W --budget B` does and returns the output directory OUT, which then holds
+    psro.csv (one row per iteration: meta value and NashConv with their intervals),
+    meta_strategies.csv, tracker_mixture.yaml and target_mixture.yaml (the final Nash
+    mixtures as `mixture` policy blocks) and, with plots=True and matplotlib/nbformat
+    installed, psro.png and psro.ipynb. Resumable: call it again with the same arguments.
+
+    overrides: "key=value"; the PSRO config's own keys (iterations, best_response.*, ...)
+    change it, every other key goes to both roles' best-response trainings. iterations: None
+    keeps the config's. As for experiment(), each best response is a child process
+    `advat train ...` of the advat program that find_program(program) picks, `jobs` at a time;
+    workers/budget: None keeps the configs' own (budget: global updates of each best
+    response); time_limit=MIN is --time-limit. Progress on sys.stdout (quiet=True: not); the
+    GIL is released while it runs. Raises advat.Error with the program's one-line message,
+    and advat.TrainingStopped after Ctrl-C / SIGTERM / the time limit stopped it cleanly."""
+    out = os.fspath(out)
+    jobs = _count(1 if jobs is None else jobs, "jobs", 1)
+    minutes = _minutes(time_limit)
+    exe = find_program(program)
+
+    def draw(d, png, notebook, what):
+        _export_plots(d, png, notebook, what, quiet)
+
+    _advat._psro(os.fspath(config), _words(overrides, "overrides"), out,
+                 _count(iterations, "iterations", 1), jobs, _count(workers, "workers", 1),
+                 _count(budget, "budget", 1), exe, _words(plugins, "plugins"), minutes,
+                 _isatty(), draw if plots else None, _writer(quiet))
     return out
 
 

@@ -1,8 +1,8 @@
 // The experiment layer (libadvat_lab) from Python: `advat experiment`, `advat exploit`,
-// `advat crossplay`, `advat nash`, `advat tune`, `advat population` and `advat combine` as
-// functions. advat/lab.py wraps them (program lookup, plots, results as dicts). Each call runs
-// with the GIL released; its progress goes to a Python callable, one line at a time, with the
-// GIL taken only for that line.
+// `advat crossplay`, `advat nash`, `advat tune`, `advat psro`, `advat population` and
+// `advat combine` as functions. advat/lab.py wraps them (program lookup, plots, results as dicts).
+// Each call runs with the GIL released; its progress goes to a Python callable, one line at a time,
+// with the GIL taken only for that line.
 #include "lab.h"
 
 #include <pybind11/functional.h>
@@ -26,6 +26,7 @@
 #include "advat/lab/mpi.h"
 #include "advat/lab/nash_report.h"
 #include "advat/lab/population_report.h"
+#include "advat/lab/psro.h"
 #include "advat/lab/tune_search.h"
 #include "advat/learner.h"
 #include "advat/plugin.h"
@@ -202,6 +203,25 @@ void tune(const std::string& config, const std::vector<std::string>& overrides,
                        [&](std::ostream& log) { lab::run_tune(o, log); });
 }
 
+// `advat psro`: best responses trained by child `advat train` processes; `draw(dir, png,
+// notebook, what)` (or None) draws psro.png in Python once the tables are written, with the
+// GIL taken for it.
+void psro(const std::string& config, const std::vector<std::string>& overrides,
+          const std::string& out, int iterations, int jobs, int workers, int64_t budget,
+          const std::string& program, const std::vector<std::string>& plugins,
+          double time_limit_minutes, bool tty, py::object draw, py::object write) {
+  lab::PsroOptions o;
+  o.config = config, o.overrides = overrides, o.out = out, o.iterations = iterations;
+  o.pool = pool_options(jobs, workers, budget, program, plugins, time_limit_minutes, tty);
+  o.draw_plots = [&draw](const std::string& dir, const std::string& png,
+                         const std::string& notebook, const std::string& what) {
+    py::gil_scoped_acquire gil;
+    if (!draw.is_none()) draw(dir, png, notebook, what);
+  };
+  run_training_command(plugins, time_limit_minutes, std::move(write),
+                       [&](std::ostream& log) { lab::run_psro(o, log); });
+}
+
 // `advat population`; `draw(dir, png, notebook, what)` (or None) draws the plots in Python,
 // with the GIL taken for it, before the closing lines that say whether they were drawn.
 std::string population(const std::string& run_dir, const std::string& out,
@@ -288,6 +308,10 @@ void bind_lab(py::module_& m) {
   m.def("_tune", &tune, py::arg("config"), py::arg("overrides"), py::arg("out"), py::arg("jobs"),
         py::arg("workers"), py::arg("budget"), py::arg("program"), py::arg("plugins"),
         py::arg("time_limit_minutes"), py::arg("tty"), py::arg("write"));
+  m.def("_psro", &psro, py::arg("config"), py::arg("overrides"), py::arg("out"),
+        py::arg("iterations"), py::arg("jobs"), py::arg("workers"), py::arg("budget"),
+        py::arg("program"), py::arg("plugins"), py::arg("time_limit_minutes"), py::arg("tty"),
+        py::arg("draw"), py::arg("write"));
   m.def("_population", &population, py::arg("run_dir"), py::arg("out"), py::arg("scenario"),
         py::arg("overrides"), py::arg("episodes"), py::arg("jobs"), py::arg("every"),
         py::arg("seed"), py::arg("z"), py::arg("draw"), py::arg("write"));

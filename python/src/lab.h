@@ -5,7 +5,7 @@
 
 namespace advat::python {
 
-// _experiment, _exploit, _crossplay, _nash, _tune, _population, _combine and the exception
+// _experiment, _exploit, _crossplay, _nash, _tune, _psro, _population, _combine and the exception
 // TrainingStopped (a subclass of Error).
 void bind_lab(pybind11::module_& m);
 

@@ -1,4 +1,4 @@
-"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, tune,
+"""The experiment layer from Python (advat.experiment, exploit, crossplay, nash, tune, psro,
 population, combine, load_results) against the program: the same config through the API and
 through `advat ...` gives the same tables, errors are the program's one-line messages, the C++
 runs without the GIL and prints nothing on file descriptor 1 itself."""
@@ -553,6 +553,50 @@ def test_tune_gives_the_programs_table(tmp_path, advat_bin, capfd):
     assert "unknown key 'point' in tune config (did you mean 'points'?)" in str(e.value)
     with pytest.raises(ValueError, match="jobs"):
         advat.tune(config, tmp_path / "x", jobs=0)
+
+
+# tests/e2e/psro_test.cc's run, smaller: 2 iterations of 20-update best responses, 3
+# episodes of 100 steps a cell.
+PSRO = ROOT / "configs" / "psro_2d.yaml"
+PSRO_OVERRIDES = [
+    "episodes=3", "validation.episodes=2", "validation.every=10",
+    "best_response.overrides=[episode.max_steps=100]",
+    "scenarios=[{label: Block, scenario: ../scenarios/grid_block_nav.yaml, overrides: "
+    "[episode.max_steps=100]}]"]
+
+
+def test_psro_gives_the_programs_tables_and_its_plot(tmp_path, advat_bin, capfd):
+    out = advat.psro(PSRO, tmp_path / "api", iterations=2, workers=1, budget=20,
+                     overrides=PSRO_OVERRIDES, quiet=True)
+    assert out == str(tmp_path / "api")
+    assert capfd.readouterr().out == ""
+    cli(advat_bin, "psro", PSRO, *PSRO_OVERRIDES, "--iterations", 2, "--workers", 1,
+        "--budget", 20, "--out", tmp_path / "cli")
+    a = deterministic_part(tmp_path / "api" / "psro.csv")
+    assert len(a) == 1 + 2 and a[0][0] == "iteration"
+    assert a == deterministic_part(tmp_path / "cli" / "psro.csv")
+    assert (read_rows(tmp_path / "api" / "meta_strategies.csv")
+            == read_rows(tmp_path / "cli" / "meta_strategies.csv"))
+    # Both drew psro.png through the exporter, once the tables were written.
+    for d in ("api", "cli"):
+        assert (tmp_path / d / "psro.png").stat().st_size > 10000, d
+        assert (tmp_path / d / "psro.ipynb").exists(), d
+    # Resumed: nothing trained again, the same table; its progress on sys.stdout.
+    advat.psro(PSRO, tmp_path / "api", iterations=2, workers=1, budget=20,
+               overrides=PSRO_OVERRIDES, plots=False)
+    printed = capfd.readouterr().out
+    assert "psro iteration 2/2" in printed and "results: " in printed
+    assert a == deterministic_part(tmp_path / "api" / "psro.csv")
+    # A bad key is the program's one-line error; a bad count is Python's.
+    bad = tmp_path / "p.yaml"
+    bad.write_text(PSRO.read_text().replace("meta_solver:", "meta_solvr:"))
+    with pytest.raises(advat.Error) as e:
+        advat.psro(bad, tmp_path / "bad")
+    r = cli(advat_bin, "psro", bad, "--out", tmp_path / "bad_cli", check=False)
+    assert r.returncode == 2 and error_line(r.stderr) == str(e.value)
+    assert "p.yaml:" in str(e.value) and "did you mean 'meta_solver'" in str(e.value)
+    with pytest.raises(ValueError, match="iterations"):
+        advat.psro(PSRO, tmp_path / "x", iterations=0)
 
 
 def test_population_gives_the_programs_tables(tmp_path, advat_bin, capfd):

@@ -1,5 +1,5 @@
 """advat.results: reads the CSV files of advat's run directories (train, eval, trace,
-experiment, population) and draws their plots; advat.results.export writes a plot and a
+experiment, population, psro) and draws their plots; advat.results.export writes a plot and a
 notebook per directory (`advat export RUN_DIR`). Pure Python: it needs matplotlib, not the
 compiled advat extension, so plots work wherever the CSV files are.
 
@@ -74,7 +74,7 @@ SCHEMAS = {
 
 # Plot name (png / ipynb file stem) for each kind of directory.
 PLOT_NAMES = {"train": "learning_curve", "eval": "summary", "trace": "trace",
-              "experiment": "learning_curves", "population": "population"}
+              "experiment": "learning_curves", "population": "population", "psro": "psro"}
 
 
 # ---------------------------------------------------------------------------------------
@@ -219,6 +219,8 @@ def detect_kind(run_dir):
     has = lambda name: os.path.isfile(os.path.join(run_dir, name))
     if has("nash_over_time.csv") and has("payoff.csv"):
         return "population"
+    if has("psro.csv") and has("meta_strategies.csv"):
+        return "psro"
     if has("trials.csv") and has("arms.csv"):
         return "experiment"
     if has("metrics.csv"):
@@ -315,6 +317,10 @@ def load_run(run_dir):
         from . import population
 
         tables = population.load_tables(run_dir)
+    elif kind == "psro":
+        from . import psro
+
+        tables = psro.load_tables(run_dir)
     elif kind == "experiment":
         from . import sweep
 
@@ -744,6 +750,10 @@ def plot(run):
         from . import population
 
         return population.plot_population(run)
+    if run.kind == "psro":
+        from . import psro
+
+        return psro.plot_psro(run)
     return {"train": plot_learning_curve, "eval": plot_summary, "trace": plot_trace}[run.kind](run)
 
 
@@ -807,6 +817,10 @@ def summary_text(run):
         from . import population
 
         return population.summary_text(run)
+    if run.kind == "psro":
+        from . import psro
+
+        return psro.summary_text(run)
     m = run.tables["metrics"]
     out = []
     best = [i for i, b in enumerate(m["best"]) if b == 1]

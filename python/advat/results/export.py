@@ -1,12 +1,12 @@
-"""Turns an advat run directory (train / eval / trace / experiment / population) into a PNG
+"""Turns an advat run directory (train / eval / trace / experiment / population / psro) into a PNG
 plot and a Jupyter notebook.
 
 usage: advat export RUN_DIR [--png OUT.png] [--notebook OUT.ipynb]
    or: python3 -m advat.results.export RUN_DIR [--png OUT.png] [--notebook OUT.ipynb]
 
 By default writes RUN_DIR/<plot>.png and RUN_DIR/<plot>.ipynb, where <plot> is
-learning_curve (train), summary (eval), trace (trace), learning_curves (experiment) or
-population (population), and prints the paths written. An experiment also gets
+learning_curve (train), summary (eval), trace (trace), learning_curves (experiment),
+population (population) or psro (psro), and prints the paths written. An experiment also gets
 evaluation.png (Table 1 / figure 4 as bars), next to the first PNG.
 
 The notebook imports advat.results and reads the run by its path relative to the
@@ -35,12 +35,14 @@ def _provenance_markdown(run, notebook_dir):
                  "test_summary": "test/summary.csv", "trials": "trials.csv", "arms": "arms.csv",
                  "paired": "paired.csv", "evaluation": "evaluation.csv", "curves": "curves.csv",
                  "payoff": "payoff.csv",
-                 "nash_over_time": "nash_over_time.csv", "cycling": "cycling.csv"}[name]
+                 "nash_over_time": "nash_over_time.csv", "cycling": "cycling.csv",
+                 "psro": "psro.csv", "meta_strategies": "meta_strategies.csv"}[name]
         lines.append(f"- `{fname}`: {ar.n_rows(t)} rows")
     if "summary" in run.tables and not os.path.isfile(os.path.join(run.path, "summary.csv")):
         lines.append("- (`summary.csv` is missing: the summary is recomputed from `eval.csv`)")
     produced_by = {"train": "`advat train`", "eval": "`advat eval`", "trace": "`advat trace`",
-                   "experiment": "`advat experiment`", "population": "`advat population`"}
+                   "experiment": "`advat experiment`", "population": "`advat population`",
+                   "psro": "`advat psro`"}
     lines += ["", f"Produced by {produced_by[run.kind]}."]
     rerun = ar.rerun_command(run, relative_to=notebook_dir)
     if rerun:
@@ -122,6 +124,15 @@ def build_notebook(run, notebook_dir=None):
                                  "zero-sum meta-Nash of the first k snapshots of each side."),
             v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
         ]
+    elif run.kind == "psro":
+        cells += [
+            v4.new_markdown_cell("## PSRO\nLeft: NashConv (what the iteration's two best "
+                                 "responses gain over the meta-game, interval over episodes) "
+                                 "and the meta value, against the best responses' env steps "
+                                 "(`psro.csv`). Middle and right: each strategy's probability in "
+                                 "every iteration's meta-strategies (`meta_strategies.csv`)."),
+            v4.new_code_cell("fig = ar.plot(run)\nar.show(fig)"),
+        ]
     elif run.kind == "eval":
         cells += [
             v4.new_markdown_cell("## Evaluation summary\nAR and EL per setting (mean ± std), "
@@ -172,7 +183,7 @@ def main(argv=None, prog="advat.results.export"):
     "advat: error: ..." like the program's own."""
     p = argparse.ArgumentParser(
         prog=prog,
-        description="Plot an advat run directory (train, eval, trace, experiment or population) and write a Jupyter "
+        description="Plot an advat run directory (train, eval, trace, experiment, population or psro) and write a Jupyter "
                     "notebook that loads it.")
     p.add_argument("run_dir", metavar="RUN_DIR", help="directory written by advat train / "
                    "eval / trace")

@@ -25,6 +25,7 @@ import numpy as np  # noqa: E402
 import advat.results as ar  # noqa: E402
 from advat.results import export  # noqa: E402
 from advat.results import population as pr  # noqa: E402
+from advat.results import psro as psr  # noqa: E402
 from advat.results import sweep as sr  # noqa: E402
 
 PYTHON = "/usr/bin/python3"
@@ -892,6 +893,75 @@ class PopulationTest(TempDirCase):
     def test_population_columns_are_documented(self):
         for file_name, (required, _) in pr.SCHEMAS.items():
             documented = documented_columns(file_name)
+            for column in required:
+                self.assertIn(column, documented, f"{file_name}: '{column}'")
+
+
+# A psro directory (`advat psro`): two iterations from 1 tracker x 2 targets; the second
+# iteration's NashConv interval has no lower end (nan), as with too few episodes.
+PSRO_CSV = """iteration,trackers,targets,env_steps,wall_seconds,meta_value,meta_value_lo,meta_value_hi,br_tracker_value,br_target_value,nash_conv,nash_conv_lo,nash_conv_hi
+1,1,2,1000,5,-10,-12,-8,20,-15,35,30,40
+2,2,3,2500,11,4,2,6,9,1,8,nan,nan
+"""
+PSRO_META = """iteration,role,strategy,probability
+1,tracker,Scratch,1
+1,target,Ram,0.25
+1,target,Nav,0.75
+2,tracker,Scratch,0.1
+2,tracker,BR1,0.9
+2,target,Ram,0
+2,target,Nav,0.5
+2,target,BR1,0.5
+"""
+
+
+def make_psro(dir_):
+    write(dir_, "psro.csv", PSRO_CSV)
+    write(dir_, "meta_strategies.csv", PSRO_META)
+    write(dir_, "resolved.yaml", "iterations: 2\n")
+    return dir_
+
+
+class PsroTest(TempDirCase):
+    export_cli, run_cells, check = NotebookTest.export_cli, NotebookTest.run_cells, NotebookTest.check
+    assert_portable = NotebookTest.assert_portable
+
+    def test_psro_directory_is_detected_and_read(self):
+        d = make_psro(self.sub("psro"))
+        self.assertEqual(ar.detect_kind(d), "psro")
+        its, strategies, mass = psr.meta_mass(ar.load_run(d), "tracker")
+        self.assertEqual((its, strategies), ([1, 2], ["Scratch", "BR1"]))
+        self.assertEqual(mass[1][1], 0.9)
+        self.assertTrue(ar.isnan(mass[1][0]))  # BR1 joined after iteration 1
+
+    def test_plot_draws_the_tables_intervals_and_the_meta_mass(self):
+        fig = ar.plot(ar.load_run(make_psro(self.sub("psro"))))
+        curves, trackers, targets = fig.axes[:3]
+        lines = {l.get_label(): l for l in curves.get_lines()}
+        self.assertEqual(list(lines["NashConv"].get_xdata()), [1000, 2500])
+        self.assertEqual(list(lines["meta value"].get_ydata()), [-10, 4])
+        # The bands are psro.csv's intervals: NashConv's only where it has both ends.
+        bands = {c.get_label(): c for c in curves.collections}
+        nash_band = bands["NashConv: interval"].get_paths()[0].vertices
+        self.assertEqual(sorted({v[1] for v in nash_band}), [30, 40])
+        # Stacked bars: iteration 2's BR1 bar sits on Scratch's 0.1 and is 0.9 high.
+        br1 = [r for r in trackers.patches if r.get_x() < 2 < r.get_x() + r.get_width()]
+        self.assertEqual(sorted((round(r.get_y(), 9), round(r.get_height(), 9)) for r in br1),
+                         [(0.0, 0.1), (0.1, 0.9)])
+        self.assertIn("target", targets.get_title())
+        self.assertIn("last NashConv 8.00", fig._suptitle.get_text())
+        PlotTest.assert_png(self, fig, "psro.png")
+
+    def test_psro_notebook(self):
+        nb = self.check(make_psro(self.sub("psro")), "psro",
+                        ["psro run", "iteration 2: 2 x 3, meta value 4.00 [2.00, 6.00], NashConv "
+                         "8.00 [nan, nan]"])
+        self.assertIn("`advat psro`", nb.cells[0].source)
+
+    def test_psro_columns_are_documented(self):
+        for file_name, (required, _) in psr.SCHEMAS.items():
+            documented = documented_columns(file_name)
+            self.assertTrue(documented, file_name)
             for column in required:
                 self.assertIn(column, documented, f"{file_name}: '{column}'")
 

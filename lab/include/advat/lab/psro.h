@@ -108,11 +108,16 @@ struct PsroOptions {
   std::string out = "runs/psro";
   int iterations = 0;  // > 0: overrides the config's `iterations`
   PoolOptions pool;    // the best-response trainings (budget: global updates of each)
+  // Called once the tables are written, with the run directory, psro.png, psro.ipynb and
+  // what they show (the program draws them through the Python exporter); may be empty.
+  std::function<void(const std::string& dir, const std::string& png, const std::string& notebook,
+                     const std::string& what)>
+      draw_plots;
 };
 // `advat psro`: resumable (finished cells and best responses are kept; an interrupted best
 // response is trained again from its start, so a one-worker run's psro.csv does not depend
 // on interruptions). Writes psro.csv, meta_strategies.csv, tracker_mixture.yaml and
-// target_mixture.yaml into o.out; prints on `log`.
+// target_mixture.yaml into o.out, then has o.draw_plots draw psro.png; prints on `log`.
 void run_psro(const PsroOptions& o, std::ostream& log);
 
 }  // namespace advat::lab
