@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ostream.h>
+#include <fmt/ranges.h>
 #include <fnmatch.h>
 #include <yaml-cpp/yaml.h>
 
@@ -73,6 +74,15 @@ std::vector<std::string> expand_glob(const std::string& pattern, const std::stri
 YAML::Node member_block(const ConfigDoc& doc, const YAML::Node& m, const std::string& path) {
   if (!m.IsMap())
     throw Error(doc.where(m, path) + path + " must be a policy block {policy: ..., ...}");
+  // A misspelt policy here, not in a cell's `role=BLOCK` override that names no line.
+  if (m["policy"].IsDefined()) {
+    const auto& policies = Registry::global().policies;
+    const std::string name = m["policy"].IsScalar() ? m["policy"].Scalar() : "";
+    if (!policies.has(name))
+      throw Error(fmt::format(
+          "{}unknown policy '{}'{}; known: {}", doc.where(m["policy"], path + ".policy"), name,
+          did_you_mean(name, policies.names()), fmt::join(policies.names(), ", ")));
+  }
   YAML::Node out = YAML::Clone(m);
   if (m["checkpoint"].IsDefined() && m["checkpoint"].IsScalar()) {
     const std::string f = resolve_relative(doc.source(), m["checkpoint"].Scalar());
@@ -118,6 +128,17 @@ Agent composite_agent(const ConfigDoc& doc, const YAML::Node& entry, const std::
     throw Error(doc.where(members.IsDefined() ? members : entry, path + ".members") +
                 fmt::format("{}: policy '{}' needs members:, a non-empty list of policy blocks",
                             path, e.name));
+  // The composite's own check (a mixture: one weight per member) at the entry's line.
+  if (e.check) {
+    const Params p =
+        resolve_params(doc, entry, path, e.params, fmt::format("{} '{}'", path, e.name),
+                       {"policy", "members", "overrides", "label", "checkpoint"});
+    try {
+      e.check(p, members.size());
+    } catch (const Error& err) {
+      throw Error(doc.where(entry, path) + path + ": " + err.what());
+    }
+  }
   YAML::Node block(YAML::NodeType::Map);
   for (const auto& kv : entry) {
     const std::string key = kv.first.Scalar();

@@ -426,6 +426,30 @@ TEST_F(AnalysisCli, ExploitBadInputIsOneLine) {
   expect_user_error("exploit " + cfg + "'trackers=[{label: T, checkpoint: " + tracker_only +
                         "}]' train=../../configs/ram_2d.yaml overrides=[]" + out,
                     {"ram_2d.yaml", "nothing to train"});
+  // A mixture entry's mistakes at its line: weights that do not match its members, a
+  // misspelt member policy, a checkpoint on the mixture itself.
+  const std::string head = "exploit: tracker\ntrain: " + fs::current_path().string() +
+                           "/configs/advat_2d.yaml\nseeds: 1\nscenarios:\n  - {label: B, "
+                           "scenario: " +
+                           fs::current_path().string() +
+                           "/scenarios/grid_block_nav.yaml}\ntargets: [{label: N, policy: "
+                           "navigator}]\ntrackers:\n  - ";
+  expect_user_error(
+      "exploit " +
+          file("m1.yaml", head + "{label: M, policy: mixture, weights: [1, 2], members: [{policy: "
+                                 "oracle}]}\n") +
+          out,
+      {"m1.yaml:8:", "trackers[0]", "weights has 2 number(s) for 1 member(s)"});
+  expect_user_error("exploit " +
+                        file("m2.yaml", head + "{label: M, policy: mixture, weights: [1], "
+                                               "members: [{policy: oracl}]}\n") +
+                        out,
+                    {"m2.yaml:8:", "unknown policy 'oracl'", "did you mean 'oracle'"});
+  expect_user_error("exploit " +
+                        file("m3.yaml", head + "{label: M, policy: mixture, checkpoint: x.ckpt, "
+                                               "weights: [1], members: [{policy: oracle}]}\n") +
+                        out,
+                    {"m3.yaml:8:", "takes no checkpoint"});
   EXPECT_FALSE(fs::exists(dir_ / "bad")) << "a failed exploit must not write its output";
 }
 
