@@ -179,8 +179,10 @@ std::vector<Agent> read_crossplay_agents(const ConfigDoc& doc, const std::string
     const std::string path = fmt::format("{}[{}]", key, i);
     const YAML::Node policy_name =
         list[i].IsMap() && list[i]["policy"].IsDefined() ? list[i]["policy"] : YAML::Node();
+    // With `members:` inline (without, its members may still come as `overrides:`).
     if (policy_name.IsScalar() && Registry::global().policies.has(policy_name.Scalar()) &&
-        Registry::global().policies.get(policy_name.Scalar()).has_members) {
+        Registry::global().policies.get(policy_name.Scalar()).has_members &&
+        list[i]["members"].IsDefined()) {
       Agent a = composite_agent(doc, list[i], path, role,
                                 Registry::global().policies.get(policy_name.Scalar()));
       for (const auto& b : out)
