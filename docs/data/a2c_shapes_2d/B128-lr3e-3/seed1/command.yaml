@@ -1,0 +1,9 @@
+config: /work/main/configs/advat_2d_a2c.yaml
+overrides:
+  - tracker.lr=0.003
+  - target.lr=0.003
+  - learner.global_updates=400
+  - validation.every=16
+  - test.scenarios=[]
+  - learner.seed=1
+  - learner.workers=1

@@ -1,0 +1,8 @@
+config: /work/main/configs/advat_2d_a2c.yaml
+overrides:
+  - learner.num_envs=16
+  - learner.global_updates=3200
+  - validation.every=128
+  - test.scenarios=[]
+  - learner.seed=1
+  - learner.workers=1

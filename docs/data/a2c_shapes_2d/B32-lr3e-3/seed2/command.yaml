@@ -1,0 +1,10 @@
+config: /work/main/configs/advat_2d_a2c.yaml
+overrides:
+  - learner.num_envs=32
+  - tracker.lr=0.003
+  - target.lr=0.003
+  - learner.global_updates=1600
+  - validation.every=64
+  - test.scenarios=[]
+  - learner.seed=2
+  - learner.workers=1
