@@ -202,6 +202,23 @@ TEST(ConfigErrors, UnknownParamKeySuggests) {
             "keys: A, zeta, mu, name");
 }
 
+// A key holding byte 0x1d and a value holding an ESC sequence are quoted as \x1d and
+// \x1b: the message stays one line and sends nothing to the terminal.
+TEST(ConfigErrors, ControlCharactersAreEscaped) {
+  std::string m = error_of(
+      "world:\n  name: fake_line\nreward:\n  name: fake_pzr\n  \"z\\x1deta\": 3\n"
+      "tracker: {policy: fake_still}\ntarget: {policy: fake_still}\n");
+  EXPECT_TRUE(starts_with(m, "s.yaml:5:3: unknown key 'z\\x1deta' in reward 'fake_pzr'")) << m;
+  m = error_of(
+      "world: {name: fake_line}\nreward:\n  name: fake_pzr\n  mu: \"\\e[2J\\e]0;x\\a\"\n"
+      "tracker: {policy: fake_still}\ntarget: {policy: fake_still}\n");
+  EXPECT_EQ(
+      m, "s.yaml:4:7: reward 'fake_pzr' key 'mu' must be a number, got '\\x1b[2J\\x1b]0;x\\x07'");
+  m = error_of(fake_scenario_text(), {"reward.\x1b[31mmu=1"});
+  EXPECT_TRUE(starts_with(m, "command line 'reward.\\x1b[31mmu=1': unknown key '\\x1b[31mmu'"))
+      << m;
+}
+
 TEST(ConfigErrors, WrongType) {
   std::string m = error_of(
       "world: {name: fake_line}\nreward:\n  name: fake_pzr\n  mu: abc\n"

@@ -62,6 +62,28 @@ TEST(Params, ProfileDefaultsReplaceOnlyTheirOwnSpecs) {
   EXPECT_THROW(clear_profile_defaults(specs, "nope"), Error);
 }
 
+TEST(EscapeControl, WritesControlCharactersAsHex) {
+  EXPECT_EQ(escape_control("plain 'text' \\ caf\xc3\xa9"), "plain 'text' \\ caf\xc3\xa9");
+  EXPECT_EQ(escape_control(std::string("a\x1d"
+                                       "b")),
+            "a\\x1db");
+  EXPECT_EQ(escape_control("\x1b[2J\x1b]0;title\x07"), "\\x1b[2J\\x1b]0;title\\x07");
+  EXPECT_EQ(escape_control(std::string("line\nnext\r\t\x7f\0", 13)),
+            "line\\x0anext\\x0d\\x09\\x7f\\x00");
+  // C1 controls in UTF-8 (U+009B is CSI on some terminals); other two-byte letters stay.
+  EXPECT_EQ(escape_control("\xc2\x9b"
+                           "31m \xc2\xa0"),
+            "\\xc2\\x9b31m \xc2\xa0");
+  EXPECT_EQ(escape_control("\xc2"), "\xc2");
+}
+
+TEST(EscapeControl, EveryErrorIsOnePrintableLine) {
+  const Error e(std::string("key '\x1d' value '\x1b[31m'\nsecond line"));
+  EXPECT_STREQ(e.what(), "key '\\x1d' value '\\x1b[31m'\\x0asecond line");
+  // Escaping twice changes nothing: a message that quotes another stays as it was.
+  EXPECT_EQ(Error(e.what()).what(), std::string(e.what()));
+}
+
 TEST(ClosestName, SuggestsTyposOnly) {
   EXPECT_EQ(closest_name("zeat", {"zeta", "mu", "nu"}), "zeta");
   EXPECT_EQ(closest_name("gridwrld", {"gridworld", "odeworld"}), "gridworld");
