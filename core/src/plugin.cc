@@ -73,6 +73,22 @@ bool inside(const std::filesystem::path& path, const std::filesystem::path& dir)
 
 }  // namespace
 
+std::string plugin_info_problem(const PluginInfo& info) {
+  // api_version is read before anything else: the rest of the layout may differ.
+  if (info.api_version != kPluginApiVersion)
+    return fmt::format("built against advat plugin API v{}, this advat has v{}; rebuild it",
+                       info.api_version, kPluginApiVersion);
+  if (info.info_size != sizeof(PluginInfo))
+    return fmt::format(
+        "built against different advat headers (sizeof(PluginInfo) {} != {}); rebuild it",
+        info.info_size, sizeof(PluginInfo));
+  const std::string mismatch = size_mismatch(info);
+  if (!mismatch.empty())
+    return "built against different advat headers (" + mismatch + "); rebuild it";
+  if (!info.register_fn) return "its entry point has no register function";
+  return "";
+}
+
 std::string file_sha256(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot read '" + path + "' to hash it");
@@ -159,19 +175,7 @@ std::string load_plugin(const std::string& path) {
   if (!entry) reject(fmt::format("not an advat plugin (no {} symbol)", kPluginEntrySymbol));
   const PluginInfo* info = entry();
   if (!info) reject(fmt::format("not an advat plugin ({} returned null)", kPluginEntrySymbol));
-  // api_version is read before anything else: the rest of the layout may differ.
-  if (info->api_version != kPluginApiVersion)
-    reject(fmt::format("built against advat plugin API v{}, this advat has v{}; rebuild it",
-                       info->api_version, kPluginApiVersion));
-  if (info->info_size != sizeof(PluginInfo))
-    reject(
-        fmt::format("built against different advat headers (sizeof(PluginInfo) {} != {}); "
-                    "rebuild it",
-                    info->info_size, sizeof(PluginInfo)));
-  const std::string mismatch = size_mismatch(*info);
-  if (!mismatch.empty())
-    reject("built against different advat headers (" + mismatch + "); rebuild it");
-  if (!info->register_fn) reject("its entry point has no register function");
+  if (const std::string problem = plugin_info_problem(*info); !problem.empty()) reject(problem);
 
   try {
     info->register_fn(Registry::global());

@@ -52,6 +52,11 @@ struct PluginInfo {
 
 inline constexpr const char* kPluginEntrySymbol = "advat_plugin_entry";
 
+// Why load_plugin refuses a library whose entry point returned `info` ("built against advat
+// plugin API v3, ..."), or "" when it may be registered. Reads api_version first: the rest of
+// the layout may differ between versions.
+std::string plugin_info_problem(const PluginInfo& info);
+
 // Loads a plugin into the global registry and returns the SHA-256 of the file it loaded (64
 // lowercase hex digits). Throws advat::Error with a one-line message for a missing file, a
 // library without the entry point, or a version/size mismatch. Loading the same path twice is
