@@ -18,6 +18,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 # Sanitizer builds (cmake/sanitize.cmake): -DADVAT_SANITIZE=address,undefined or =thread.
 include(cmake/sanitize.cmake)
+# libFuzzer targets (cmake/fuzz.cmake, tests/fuzz): -DADVAT_FUZZ=ON with clang.
+include(cmake/fuzz.cmake)
 # The instruction-set level (cmake/isa.cmake): the best one the compiler and this machine's
 # CPU share (x86-64-v4 with AVX-512, else x86-64-v3 with AVX2 + FMA), or the one pinned with
 # -DADVAT_ISA=x86-64-v3. Results are bit-identical for the same build, level and seed.

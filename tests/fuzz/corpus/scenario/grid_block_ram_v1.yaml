@@ -1,0 +1,14 @@
+# The reference code's fixed-ratio "v1" variant of grid_block_ram.yaml: r = 0.05.
+world:
+  name: gridworld
+  map: block
+  fixed_ratio: 0.05
+reward:
+  name: pzr
+tracker:
+  policy: oracle
+target:
+  policy: rambler
+episode:
+  max_steps: 500
+  # lost_steps from the profile: paper 10 consecutive steps with rho > rho_max, code 11
