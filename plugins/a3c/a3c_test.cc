@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -148,6 +149,30 @@ TEST(Checkpoint, DamageIsReportedPrecisely) {
   const std::string newer = (dir / "newer.ckpt").string();
   write(newer, future);
   expect_error(newer, "format v7");
+  fs::remove_all(dir);
+}
+
+// Seen writing tests/fuzz/checkpoint_fuzz: a header declaring 10^12 weights made the reader
+// allocate them (4 TB) before it looked at the file's size. It is refused as truncated,
+// with nothing allocated, whatever the checksum says.
+TEST(Checkpoint, HugeWeightCountIsRefusedBeforeAllocating) {
+  auto dir = temp_dir("huge");
+  const std::string good = (dir / "good.ckpt").string();
+  save_checkpoint(good, sample_checkpoint());
+  const std::string bytes = read_all(good);
+  uint64_t header_len = 0;
+  std::memcpy(&header_len, bytes.data() + 12, sizeof header_len);
+  std::string header = bytes.substr(20, header_len);
+  const size_t at = header.find("num_params: 3");
+  ASSERT_NE(at, std::string::npos) << header;
+  header.replace(at, 13, "num_params: 1000000000000");
+  const uint64_t new_len = header.size();
+  std::string huge = bytes.substr(0, 12);
+  huge.append(reinterpret_cast<const char*>(&new_len), sizeof new_len);
+  huge += header + bytes.substr(20 + header_len);
+  const std::string path = (dir / "huge.ckpt").string();
+  write(path, huge);
+  expect_error(path, "truncated checkpoint (its header declares 1000000000000 weights");
   fs::remove_all(dir);
 }
 

@@ -57,7 +57,7 @@ class Reader {
 
  private:
   void need(size_t n) {
-    if (pos_ + n > data_.size()) throw Error(path_ + ": truncated checkpoint");
+    if (n > data_.size() - pos_) throw Error(path_ + ": truncated checkpoint");
   }
   const std::string& path_;
   const std::string& data_;
@@ -138,6 +138,7 @@ Checkpoint load_checkpoint(const std::string& path) {
   const std::string text = r.bytes(header_len);
   if (data.size() < sizeof(uint64_t)) throw Error(path + ": truncated checkpoint");
   Checkpoint c;
+  size_t left = data.size() - r.pos();  // for the weights
   try {
     YAML::Node h = YAML::Load(text);
     c.global_updates = h["global_updates"].as<int64_t>();
@@ -156,7 +157,16 @@ Checkpoint load_checkpoint(const std::string& path) {
       ac.trp = a["trp"].as<bool>();
       ac.adam_step = a["adam_step"].as<int64_t>();
       ac.network_yaml = a["network"].as<std::string>();
-      ac.params.resize(a["num_params"].as<size_t>());
+      // Checked against the bytes left before anything is allocated: a corrupt header could
+      // ask for any size. Each weight has 4 floats (params, m, v, vmax).
+      const size_t n = a["num_params"].as<size_t>();
+      if (n > left / (4 * sizeof(float)))
+        throw Error(
+            fmt::format("{}: truncated checkpoint (its header declares {} weights for the "
+                        "{}, more than the file holds)",
+                        path, n, ac.role));
+      left -= n * 4 * sizeof(float);
+      ac.params.resize(n);
       c.agents.push_back(std::move(ac));
     }
   } catch (const YAML::Exception& e) {
