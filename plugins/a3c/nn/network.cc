@@ -41,6 +41,22 @@ void timed(LayerTimes* p, bool backward, int row, F&& f) {
   (backward ? p->backward : p->forward)[row] += thread_seconds() - t0;
 }
 
+// The most values one layer may hold or produce: its weights, its output, a conv's unrolled
+// input (kernel^2 x channels x positions). Above every shipped spec even on the 3D world's
+// largest image (512x512 RGB: tracker_3d's first conv unrolls 19.7M values), far below what
+// would exhaust memory or overflow an int: a spec asking for more is refused, its entry
+// named, before anything is allocated.
+constexpr int64_t kMaxLayerValues = int64_t(1) << 26;
+
+// And all layers together: the weights are held four times (with Adam's moments).
+constexpr int64_t kMaxWeights = int64_t(1) << 28;
+
+void check_size(int64_t n, const std::string& where, const char* what) {
+  if (n > kMaxLayerValues)
+    throw Error(fmt::format("{}network spec: {} would be {} values, more than the limit {}", where,
+                            what, n, kMaxLayerValues));
+}
+
 }  // namespace
 
 template <typename S>
@@ -80,14 +96,21 @@ Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
                               l.where, kind_name(l.kind)));
     }
     switch (l.kind) {
-      case LayerSpec::Kind::kConv:
+      case LayerSpec::Kind::kConv: {
         if (shape.h + 2 * l.padding < l.kernel || shape.w + 2 * l.padding < l.kernel) {
           throw Error(fmt::format(
               "{}network spec: conv kernel {} with padding {} does not fit its input {}", l.where,
               l.kernel, l.padding, shape_text(shape)));
         }
+        const int64_t patch = int64_t(l.kernel) * l.kernel * shape.c;
+        const int64_t positions = (int64_t(shape.h + 2 * l.padding - l.kernel) / l.stride + 1) *
+                                  (int64_t(shape.w + 2 * l.padding - l.kernel) / l.stride + 1);
+        check_size(patch * l.size, l.where, "its weights");
+        check_size(positions * l.size, l.where, "its output");
+        check_size(patch * positions, l.where, "its unrolled input");
         layer = std::make_unique<Conv2d<S>>(shape, l.size, l.kernel, l.stride, l.padding);
         break;
+      }
       case LayerSpec::Kind::kMaxPool:
         if (shape.h < l.kernel || shape.w < l.kernel) {
           throw Error(fmt::format("{}network spec: maxpool kernel {} does not fit its input {}",
@@ -99,6 +122,7 @@ Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
         layer = std::make_unique<Relu<S>>(shape);
         break;
       case LayerSpec::Kind::kFc:
+        check_size(int64_t(shape.size()) * l.size, l.where, "its weights");
         layer = std::make_unique<Linear<S>>(shape.size(), l.size);
         flat = true;
         break;
@@ -116,6 +140,7 @@ Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
     const LayerSpec& l = spec.body[i];
     std::unique_ptr<Layer<S>> layer;
     if (l.kind == LayerSpec::Kind::kFc) {
+      check_size(int64_t(x) * l.size, l.where, "its weights");
       layer = std::make_unique<Linear<S>>(x, l.size);
     } else {
       layer = std::make_unique<Relu<S>>(Shape{x, 1, 1});
@@ -132,6 +157,8 @@ Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
   }
   int top = body_size_;
   if (spec.lstm > 0) {
+    check_size(int64_t(4) * spec.lstm * (int64_t(body_size_) + spec.lstm), src + ": ",
+               "the LSTM's weights");
     lstm_ = std::make_unique<LstmCell<S>>(body_size_, spec.lstm);
     lstm_->declare(layout_, "lstm");
     top = spec.lstm;
@@ -145,6 +172,9 @@ Network<S>::Network(const NetSpec& spec, const NetIo& io) : io_(io) {
     trp_ = std::make_unique<Linear<S>>(top, 1);
     trp_->declare(layout_, "trp.fc");
   }
+  if (int64_t(layout_.size()) > kMaxWeights)
+    throw Error(fmt::format("{}: the network would have {} weights, more than the limit {}", src,
+                            layout_.size(), kMaxWeights));
 }
 
 template <typename S>

@@ -906,6 +906,34 @@ TEST(NnSpec, ErrorsNameTheKeyAndPlace) {
   EXPECT_THROW(NetSpec::load_file("plugins/a3c/nn/specs/missing.yaml"), Error);
 }
 
+// Specs within every key's range can still ask for absurd layers (a 65536-channel conv with
+// kernel and padding 1024 on a 13x13 view is 7e16 values): refused by the layer limit, the
+// entry named, before an int overflows or anything is allocated (tests/fuzz/netspec_fuzz).
+TEST(NnSpec, HugeLayersAreRefusedByALimit) {
+  EXPECT_NE(spec_error("encoder: [{conv: 65536, kernel: 1024, padding: 1024}]\n")
+                .find("net.yaml:1:11: network spec: its weights would be 68719476736 values, more "
+                      "than the limit 67108864"),
+            std::string::npos)
+      << spec_error("encoder: [{conv: 65536, kernel: 1024, padding: 1024}]\n");
+  EXPECT_NE(spec_error("encoder: [{conv: 1, kernel: 1024, padding: 1024}]\n")
+                .find("its unrolled input would be"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [{fc: 65536}, {fc: 65536}]\n").find("its weights would be"),
+            std::string::npos);
+  EXPECT_NE(spec_error("encoder: [relu]\nlstm: 65536\n").find("the LSTM's weights would be"),
+            std::string::npos);
+  std::string many = "encoder: [{fc: 8000}";
+  for (int i = 0; i < 8; ++i) many += ", {fc: 8000}";
+  EXPECT_NE(spec_error(many + "]\n").find("the network would have"), std::string::npos)
+      << spec_error(many + "]\n");
+  // The shipped specs are far inside, at the 3D world's largest image too.
+  for (const char* name : {"tracker_3d", "target_3d"})
+    EXPECT_NO_THROW(
+        Network<float>(NetSpec::load_file(std::string("plugins/a3c/nn/specs/") + name + ".yaml"),
+                       {{3, 512, 512}, 7, 7}))
+        << name;
+}
+
 TEST(NnSpec, MaxpoolDefaultsAndOptions) {
   const NetSpec s =
       NetSpec::parse("encoder: [maxpool, {maxpool: 3}, {maxpool: 3, stride: 1}]\n", "x");
