@@ -6,6 +6,7 @@
 
 #include "advat/config.h"
 #include "advat/error.h"
+#include "advat/lab/report.h"
 
 namespace advat::lab {
 namespace {
@@ -19,6 +20,21 @@ std::vector<std::string> names(const std::vector<Trial>& trials) {
   std::vector<std::string> n;
   for (const auto& t : trials) n.push_back(t.name);
   return n;
+}
+
+// Found by tests/fuzz/config_fuzz (corpus/config/crash_sweep_scalar_root): a config whose
+// top level is a scalar made root["seeds"] throw YAML::BadSubscript past every catch.
+TEST(Trials, AScalarConfigIsRefusedNotACrash) {
+  const ConfigDoc doc = ConfigDoc::load_string("just some text\nover two lines\n", "exp.yaml");
+  for (int which = 0; which < 2; ++which) {
+    try {
+      if (which == 0) parse_sweep(doc, doc.root());
+      if (which == 1) parse_statistics(doc, doc.root());
+      ADD_FAILURE() << "no error";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()), "exp.yaml:1:1: an experiment config must be a map");
+    }
+  }
 }
 
 TEST(Trials, WithoutSeedsOrGridEveryRunIsOneTrialNamedAfterIt) {

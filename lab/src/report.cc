@@ -262,6 +262,7 @@ void write_evaluation_paired(const std::vector<ArmEpisodes>& arms,
 
 StatsOptions parse_statistics(const ConfigDoc& doc, const YAML::Node& root) {
   StatsOptions o;
+  if (!root.IsMap()) throw Error(doc.where(root, "") + "an experiment config must be a map");
   const YAML::Node n = root["statistics"];
   if (!n.IsDefined()) return o;
   if (!n.IsMap()) throw Error(doc.where(n, "statistics") + "statistics must be a map");

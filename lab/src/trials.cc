@@ -70,6 +70,8 @@ std::string dir_name(std::string s) {
 
 SweepSpec parse_sweep(const ConfigDoc& doc, const YAML::Node& root) {
   SweepSpec s;
+  // A scalar root would make root["seeds"] throw YAML::BadSubscript (config_fuzz).
+  if (!root.IsMap()) throw Error(doc.where(root, "") + "an experiment config must be a map");
   if (root["seeds"].IsDefined()) s.seeds = parse_seeds(doc, root["seeds"]);
   const YAML::Node g = root["grid"];
   if (!g.IsDefined()) return s;
