@@ -207,7 +207,8 @@ double CsvTable::number(size_t r, size_t c) const {
 
 long long CsvTable::integer(size_t r, size_t c) const {
   const double v = number(r, c);
-  if (v != std::floor(v))
+  // Out of long long's range the cast is undefined (csv_fuzz: 1.8e65).
+  if (v != std::floor(v) || v < -9223372036854775808.0 || v >= 9223372036854775808.0)
     throw Error(fmt::format("{}:{}: column '{}' is '{}', expected an integer", path_, r + 1,
                             rows_[0][c], field(r, c)));
   return static_cast<long long>(v);

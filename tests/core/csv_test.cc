@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "advat/error.h"
 
@@ -99,6 +100,24 @@ std::string error_of(F f) {
     return e.what();
   }
   return "";
+}
+
+// Found by tests/fuzz/csv_fuzz (corpus/csv/crash_integer_out_of_range): an integer column
+// holding 1.8e65 was cast to long long, which is undefined behaviour (UBSan).
+TEST(CsvTable, AnIntegerOutOfRangeIsRefused) {
+  const std::string path = temp_path("advat_csv_huge_int.csv");
+  std::ofstream(path) << "n\n17777777777777777777777777777777777777777777777777777777777777772\n"
+                         "9223372036854775807\n-9223372036854775808\n";
+  const CsvTable t(path);
+  EXPECT_EQ(
+      error_of([&] { t.integer(1, 0); }),
+      path +
+          ":2: column 'n' is '17777777777777777777777777777777777777777777777777777777777777772', "
+          "expected an integer");
+  // 2^63 - 1 reads as the double 2^63, one past the range; -2^63 is in it.
+  EXPECT_NE(error_of([&] { t.integer(2, 0); }), "");
+  EXPECT_EQ(t.integer(3, 0), std::numeric_limits<long long>::min());
+  std::filesystem::remove(path);
 }
 
 TEST(CsvTable, FindsColumnsAndSaysWhereAFieldIsWrong) {
