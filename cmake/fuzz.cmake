@@ -18,12 +18,6 @@ if(ADVAT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
                       -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
   add_link_options(-fsanitize=address,undefined)
-  foreach(type RELEASE RELWITHDEBINFO MINSIZEREL)
-    set(CMAKE_CXX_FLAGS_${type} "-O1 -g -DNDEBUG")
-    set(CMAKE_C_FLAGS_${type} "-O1 -g -DNDEBUG")
-  endforeach()
-  set(CMAKE_CXX_FLAGS_DEBUG "-O1 -g")
-  set(CMAKE_C_FLAGS_DEBUG "-O1 -g")
-  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+  advat_instrumented_build_flags()  # cmake/sanitize.cmake
   message(STATUS "advat: libFuzzer targets (fuzzer-no-link,address,undefined; -O1 -g)")
 endif()

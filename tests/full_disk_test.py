@@ -109,23 +109,7 @@ def main():
         return SKIP
     umount(probe)
 
-    small = ["episode.max_steps=60", "validation.episodes=3", "validation.every=10",
-             "test.episodes=3"]
-    train = lambda out: ([advat, "train", "--resume", out, "--workers", "1"]
-                         if os.path.exists(os.path.join(out, "last.ckpt")) else
-                         [advat, "train", "configs/quick_2d.yaml", *small, "--budget", "60",
-                          "--workers", "1", "--out", out])
-    experiment = lambda out: [advat, "experiment", "tests/e2e/tiny_sweep.yaml", "--budget", "20",
-                              "--workers", "1", "--jobs", "1", "--out", out]
-    crossplay_cfg = os.path.join(work, "crossplay.yaml")
-    with open(crossplay_cfg, "w") as f:
-        f.write(f"episodes: 40\nseed: 3\nscenarios:\n"
-                f"  - {{label: Block, scenario: {SRC}/scenarios/grid_block_nav.yaml}}\n"
-                f"  - {{label: Maze, scenario: {SRC}/scenarios/grid_maze_nav.yaml}}\n"
-                "trackers:\n  - {label: Oracle, policy: oracle}\n"
-                "  - {label: Random, policy: random}\n  - {label: Ram, policy: rambler}\n"
-                "targets:\n  - {label: Nav, policy: navigator}\n  - {label: Ram, policy: rambler}\n")
-    crossplay = lambda out: [advat, "crossplay", crossplay_cfg, "--jobs", "1", "--out", out]
+    train, experiment, crossplay = kh.small_commands(advat, work, experiment_budget=20, jobs=1)
     # Free space left by the ballast: a checkpoint of quick_2d is 12.8 MB and is written
     # beside the old one, so the training stops at its second validation (best.ckpt and
     # last.ckpt of the first fit, a third copy does not); the sweep finishes its first trial

@@ -229,6 +229,32 @@ def trials_of(out):
                   if os.path.basename(rel) == "command.yaml")
 
 
+def small_commands(advat, work, experiment_budget, jobs):
+    """The three short runs both harnesses (this one, full_disk_test.py) interrupt: a 2D quick
+    training (continued with --resume once it has a last.ckpt), tests/e2e/tiny_sweep.yaml and a
+    crossplay of scripted agents on two maps (its config written into `work`). Each is a
+    function of the output directory giving the command line."""
+    small = ["episode.max_steps=60", "validation.episodes=3", "validation.every=10",
+             "test.episodes=3"]
+    train = lambda out: ([advat, "train", "--resume", out, "--workers", "1"]
+                         if os.path.exists(os.path.join(out, "last.ckpt")) else
+                         [advat, "train", "configs/quick_2d.yaml", *small, "--budget", "60",
+                          "--workers", "1", "--out", out])
+    experiment = lambda out: [advat, "experiment", "tests/e2e/tiny_sweep.yaml", "--budget",
+                              str(experiment_budget), "--workers", "1", "--jobs", str(jobs),
+                              "--out", out]
+    crossplay_cfg = os.path.join(work, "crossplay.yaml")
+    with open(crossplay_cfg, "w") as f:
+        f.write(f"episodes: 40\nseed: 3\nscenarios:\n"
+                f"  - {{label: Block, scenario: {SRC}/scenarios/grid_block_nav.yaml}}\n"
+                f"  - {{label: Maze, scenario: {SRC}/scenarios/grid_maze_nav.yaml}}\n"
+                "trackers:\n  - {label: Oracle, policy: oracle}\n"
+                "  - {label: Random, policy: random}\n  - {label: Ram, policy: rambler}\n"
+                "targets:\n  - {label: Nav, policy: navigator}\n  - {label: Ram, policy: rambler}\n")
+    crossplay = lambda out: [advat, "crossplay", crossplay_cfg, "--jobs", str(jobs), "--out", out]
+    return train, experiment, crossplay
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--advat", required=True, help="the advat program")
@@ -243,23 +269,7 @@ def main():
     log = os.path.join(work, "harness.log")
 
     tracker = os.path.join(work, "tracker")
-    small = ["episode.max_steps=60", "validation.episodes=3", "validation.every=10",
-             "test.episodes=3"]
-    train = lambda out: ([advat, "train", "--resume", out, "--workers", "1"]
-                         if os.path.exists(os.path.join(out, "last.ckpt")) else
-                         [advat, "train", "configs/quick_2d.yaml", *small, "--budget", "60",
-                          "--workers", "1", "--out", out])
-    experiment = lambda out: [advat, "experiment", "tests/e2e/tiny_sweep.yaml", "--budget", "60",
-                              "--workers", "1", "--jobs", "2", "--out", out]
-    crossplay_cfg = os.path.join(work, "crossplay.yaml")
-    with open(crossplay_cfg, "w") as f:
-        f.write(f"episodes: 40\nseed: 3\nscenarios:\n"
-                f"  - {{label: Block, scenario: {SRC}/scenarios/grid_block_nav.yaml}}\n"
-                f"  - {{label: Maze, scenario: {SRC}/scenarios/grid_maze_nav.yaml}}\n"
-                "trackers:\n  - {label: Oracle, policy: oracle}\n"
-                "  - {label: Random, policy: random}\n  - {label: Ram, policy: rambler}\n"
-                "targets:\n  - {label: Nav, policy: navigator}\n  - {label: Ram, policy: rambler}\n")
-    crossplay = lambda out: [advat, "crossplay", crossplay_cfg, "--jobs", "2", "--out", out]
+    train, experiment, crossplay = small_commands(advat, work, experiment_budget=60, jobs=2)
     frozen = f"trackers=[{{label: Tiny, checkpoint: {tracker}/best.ckpt}}]"
     exploit = lambda out: [advat, "exploit", "tests/e2e/tiny_exploit.yaml", frozen, "--jobs", "2",
                            "--out", out]

@@ -2,6 +2,7 @@
 // kind of damage), determinism of a 1-worker training, divergence handling, resume.
 #include <fmt/format.h>
 #include <gtest/gtest-spi.h>
+#include "file_size_limit.h"
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -296,27 +297,7 @@ TEST(A3cTraining, HogwildTinyNetworksTwoWorkers) {
   fs::remove_all(dir);
 }
 
-// Files of this process may grow to `bytes` at most while it lives (RLIMIT_FSIZE): a write
-// past it fails with EFBIG, as on a disk that fills up. ctest runs each test in its own
-// process; the limit goes back at the end of the scope.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    ::getrlimit(RLIMIT_FSIZE, &old_);
-    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit r = old_;
-    r.rlim_cur = bytes;
-    ::setrlimit(RLIMIT_FSIZE, &r);
-  }
-  ~FileSizeLimit() {
-    ::setrlimit(RLIMIT_FSIZE, &old_);
-    std::signal(SIGXFSZ, old_handler_);
-  }
-
- private:
-  rlimit old_{};
-  void (*old_handler_)(int) = nullptr;
-};
+using testing::FileSizeLimit;
 
 // A validation whose metrics row cannot be written leaves last.ckpt at the previous
 // validation: a resume starting after the lost row would never write it. Here the row fails

@@ -1,5 +1,6 @@
 #include "advat/csv.h"
 
+#include "file_size_limit.h"
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 
@@ -167,27 +168,7 @@ std::string contents(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
-// Files of this process may grow to `bytes` at most while it lives (RLIMIT_FSIZE): a write
-// past it is cut short, the next fails with EFBIG, as a disk that fills up mid-write. ctest
-// runs each test in its own process; the limit goes back at the end of the scope.
-class FileSizeLimit {
- public:
-  explicit FileSizeLimit(rlim_t bytes) {
-    ::getrlimit(RLIMIT_FSIZE, &old_);
-    old_handler_ = std::signal(SIGXFSZ, SIG_IGN);
-    rlimit r = old_;
-    r.rlim_cur = bytes;
-    ::setrlimit(RLIMIT_FSIZE, &r);
-  }
-  ~FileSizeLimit() {
-    ::setrlimit(RLIMIT_FSIZE, &old_);
-    std::signal(SIGXFSZ, old_handler_);
-  }
-
- private:
-  rlimit old_{};
-  void (*old_handler_)(int) = nullptr;
-};
+using testing::FileSizeLimit;
 
 TEST(Csv, ARowThatDoesNotFitIsCutOffAndTheNextOneAppendsWhole) {
   const std::string path = temp_path("advat_csv_full.csv");

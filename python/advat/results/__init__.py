@@ -160,6 +160,16 @@ def read_csv(path, required=None, numeric=None):
     return table
 
 
+
+def read_tables(run_dir, tables, schemas):
+    """{name: read_csv(run_dir/file)} for every name: file of `tables`, each file checked
+    against its (required, numeric) columns in `schemas`."""
+    out = {}
+    for name, fname in tables.items():
+        required, numeric = schemas[fname]
+        out[name] = read_csv(os.path.join(run_dir, fname), required, numeric)
+    return out
+
 def read_known(path):
     """Reads one of advat's result files, checking it against its schema (by file name)."""
     required, numeric = SCHEMAS[os.path.basename(path)]

@@ -31,11 +31,7 @@ def is_population(run_dir):
 
 
 def load_tables(run_dir):
-    tables = {}
-    for name, fname in TABLES.items():
-        required, numeric = SCHEMAS[fname]
-        tables[name] = ar.read_csv(os.path.join(run_dir, fname), required, numeric)
-    return tables
+    return ar.read_tables(run_dir, TABLES, SCHEMAS)
 
 
 def short_label(name):
