@@ -15,6 +15,7 @@ together.
 """
 
 import argparse
+import html
 import os
 import sys
 
@@ -59,6 +60,32 @@ def _provenance_markdown(run, notebook_dir):
                                    "parameter, defaults included")
         fence = "````" if "```" in text else "```"
         lines += ["", f"From {what}:", "", fence + "yaml", text.rstrip("\n"), fence]
+    return "\n".join(lines)
+
+
+def _videos_markdown(run, notebook_dir):
+    """The run's episode videos (`videos.csv` of `advat eval --videos K` or an experiment's
+    `evaluate: {videos: K}`) as HTML5 <video> (MP4) or <img> (GIF) tags with paths relative to
+    the notebook, so that they play where the notebook is opened and move with it; None
+    without videos.csv."""
+    path = os.path.join(run.path, "videos.csv")
+    if not os.path.isfile(path):
+        return None
+    t = ar.read_csv(path, ["scenario", "map_kind", "rank", "episode", "ar", "el", "file"],
+                    ["episode", "ar", "el"])
+    if not ar.n_rows(t):
+        return None
+    lines = ["## Episode videos",
+             "Each setting's first episode and its best and worst by AR (`videos.csv`; "
+             "`advat render` with the episode's seed writes each again)."]
+    for i in range(ar.n_rows(t)):
+        src = os.path.relpath(os.path.join(run.path, t["file"][i]), notebook_dir)
+        src = html.escape(src.replace(os.sep, "/"), quote=True)
+        caption = html.escape(f"{t['scenario'][i]} {t['map_kind'][i]}, {t['rank'][i]}: episode "
+                              f"{int(t['episode'][i])}, AR {t['ar'][i]:.1f}, EL {int(t['el'][i])}")
+        tag = (f'<img src="{src}" width="480">' if src.lower().endswith(".gif") else
+               f'<video src="{src}" controls width="480"></video>')
+        lines += ["", f"**{caption}**", "", tag]
     return "\n".join(lines)
 
 
@@ -145,6 +172,9 @@ def build_notebook(run, notebook_dir=None):
                                  "distance rho and both rewards over time."),
             v4.new_code_cell("fig = ar.plot_trace(run)\nar.show(fig)"),
         ]
+    videos = _videos_markdown(run, notebook_dir)
+    if videos:
+        cells.append(v4.new_markdown_cell(videos))
     cells += [v4.new_markdown_cell("## Summary"), v4.new_code_cell("print(ar.summary_text(run))")]
     nb = v4.new_notebook(cells=cells)
     nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3",

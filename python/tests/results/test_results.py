@@ -719,6 +719,31 @@ class NotebookTest(TempDirCase):
         self.assertFalse(any("plot_evaluation" in c.source for c in nb.cells))
         self.assertIn("`trials.csv`: 4 rows", nb.cells[0].source)
 
+    def test_videos_are_embedded_with_paths_relative_to_the_notebook(self):
+        d = make_eval(self.sub("ev"))
+        os.makedirs(os.path.join(d, "videos"))
+        with open(os.path.join(d, "videos.csv"), "w") as f:
+            f.write("scenario,map_kind,tracker,target,rank,seed,episode,episode_seed,ar,el,file\n"
+                    "grid_block_nav,block,a3c,navigator,first,1,0,77,12.5,40,"
+                    "videos/grid_block_nav_block_ep0.mp4\n"
+                    "grid_block_nav,block,a3c,navigator,best1,1,3,78,300.25,500,"
+                    "videos/grid_block_nav_block_ep3.gif\n")
+        run = ar.load_run(d)
+        here = export.build_notebook(run)
+        elsewhere = export.build_notebook(run, os.path.join(self.tmp, "notes"))
+        for nb, prefix in ((here, ""), (elsewhere, "../ev/")):
+            cells = [c.source for c in nb.cells if "## Episode videos" in c.source]
+            self.assertEqual(len(cells), 1)
+            self.assertIn(f'<video src="{prefix}videos/grid_block_nav_block_ep0.mp4" controls',
+                          cells[0])
+            self.assertIn(f'<img src="{prefix}videos/grid_block_nav_block_ep3.gif"', cells[0])
+            self.assertIn("best1: episode 3, AR 300.2, EL 500", cells[0])
+            self.assertNotIn(self.tmp, cells[0])
+        # Without videos.csv, no such section.
+        os.remove(os.path.join(d, "videos.csv"))
+        self.assertFalse(any("## Episode videos" in c.source
+                             for c in export.build_notebook(ar.load_run(d)).cells))
+
     def test_build_notebook_in_process(self):
         nb = export.build_notebook(ar.load_run(make_eval(self.sub("ev"), summary=False)))
         self.assertIn("recomputed from `eval.csv`", nb.cells[0].source)
