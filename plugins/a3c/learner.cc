@@ -13,7 +13,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <cstring>
 
 #include "a3c/agent.h"
 #include "a3c/checkpoint.h"
@@ -180,7 +179,8 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
   for (auto& a : agents_) {
     WorkerAgent wa;
     wa.agent = a.get();
-    wa.local = a->shared->params;
+    wa.local.resize(a->shared->params.size());
+    a->shared->copy_params(wa.local.data());
     wa.grads.assign(wa.local.size(), 0.f);
     wa.rewards.reserve(cfg_.rollout_steps);
     wa.trp_targets.reserve(cfg_.rollout_steps);
@@ -216,8 +216,7 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
   int64_t physics_warnings = 0;  // of this worker's world, counted into metrics.csv
   while (!session.stopping()) {
     for (auto& wa : was) {
-      std::memcpy(wa.local.data(), wa.agent->shared->params.data(),
-                  wa.local.size() * sizeof(float));
+      wa.agent->shared->copy_params(wa.local.data());
       wa.policy->begin_rollout();
       wa.rewards.clear();
       wa.trp_targets.clear();

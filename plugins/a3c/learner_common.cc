@@ -170,8 +170,7 @@ Checkpoint agents_checkpoint(const TrainRun& run, const LearningAgents& agents) 
     ac.num_actions = a->setup.io.num_actions;
     ac.tracker_aware = a->setup.spec.tracker_aware;
     ac.trp = a->setup.spec.trp;
-    ac.params = a->shared->params, ac.m = a->shared->m, ac.v = a->shared->v,
-    ac.vmax = a->shared->vmax;
+    a->shared->copy_state(ac.params, ac.m, ac.v, ac.vmax);
     ac.adam_step = a->shared->step.load();
     for (float x : ac.params)
       if (!std::isfinite(x))

@@ -5,6 +5,15 @@
 
 namespace advat::a3c {
 
+void SharedParams::copy_params(float* dst) const {
+  std::copy(params.begin(), params.end(), dst);
+}
+
+void SharedParams::copy_state(FloatVec& params_out, FloatVec& m_out, FloatVec& v_out,
+                              FloatVec& vmax_out) const {
+  params_out = params, m_out = m, v_out = v, vmax_out = vmax;
+}
+
 void SharedParams::adam_update(float* g, const AdamConfig& c, float scale) {
   const int64_t t = step.fetch_add(1, std::memory_order_relaxed) + 1;
   const double bc1 = 1.0 - std::pow(c.beta1, double(t));

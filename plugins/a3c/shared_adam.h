@@ -28,6 +28,14 @@ class SharedParams {
   // One Adam step with gradient scale * g (g of size params.size()), in place on the shared
   // block; g is left zero, ready for the next rollout's gradient to accumulate into.
   void adam_update(float* g, const AdamConfig& c, float scale = 1.f);
+
+  // Hogwild reads, which may overlap other workers' adam_update (a torn copy is part of the
+  // algorithm): the weights into dst (params.size() floats), or weights and moments at once
+  // (for a checkpoint). Every such read goes through these two, so that the TSan build's
+  // suppressions (.ci/tsan.supp) can name the race's reading side as well as its writing one.
+  void copy_params(float* dst) const;
+  void copy_state(FloatVec& params_out, FloatVec& m_out, FloatVec& v_out,
+                  FloatVec& vmax_out) const;
 };
 
 }  // namespace advat::a3c
