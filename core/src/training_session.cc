@@ -209,6 +209,11 @@ TrainingProgress TrainingSession::progress_at(int64_t update) const {
 // role, on fixed episode seeds so that validations are comparable.
 void TrainingSession::validate(int64_t update) {
   std::lock_guard<std::mutex> lock(validation_mutex_);
+  // A worker descheduled between claiming update u and finishing it can be overtaken by
+  // another worker's later validation. The weights of u are gone by then, and its row and
+  // last.ckpt would come after the later ones (metrics.csv out of order, last.ckpt moved
+  // back, and the final validation done twice): drop it.
+  if (update <= last_validated_) return;
   std::unique_ptr<TrainingSnapshot> snap = snapshot_();
   TrainingProgress p = progress_at(update);  // the counters of the snapshot's moment
   EvalSummary val;

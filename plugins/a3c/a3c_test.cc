@@ -24,6 +24,7 @@
 #include "advat/learner.h"
 #include "advat/registry.h"
 #include "advat/rng.h"
+#include "advat/training_session.h"
 #include "csv_docs.h"
 
 namespace advat::a3c {
@@ -285,15 +286,63 @@ TEST(A3cTraining, HogwildTinyNetworksTwoWorkers) {
              {"learner.workers=2", "learner.rollout_steps=5", "validation.every=20",
               "validation.episodes=1", "tracker.network=" + net, "episode.max_steps=30"});
   const auto rows = metrics_without_time(dir / "a");
-  ASSERT_EQ(rows.size(), 3u);  // header + validations at updates 20 and 40
-  EXPECT_EQ(rows[1][0], "20");
-  EXPECT_EQ(rows[2][0], "40");
+  // Validations at updates 20 and 40; the one at 20 is dropped when a worker is overtaken
+  // (TrainingSession.AnOvertakenValidationIsDropped), which TSan's slow threads make likely.
+  ASSERT_GE(rows.size(), 2u);
+  ASSERT_LE(rows.size(), 3u);
+  if (rows.size() == 3) {
+    EXPECT_EQ(rows[1][0], "20");
+  }
+  EXPECT_EQ(rows.back()[0], "40");
   Checkpoint last = load_checkpoint((dir / "a" / "last.ckpt").string());
   EXPECT_EQ(last.global_updates, 40);
   for (const char* role : {"tracker", "target"}) {
     ASSERT_NE(last.find(role), nullptr) << role;
     for (float w : last.find(role)->params) ASSERT_TRUE(std::isfinite(w)) << role;
   }
+  fs::remove_all(dir);
+}
+
+// A snapshot that plays the tracker still and saves only its progress, for driving a
+// TrainingSession by hand.
+class StillSnapshot : public TrainingSnapshot {
+ public:
+  std::unique_ptr<Policy> tracker_policy() const override {
+    struct Still : Policy {
+      int act(const PolicyInput&, Rng&) override { return 0; }
+    };
+    return std::make_unique<Still>();
+  }
+  void save(const std::string& path, const TrainingProgress& p) const override {
+    write(path, std::to_string(p.global_updates));
+  }
+};
+
+// Two workers' updates finishing out of order: update 2 (a validation point) finishes after
+// update 4 was validated. Its validation is dropped, so metrics.csv stays in update order,
+// last.ckpt never moves back and the final validation is not repeated.
+TEST(TrainingSession, AnOvertakenValidationIsDropped) {
+  auto dir = temp_dir("overtaken_validation");
+  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 4),
+                                   {"validation.every=2", "validation.episodes=1"});
+  run.out_dir = (dir / "run").string();
+  fs::create_directories(run.out_dir);
+  std::vector<int64_t> last_ckpt_after;  // last.ckpt's update after each finish_update
+  TrainingSession session(run, [] { return std::make_unique<StillSnapshot>(); });
+  session.run_workers([&](int) {
+    std::vector<int64_t> u;
+    for (int i = 0; i < 4; ++i) u.push_back(session.claim_update(1));
+    ASSERT_EQ(u, (std::vector<int64_t>{1, 2, 3, 4}));
+    for (int64_t update : {u[0], u[3], u[1], u[2]}) {
+      session.finish_update(update, nullptr);
+      if (fs::exists(fs::path(run.out_dir) / "last.ckpt"))
+        last_ckpt_after.push_back(std::stoll(read_all(fs::path(run.out_dir) / "last.ckpt")));
+    }
+  });
+  const auto rows = metrics_without_time(run.out_dir);
+  ASSERT_EQ(rows.size(), 2u);  // header + the validation at 4; the one at 2 was overtaken
+  EXPECT_EQ(rows[1][0], "4");
+  EXPECT_EQ(last_ckpt_after, (std::vector<int64_t>{4, 4, 4}));
   fs::remove_all(dir);
 }
 
