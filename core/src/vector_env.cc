@@ -38,7 +38,10 @@ VectorEnv::VectorEnv(const Scenario& scenario, int num_envs, int threads,
       stand_in);
   for (int i = 0; i < num_envs; ++i) matches_.push_back(make_match(played));
   const size_t n = size_t(num_envs);
-  for (Role r : kRoles) obs[r].assign(n * spec().observation[r].size(), 0.0f);
+  for (Role r : kRoles) {
+    obs[r].assign(n * spec().observation[r].size(), 0.0f);
+    final_obs[r].assign(obs[r].size(), 0.0f);
+  }
   reward.assign(2 * n, 0.0f);
   terminated.assign(n, 0);
   truncated.assign(n, 0);
@@ -87,13 +90,13 @@ void VectorEnv::after_reset(int i) {
   lost_steps[i] = 0;
   t[i] = 0;
   if (learner_ == Role::kTarget) tracker_action[i] = m.act(Role::kTracker);
-  write_obs(i);
+  write_obs(i, obs);
 }
 
-void VectorEnv::write_obs(int i) {
+void VectorEnv::write_obs(int i, PerRole<std::vector<float>>& to) {
   for (Role r : kRoles) {
     const size_t size = size_t(spec().observation[r].size());
-    std::memcpy(obs[r].data() + size * i, matches_[i]->observation(r), sizeof(float) * size);
+    std::memcpy(to[r].data() + size * i, matches_[i]->observation(r), sizeof(float) * size);
   }
 }
 
@@ -122,9 +125,10 @@ void VectorEnv::step_env(int i) {
     lost_steps[i] = tr.lost_steps;
     t[i] = tr.t + 1;
     if (learner_ == Role::kTarget) tracker_action[i] = m.act(Role::kTracker);
-    write_obs(i);
+    write_obs(i, obs);
     return;
   }
+  write_obs(i, final_obs);  // before the reset replaces the world's state
   episode_return[i] = float(m.stats().tracker_return);
   episode_length[i] = m.stats().length;
   episode_[i] += uint64_t(num_envs());

@@ -244,7 +244,9 @@ class VectorEnv:
     take turns in step() and reset(). Env i plays episodes i, i + num_envs, ... of `advat eval --seed S` and resets
     itself when an episode ends: at such a step the flags and reward are the ended episode's
     and the observation is the new episode's first (infos["episode_return"] and
-    ["episode_length"] hold the ended episode's totals there).
+    ["episode_length"] hold the ended episode's totals there, infos["final_obs"] its last
+    observation: a dict by agent when role is None; rows are valid where the bool array
+    infos["_final_obs"] is True, the others hold stale values).
 
     Every array returned by reset() and step() is a view of a buffer that the next step
     overwrites; copy what you keep."""
@@ -266,11 +268,17 @@ class VectorEnv:
         self._buffers = b
         self._infos = {k: b[k] for k in ("distance", "angle", "visible", "lost_steps", "t",
                                          "episode_return", "episode_length")}
+        # Same-step auto-reset keeps each ended episode's last observation apart, under
+        # Gymnasium's names: "final_obs", valid where the mask "_final_obs" is True.
+        self._ended = np.zeros(self.num_envs, dtype=bool)
+        self._infos["_final_obs"] = self._ended
         if role is None:
             self._obs = {a: b[a] for a in AGENTS}
             self._rewards = {"tracker": b["reward"][:, 0], "target": b["reward"][:, 1]}
+            self._infos["final_obs"] = {a: b["final_" + a] for a in AGENTS}
         else:
             self._obs = b[role]
+            self._infos["final_obs"] = b["final_" + role]
             self._rewards = b["reward"][:, AGENTS.index(role)]
             if role == "target":
                 self._infos["tracker_action"] = b["tracker_action"]
@@ -287,6 +295,7 @@ class VectorEnv:
         if seed is not None:
             self._seed = int(seed)
         self._v.reset(self._seed)
+        self._ended.fill(False)
         return self._obs, self._infos
 
     def step(self, actions):
@@ -296,6 +305,7 @@ class VectorEnv:
             actions = np.stack([np.asarray(actions[a]) for a in AGENTS], axis=1)
         self._v.step(actions)
         b = self._buffers
+        np.logical_or(b["terminated"], b["truncated"], out=self._ended)
         return self._obs, self._rewards, b["terminated"], b["truncated"], self._infos
 
     def gymnasium(self):
@@ -313,8 +323,10 @@ class GymVectorEnv(_CallerRandom, _VectorEnvBase):
     single_* spaces of one env, reset(seed=, options=) and step(actions) with the same
     arrays as VectorEnv (views the next step overwrites). Auto-reset is "same step"
     (metadata["autoreset_mode"]): where an episode ends the flags and reward are the ended
-    episode's and the observation is the next one's first; the final observation is not
-    kept (infos has no "final_obs")."""
+    episode's and the observation is the next one's first; the ended episode's last
+    observation is infos["final_obs"] (num_envs rows, valid where the mask
+    infos["_final_obs"] is True, as Gymnasium names them; rows outside the mask hold stale
+    values where Gymnasium's own vector envs hold zeros)."""
 
     metadata = {"render_modes": [], "autoreset_mode": _SAME_STEP}
     render_mode = None

@@ -196,6 +196,8 @@ void bind_vector_env(py::module_& m) {
         for (Role r : kRoles) {
           const Shape& s = v.spec().observation[r];
           d[role_name(r)] = buffer_view(self, v.obs[r], {n, s.c, s.h, s.w});
+          d[py::str(std::string("final_") + role_name(r))] =
+              buffer_view(self, v.final_obs[r], {n, s.c, s.h, s.w});
         }
         d["reward"] = buffer_view(self, v.reward, {n, 2});
         d["terminated"] = bool_view(self, v.terminated);

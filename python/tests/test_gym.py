@@ -129,6 +129,8 @@ def test_gym_vector_env_is_the_vector_env():
         r_obs, r_rew, r_term, r_trunc, _ = ref.step(actions)
         assert np.array_equal(obs, r_obs) and np.array_equal(rew, r_rew)
         assert np.array_equal(term, r_term) and np.array_equal(trunc, r_trunc)
+        assert np.array_equal(infos["_final_obs"], term | trunc)
+        assert infos["final_obs"].shape == obs.shape
     with pytest.raises(ValueError, match="one int"):
         gvec.reset(seed=[1, 2, 3, 4])
     with pytest.raises(ValueError, match="role='tracker'"):

@@ -31,7 +31,12 @@ def test_matches_single_envs_across_auto_reset():
             if t["tracker"] or u["tracker"]:
                 resets += 1
                 assert infos["episode_length"][i] <= 15
+                assert infos["_final_obs"][i]  # the ended episode's last observation
+                for a in ("tracker", "target"):
+                    assert np.array_equal(infos["final_obs"][a][i], o[a])
                 o, _ = env.reset(seed=seed, options={"episode": env.episode + n})
+            else:
+                assert not infos["_final_obs"][i]
             assert np.array_equal(obs["target"][i], o["target"])
     assert resets >= n  # every env went through at least one auto-reset
 

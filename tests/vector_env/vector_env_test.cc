@@ -92,6 +92,33 @@ TEST(VectorEnv, AutoResetStartsTheNextEpisode) {
   EXPECT_GE(ends, 3);
 }
 
+TEST(VectorEnv, FinalObsIsTheEndedEpisodesLastObservation) {
+  // Env 1 against a lone match of its first episode, stepped alike: at the step that ends
+  // it, final_obs holds what the lone match observes then, obs the next episode's first.
+  const Scenario s = short_episodes();
+  VectorEnv v(s, 2, 1, std::nullopt, kStandIn);
+  v.reset(5);
+  auto lone = make_match(with_stand_ins(s, {Role::kTracker, Role::kTarget}, kStandIn));
+  lone->reset(derive_seed(5, 1));
+  const std::vector<int64_t> actions = {0, 1, 2, 3};  // env 1: tracker 2, target 3
+  for (int step = 0; step < 100; ++step) {
+    v.step(actions.data());
+    const Transition& tr = lone->step({2, 3});
+    if (!tr.done()) continue;
+    ASSERT_TRUE(v.terminated[1] || v.truncated[1]);
+    for (Role r : kRoles) {
+      const size_t n = size_t(v.spec().observation[r].size());
+      const float* last = lone->observation(r);
+      EXPECT_EQ(std::vector<float>(last, last + n),
+                std::vector<float>(v.final_obs[r].begin() + n, v.final_obs[r].begin() + 2 * n))
+          << role_name(r);
+    }
+    EXPECT_EQ(v.t[1], 0);
+    return;
+  }
+  FAIL() << "the episode did not end in 100 steps";
+}
+
 TEST(VectorEnv, ConcurrentCallersTakeTurns) {
   // Four threads stepping one env: each call runs whole, so every env's step counter
   // advances by one per call and no episode outlives the scenario's limit.

@@ -65,7 +65,8 @@ class VectorEnv {
   std::vector<float> distance, angle;
   std::vector<int32_t> lost_steps, t;
   // Of the episode that ended at the last step (valid where terminated or truncated).
-  std::vector<float> episode_return;  // tracker's summed reward
+  PerRole<std::vector<float>> final_obs;  // its last observation, laid out as obs
+  std::vector<float> episode_return;      // tracker's summed reward
   std::vector<int32_t> episode_length;
   // learner == target: the tracker's action already chosen for the next step.
   std::vector<int32_t> tracker_action;
@@ -74,7 +75,7 @@ class VectorEnv {
   void run_chunks();
   void step_env(int i);
   void after_reset(int i);
-  void write_obs(int i);
+  void write_obs(int i, PerRole<std::vector<float>>& to);  // env i's observations
   void worker();
 
   Scenario scenario_;
