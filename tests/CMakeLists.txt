@@ -39,4 +39,11 @@ if(TARGET advat)
                    --advat $<TARGET_FILE:advat>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(full_disk PROPERTIES LABELS disk TIMEOUT 600 SKIP_RETURN_CODE 77)
+  # docs/slurm/submit.sh on a one-node Slurm cluster the test starts (docs/cluster.md): needs
+  # root, slurm-wlm and munge, else skipped (77).
+  add_test(NAME slurm
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_test.py
+                   --advat $<TARGET_FILE:advat>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm PROPERTIES LABELS slurm TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
