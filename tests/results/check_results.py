@@ -15,6 +15,9 @@ Two checks, both run by ctest (tests/results/CMakeLists.txt):
    evaluation.csv tables have columns "AR <arm>" / "EL <arm>" and cells "mean [lo, hi]";
    evaluation_paired.csv tables have columns "<arm a> - <arm b>" and cells "+d [+lo, +hi]",
    bold exactly where the interval excludes 0.
+   An `advat tune` trials.csv table has rows "p0007 (best)" (a point; "(start)" marks the
+   first, "(best)" the search's best), a column per tuned field (its value to 3 decimals) and
+   the objective as "mean [lo, hi]" to one decimal.
 
 Usage: check_results.py ADVAT_BINARY REPOSITORY_ROOT [--text-only]
   (--text-only: the second check alone, for the drift self-test's text mutations)
@@ -28,6 +31,8 @@ import subprocess
 import sys
 import tempfile
 
+# trials.csv of `advat tune` (docs/csv.md): every other column is a tuned field.
+TUNE_COLUMNS = {"point", "objective", "ci_lo", "ci_hi", "n", "seconds", "best"}
 MARKER = re.compile(r"^<!--\s*data:\s*(.*?)\s*-->$")
 NUMBER = r"([+-]?\d+(?:\.\d+)?)"
 CELL = re.compile(rf"^(\*\*)?{NUMBER} \[{NUMBER}, {NUMBER}\](\*\*)?$")
@@ -118,6 +123,37 @@ def check_paired(rows, header, body, where):
     return errors
 
 
+def decimals3(x):
+    return f"{float(x):.3f}".rstrip("0").rstrip(".")
+
+
+def check_tune(rows, header, body, where, fields):
+    """fields: the table's field columns in order, as trials.csv names them."""
+    by = {r["point"]: r for r in rows}
+    best = [r["point"] for r in rows if r["best"] == "1"][-1:]
+    errors = []
+    for line, cells in body:
+        point, *notes = cells[0].split(" ", 1)
+        r = by.get(point)
+        if r is None:
+            errors.append(f"{where}:{line}: no point {point} in the data")
+            continue
+        want_notes = [n for n, holds in (("start", point == rows[0]["point"]),
+                                         ("best", [point] == best)) if holds]
+        if notes != ([f"({', '.join(want_notes)})"] if want_notes else []):
+            errors.append(f"{where}:{line}: {cells[0]} should be marked "
+                          f"{want_notes or 'neither start nor best'}")
+        for name, field, cell in zip(header[1:], fields, cells[1:]):
+            if cell != decimals3(r[field]):
+                errors.append(f"{where}:{line}: {point} {name} says '{cell}', the data gives "
+                              f"'{decimals3(r[field])}'")
+        want = f"{float(r['objective']):.1f} [{float(r['ci_lo']):.1f}, {float(r['ci_hi']):.1f}]"
+        if cells[-1] != want:
+            errors.append(f"{where}:{line}: {point} {header[-1]} says '{cells[-1]}', the data "
+                          f"gives '{want}'")
+    return errors
+
+
 def check_text(root):
     where = "docs/results.md"
     with open(os.path.join(root, "docs", where.split("/")[1])) as f:
@@ -136,7 +172,14 @@ def check_text(root):
             continue
         rows = read_csv(path)
         columns = rows[0].keys() if rows else []
-        if "arm_a" in columns:
+        if "point" in columns and "objective" in columns:
+            fields = [c for c in columns if c not in TUNE_COLUMNS]
+            if len(fields) != len(header) - 2:
+                errors.append(f"{where}:{line}: {marker} tunes {fields}, the table shows "
+                              f"{header[1:-1]}")
+            else:
+                errors += check_tune(rows, header, body, where, fields)
+        elif "arm_a" in columns:
             errors += check_paired(rows, header, body, where)
         elif "arm" in columns:
             errors += check_evaluation(rows, header, body, where)

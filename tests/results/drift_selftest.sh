@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # check_results.py shown to fail: on a copy of docs/results.md and docs/data, a number of the
 # figure 4 table changed, a paired cell unbolded, a table's marker removed, and an episode's
-# AR changed (combine and paired remake every table from the episodes) must each be reported
+# AR changed (combine and paired remake every table from the episodes) and a tuning point's
+# objective and best mark changed must each be reported
 # with the place named.
 set -euo pipefail
 advat=$1 root=$2 python=$3
@@ -31,3 +32,6 @@ fresh; sed -i '2s/,1,0,419\./,1,0,519./' "$tmp/copy/docs/data/figure4_150k/scrip
 expect_failure episodes "" \
   "docs/data/figure4_150k/evaluation.csv: differs from what advat combine/paired make" \
   "docs/data/figure4_150k/evaluation_paired.csv: differs from what advat combine/paired make"
+fresh; sed -i 's/| p0008 (best) | 4.14 | 0.153 | 226.0 \[222.6, 229.4\] |/| p0008 | 4.14 | 0.153 | 226.1 [222.6, 229.4] |/' "$tmp/copy/docs/results.md"
+expect_failure tune --text-only "p0008 should be marked ['best']" \
+  "p0008 auc_val_ar says '226.1 [222.6, 229.4]', the data gives '226.0 [222.6, 229.4]'"
