@@ -389,7 +389,9 @@ std::vector<CrossplayCell> run_crossplay_spec(const CrossplaySpec& spec, const s
     if (!fs::exists(cell_done_path(c))) claims.push_back(claim_directory(c.dir));
   play_cells(cells, labels, episodes, seed, jobs, log);
 
-  // Gather the cells in config order.
+  // Gather the cells in config order. One process writes the tables: a second crossplay
+  // that finds every cell done refuses while this one is at it.
+  const DirectoryClaim tables_claim = claim_directory(out);
   CsvWriter all((fs::path(out) / "crossplay.csv").string(), kEpisodeHeader);
   CsvWriter pay((fs::path(out) / "payoff.csv").string(),
                 {"tracker", "target", "scenario", "n", "ar_mean", "ar_sd", "ar_se",

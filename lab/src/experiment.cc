@@ -16,6 +16,7 @@
 #include "advat/error.h"
 #include "advat/evaluate.h"
 #include "advat/lab/episode_video.h"
+#include "advat/lab/claim.h"
 #include "advat/lab/html_report.h"
 #include "advat/lab/report.h"
 #include "advat/lab/runner.h"
@@ -224,6 +225,9 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
        .join_ranks = o.join_ranks},
       *runner, log);
   if (!write_tables) return;
+  // One process evaluates and writes the tables: a second one (another --merge, the
+  // unsharded command once every trial is done) refuses rather than write them alongside.
+  const DirectoryClaim tables_claim = claim_directory(o.out);
 
   // As many evaluations at once as the training used cores.
   const int cores =

@@ -3,7 +3,9 @@
 // exit 2), a kill -9 of the owner frees it, and a killed sweep takes its trainings with it
 // rather than leaving orphans that keep writing their trials.
 #include <gtest/gtest.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -184,6 +186,64 @@ TEST(Ownership, CrossplayCellsInUseAreRefused) {
       wait_for([&] { return lock_owner(cell) == std::to_string(next); }, std::chrono::seconds(60)))
       << slurp(scratch() / "cp2.log");
   kill_and_reap(next);
+}
+
+// Holds DIR/owner.lock as an owner does (flock, its pid inside) until destroyed.
+class HeldLock {
+ public:
+  explicit HeldLock(const fs::path& dir) : fd_(::open((dir / "owner.lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    EXPECT_GE(fd_, 0);
+    EXPECT_EQ(::flock(fd_, LOCK_EX | LOCK_NB), 0);
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    EXPECT_EQ(::ftruncate(fd_, 0), 0);
+    EXPECT_EQ(::pwrite(fd_, pid.data(), pid.size(), 0), ssize_t(pid.size()));
+  }
+  ~HeldLock() { ::close(fd_); }
+
+ private:
+  int fd_;
+};
+
+// Finished trials or cells: a second process that would write the tables while another one
+// does (its lock on --out held here) refuses before writing anything; with the lock free it
+// writes them.
+TEST(Ownership, TablesBeingWrittenAreRefused) {
+  const fs::path sweep = scratch() / "tables_sweep";
+  const std::string experiment = "experiment tests/e2e/tiny_sweep.yaml --budget 20 --workers 1 "
+                                 "--out " + sweep.string();
+  Result first = run_advat(experiment, scratch());
+  ASSERT_EQ(first.code, 0) << first.err;
+  fs::remove(sweep / "table.csv");
+  {
+    HeldLock held(sweep);
+    expect_refused(run_advat(experiment + " --merge", scratch()), ::getpid(), sweep);
+    EXPECT_FALSE(fs::exists(sweep / "table.csv"));
+  }
+  Result again = run_advat(experiment + " --merge", scratch());
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(sweep / "table.csv"));
+
+  const fs::path cfg = scratch() / "tables_cp.yaml", cp = scratch() / "tables_cp";
+  {
+    std::ofstream f(cfg);
+    f << "episodes: 2\nseed: 3\nscenarios:\n"
+      << "  - {label: Block, scenario: " << fs::current_path().string()
+      << "/scenarios/grid_block_nav.yaml}\n"
+      << "trackers:\n  - {label: Oracle, policy: oracle}\n"
+      << "targets:\n  - {label: Nav, policy: navigator}\n";
+  }
+  const std::string crossplay = "crossplay " + cfg.string() + " --out " + cp.string();
+  first = run_advat(crossplay, scratch());
+  ASSERT_EQ(first.code, 0) << first.err;
+  fs::remove(cp / "payoff.csv");
+  {
+    HeldLock held(cp);
+    expect_refused(run_advat(crossplay, scratch()), ::getpid(), cp);
+    EXPECT_FALSE(fs::exists(cp / "payoff.csv"));
+  }
+  again = run_advat(crossplay, scratch());
+  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_TRUE(fs::exists(cp / "payoff.csv"));
 }
 
 }  // namespace
