@@ -40,3 +40,11 @@ if(TARGET advat)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(full_disk PROPERTIES LABELS disk TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
+# bench/soak.py runs and writes what it should (a few seconds of each mode; the soak itself is
+# a benchmark, docs/testing.md "Memory over a long run").
+if(TARGET advat AND TARGET _advat)
+  add_test(NAME soak_smoke
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/soak_smoke_test.py
+                   --advat $<TARGET_FILE:advat> --python-path ${PROJECT_BINARY_DIR}/python)
+  set_tests_properties(soak_smoke PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -1,0 +1,325 @@
+"""Memory over a long run (issue 30, item 5): samples the resident set size every --interval
+seconds, either of an `advat train` child and its descendants (`train`) or of this process
+while it steps advat.vector_env with random actions (`vector-env`), writes OUT/rss.csv and
+OUT/rss.png, and judges the growth after warm-up against 1%.
+
+    /usr/bin/python3 bench/soak.py train --config configs/advat_2d.yaml --minutes 30 --out DIR
+        [--advat build/advat] [--workers 2] [--interval 10] [--warmup 0.2] [OVERRIDE=VALUE ...]
+    /usr/bin/python3 bench/soak.py vector-env --steps 1e8 --num-envs 256 --out DIR
+        [--threads T] [--scenario scenarios/grid_block_ram.yaml] [--python-path build/python]
+
+Warm-up is the first --warmup fraction of the run's samples by time (default 0.2: 6 of 30
+minutes); growth is (RSS at the end - RSS at warm-up end) / RSS at warm-up end. The verdict is
+PASS when that is under --limit percent (default 1). Exit 0 PASS, 1 FAIL, 2 a usage error, 3 the
+training child failed or had to be stopped. Not a ctest: tests/soak_smoke_test.py only
+checks that both modes run and write what they should.
+"""
+
+import argparse
+import csv
+import os
+import re
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MIB = 1024.0 * 1024.0
+
+
+def fail(message):
+    print(f"soak.py: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
+def status_kib(pid, fields=("VmRSS", "VmHWM")):
+    """{field: kB} from /proc/PID/status; None when the process is gone (or a zombie,
+    which has no VmRSS line)."""
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            text = f.read()
+    except OSError:
+        return None
+    found = {}
+    for line in text.splitlines():
+        name, _, rest = line.partition(":")
+        if name in fields:
+            found[name] = int(rest.split()[0])
+    return found if "VmRSS" in found else None
+
+
+def descendants(pid):
+    """pid and every live process below it, from the ppid field of /proc/*/stat (works
+    without CONFIG_PROC_CHILDREN)."""
+    children = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                stat = f.read()
+        except OSError:
+            continue
+        # comm may hold spaces and parentheses: the fields after it start past the last ')'.
+        ppid = int(stat[stat.rindex(")") + 2:].split()[1])
+        children.setdefault(ppid, []).append(int(entry))
+    tree, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        tree.append(p)
+        todo.extend(children.get(p, []))
+    return tree
+
+
+def sample_tree(pid):
+    """(rss_mib summed over the tree, hwm_mib of pid itself, processes) or None when pid is gone."""
+    top = status_kib(pid)
+    if top is None:
+        return None
+    rss_kib, count = top["VmRSS"], 1
+    for p in descendants(pid)[1:]:
+        s = status_kib(p)
+        if s is not None:
+            rss_kib += s["VmRSS"]
+            count += 1
+    return rss_kib / 1024.0, top.get("VmHWM", 0) / 1024.0, count
+
+
+def last_line_matching(path, pattern, tail_bytes=8192):
+    """The last match of `pattern` in the file's last tail_bytes (cheap on a growing log)."""
+    try:
+        with open(path, "rb") as f:
+            f.seek(0, os.SEEK_END)
+            f.seek(max(0, f.tell() - tail_bytes))
+            text = f.read().decode(errors="replace")
+    except OSError:
+        return None
+    matches = pattern.findall(text)
+    return matches[-1] if matches else None
+
+
+# TrainingSession::progress_line, every learner.progress_seconds (2 s) on stderr.
+PROGRESS = re.compile(r"updates\s+(\d+)/\d+ .*?env steps\s+(\d+)")
+
+
+def summarise(rows, warmup_fraction, limit_percent):
+    """Warm-up end, end, max and growth of rss_mib over rows (dicts with elapsed_s, rss_mib)."""
+    if len(rows) < 2:
+        fail(f"only {len(rows)} RSS sample(s): the run was shorter than two intervals")
+    end = rows[-1]
+    warm_at = warmup_fraction * end["elapsed_s"]
+    warm = next(r for r in rows if r["elapsed_s"] >= warm_at)
+    after = [r for r in rows if r["elapsed_s"] >= warm["elapsed_s"]]
+    peak = max(after, key=lambda r: r["rss_mib"])
+    growth = 100.0 * (end["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"]
+    # A least-squares slope after warm-up says whether the end sample is a trend or noise.
+    n = len(after)
+    mean_t = sum(r["elapsed_s"] for r in after) / n
+    mean_r = sum(r["rss_mib"] for r in after) / n
+    var_t = sum((r["elapsed_s"] - mean_t) ** 2 for r in after)
+    slope = (sum((r["elapsed_s"] - mean_t) * (r["rss_mib"] - mean_r) for r in after) / var_t
+             * 3600.0 if var_t > 0 else 0.0)
+    return {"warm": warm, "end": end, "peak": peak, "growth": growth,
+            "peak_growth": 100.0 * (peak["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"],
+            "slope_mib_per_hour": slope, "passed": growth < limit_percent}
+
+
+def report(rows, summary, warmup_fraction, limit_percent, what):
+    w, e, p = summary["warm"], summary["end"], summary["peak"]
+    print(f"soak: {what}")
+    print(f"samples: {len(rows)} over {e['elapsed_s'] / 60:.1f} min")
+    print(f"warm-up end: the first sample at or after {warmup_fraction:.0%} of the run, "
+          f"t = {w['elapsed_s']:.0f} s: RSS {w['rss_mib']:.1f} MiB")
+    print(f"end: t = {e['elapsed_s']:.0f} s: RSS {e['rss_mib']:.1f} MiB, VmHWM {e['hwm_mib']:.1f} MiB")
+    print(f"max after warm-up: {p['rss_mib']:.1f} MiB at t = {p['elapsed_s']:.0f} s "
+          f"({summary['peak_growth']:+.2f}%)")
+    print(f"slope after warm-up: {summary['slope_mib_per_hour']:+.2f} MiB/h")
+    # The curve at every tenth of the run, for quoting.
+    curve = []
+    for k in range(11):
+        t = k / 10 * e["elapsed_s"]
+        r = min(rows, key=lambda r: abs(r["elapsed_s"] - t))
+        curve.append(f"{r['elapsed_s'] / 60:.1f}m {r['rss_mib']:.1f}")
+    print("curve (min MiB): " + ", ".join(curve))
+    verdict = "PASS" if summary["passed"] else "FAIL"
+    print(f"growth after warm-up: {summary['growth']:+.2f}% -> {verdict} (limit {limit_percent:g}%)")
+
+
+def write_outputs(out, rows, columns, summary, warmup_fraction, limit_percent, title):
+    with open(os.path.join(out, "rss.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if r.get(k) is None else
+                            f"{r[k]:.3f}" if isinstance(r[k], float) else r[k]) for k in columns})
+    os.environ.setdefault("MPLBACKEND", "Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    minutes = [r["elapsed_s"] / 60 for r in rows]
+    ax.plot(minutes, [r["rss_mib"] for r in rows], label="VmRSS", color="tab:blue")
+    ax.plot(minutes, [r["hwm_mib"] for r in rows], label="VmHWM (top process)", color="tab:gray",
+            linestyle=":")
+    warm = summary["warm"]
+    ax.axvline(warm["elapsed_s"] / 60, color="tab:orange", linestyle="--",
+               label=f"warm-up end ({warmup_fraction:.0%})")
+    ax.axhline(warm["rss_mib"] * (1 + limit_percent / 100), color="tab:red", linestyle="--",
+               linewidth=0.8, label=f"+{limit_percent:g}% of warm-up end")
+    ax.set_xlabel("minutes")
+    ax.set_ylabel("MiB")
+    verdict = "PASS" if summary["passed"] else "FAIL"
+    ax.set_title(f"{title}: growth {summary['growth']:+.2f}% after warm-up ({verdict})")
+    ax.legend(loc="lower right")
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "rss.png"), dpi=100)
+    plt.close(fig)
+
+
+def run_train(a):
+    if not os.access(a.advat, os.X_OK):
+        fail(f"{a.advat}: no advat program there (build it, or give --advat)")
+    if not os.path.isfile(a.config):
+        fail(f"{a.config}: no such training config")
+    os.makedirs(a.out, exist_ok=True)
+    log_path = os.path.join(a.out, "train.log")
+    command = [a.advat, "train", a.config, *a.overrides, "--out", os.path.join(a.out, "run"),
+               "--time-limit", f"{a.minutes:g}"]
+    if a.workers:
+        command += ["--workers", str(a.workers)]
+    with open(log_path, "w") as log:
+        log.write(" ".join(command) + "\n")
+        log.flush()
+        child = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT)
+    # The training stops itself at --time-limit (plus the rollout it is in and a checkpoint);
+    # past that and a grace period it is stopped by SIGTERM and the run is reported as such.
+    deadline = time.monotonic() + a.minutes * 60 + a.grace
+    started = time.monotonic()
+    rows, terminated = [], False
+    while True:
+        sample = sample_tree(child.pid)
+        if sample is None or child.poll() is not None:
+            break
+        progress = last_line_matching(log_path, PROGRESS)
+        rows.append({"elapsed_s": time.monotonic() - started, "rss_mib": sample[0],
+                     "hwm_mib": sample[1], "processes": sample[2],
+                     "global_updates": int(progress[0]) if progress else None,
+                     "env_steps": int(progress[1]) if progress else None})
+        if time.monotonic() > deadline and not terminated:
+            child.send_signal(signal.SIGTERM)
+            terminated = True
+        try:
+            child.wait(timeout=a.interval)
+            break
+        except subprocess.TimeoutExpired:
+            pass
+        except KeyboardInterrupt:  # the child got the Ctrl-C too and stops cleanly
+            pass
+    code = child.wait()
+    # Exit 4: stopped by --time-limit, the normal end here; 0: the budget ended first.
+    if code not in (0, 4):
+        print(f"soak.py: advat train exited with {code} (see {log_path})", file=sys.stderr)
+    progress = last_line_matching(log_path, PROGRESS)
+    what = (f"advat train {a.config} --workers {a.workers or 'config default'}, "
+            f"{a.minutes:g} min limit, exit {code}{' after SIGTERM' if terminated else ''}, "
+            f"reached {progress[0] if progress else '?'} updates, "
+            f"{progress[1] if progress else '?'} env steps")
+    summary = summarise(rows, a.warmup, a.limit)
+    write_outputs(a.out, rows, ["elapsed_s", "rss_mib", "hwm_mib", "processes",
+                                "global_updates", "env_steps"],
+                  summary, a.warmup, a.limit, os.path.basename(a.config))
+    report(rows, summary, a.warmup, a.limit, what)
+    if code not in (0, 4) or terminated:
+        return 3
+    return 0 if summary["passed"] else 1
+
+
+def run_vector_env(a):
+    if a.python_path and os.path.isdir(a.python_path):
+        sys.path.insert(0, a.python_path)
+    try:
+        import numpy as np
+
+        import advat
+    except ImportError as e:
+        fail(f"cannot import advat ({e}); build the _advat target or give --python-path")
+    steps = int(float(a.steps))
+    if steps < 1 or a.num_envs < 1:
+        fail(f"--steps {a.steps} and --num-envs {a.num_envs} must be at least 1")
+    os.makedirs(a.out, exist_ok=True)
+    vec = advat.vector_env(a.scenario, a.num_envs, a.threads)
+    vec.reset(seed=1)
+    actions = {agent: vec.action_space(agent).n for agent in ("tracker", "target")}
+    rng = np.random.default_rng(1)
+    done = 0  # joint steps so far; read by the sampler thread
+    rows, stop = [], threading.Event()
+    started = time.monotonic()
+
+    def sample():
+        s = status_kib("self")
+        rows.append({"elapsed_s": time.monotonic() - started, "rss_mib": s["VmRSS"] / 1024.0,
+                     "hwm_mib": s["VmHWM"] / 1024.0, "joint_steps": done})
+
+    def sampler():
+        while not stop.wait(a.interval):
+            sample()
+
+    sample()
+    thread = threading.Thread(target=sampler, daemon=True)
+    thread.start()
+    batch = (a.num_envs,)
+    while done < steps:
+        # Fresh random actions every call, as a Python policy would hand over new arrays.
+        vec.step({"tracker": rng.integers(actions["tracker"], size=batch),
+                  "target": rng.integers(actions["target"], size=batch)})
+        done += a.num_envs
+    stop.set()
+    thread.join()
+    sample()
+    seconds = rows[-1]["elapsed_s"]
+    what = (f"advat.vector_env({os.path.relpath(a.scenario, ROOT)}, num_envs={a.num_envs}, "
+            f"threads={vec.threads}), random actions, {done:,} joint steps in {seconds:.0f} s "
+            f"({done / seconds:,.0f}/s)")
+    summary = summarise(rows, a.warmup, a.limit)
+    write_outputs(a.out, rows, ["elapsed_s", "rss_mib", "hwm_mib", "joint_steps"],
+                  summary, a.warmup, a.limit, f"vector_env, {a.num_envs} envs")
+    report(rows, summary, a.warmup, a.limit, what)
+    return 0 if summary["passed"] else 1
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="mode", required=True)
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--out", required=True, help="directory for rss.csv, rss.png (and run/)")
+    common.add_argument("--interval", type=float, default=10.0, help="seconds between samples")
+    common.add_argument("--warmup", type=float, default=0.2,
+                        help="fraction of the run counted as warm-up")
+    common.add_argument("--limit", type=float, default=1.0, help="growth limit in percent")
+    t = sub.add_parser("train", parents=[common], help="an advat train child")
+    t.add_argument("--config", required=True)
+    t.add_argument("--minutes", type=float, required=True, help="advat train --time-limit")
+    t.add_argument("--workers", type=int, default=2, help="0: the config's learner.workers")
+    t.add_argument("--advat", default=os.path.join(ROOT, "build", "advat"))
+    t.add_argument("--grace", type=float, default=300.0,
+                   help="seconds past the limit before SIGTERM")
+    t.add_argument("overrides", nargs="*", help="key.path=value overrides for advat train")
+    v = sub.add_parser("vector-env", parents=[common], help="advat.vector_env in this process")
+    v.add_argument("--steps", default="1e8", help="joint steps (one env step of both agents)")
+    v.add_argument("--num-envs", type=int, default=256)
+    v.add_argument("--threads", type=int, default=None, help="default: advat's choice")
+    v.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "grid_block_ram.yaml"))
+    v.add_argument("--python-path", default=os.path.join(ROOT, "build", "python"),
+                   help="put this first on sys.path (the build tree's package)")
+    a = p.parse_args()
+    if not 0 <= a.warmup < 1:
+        fail(f"--warmup {a.warmup}: a fraction in [0, 1)")
+    if a.interval <= 0:
+        fail(f"--interval {a.interval}: must be positive")
+    return run_train(a) if a.mode == "train" else run_vector_env(a)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
