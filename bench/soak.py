@@ -7,12 +7,15 @@ OUT/rss.png, and judges the growth after warm-up against 1%.
         [--advat build/advat] [--workers 2] [--interval 10] [--warmup 0.2] [OVERRIDE=VALUE ...]
     /usr/bin/python3 bench/soak.py vector-env --steps 1e8 --num-envs 256 --out DIR
         [--threads T] [--scenario scenarios/grid_block_ram.yaml] [--python-path build/python]
+    /usr/bin/python3 bench/soak.py summary --out DIR     # judge DIR/rss.csv again, redraw rss.png
 
-Warm-up is the first --warmup fraction of the run's samples by time (default 0.2: 6 of 30
-minutes); growth is (RSS at the end - RSS at warm-up end) / RSS at warm-up end. The verdict is
-PASS when that is under --limit percent (default 1). Exit 0 PASS, 1 FAIL, 2 a usage error, 3 the
-training child failed or had to be stopped. Not a ctest: tests/soak_smoke_test.py only
-checks that both modes run and write what they should.
+Warm-up is the first --warmup fraction of the run by time (default 0.2: 6 of 30 minutes).
+Growth is (E - W) / W, W the largest RSS sample in the --window (default 0.1 of the run) right
+after warm-up, E the largest in the run's last window: RSS rises and falls with every
+validation, so single samples would measure the phase of that cycle. The verdict is PASS
+when the growth is under --limit percent (default 1). Exit 0 PASS, 1 FAIL, 2 a usage error,
+3 the training child failed or had to be stopped. Not a ctest: tests/soak_smoke_test.py only
+checks that the modes run and write what they should.
 """
 
 import argparse
@@ -104,47 +107,61 @@ def last_line_matching(path, pattern, tail_bytes=8192):
 PROGRESS = re.compile(r"updates\s+(\d+)/\d+ .*?env steps\s+(\d+)")
 
 
-def summarise(rows, warmup_fraction, limit_percent):
-    """Warm-up end, end, max and growth of rss_mib over rows (dicts with elapsed_s, rss_mib)."""
+def summarise(rows, warmup_fraction, window_fraction, limit_percent):
+    """Growth of rss_mib after warm-up over rows (dicts with elapsed_s, rss_mib): the largest
+    sample of the window just after warm-up against the largest of the run's last window.
+    Windows, not single samples: RSS rises and falls with each validation, and one sample at
+    each end would measure where in that cycle it fell."""
     if len(rows) < 2:
         fail(f"only {len(rows)} RSS sample(s): the run was shorter than two intervals")
-    end = rows[-1]
-    warm_at = warmup_fraction * end["elapsed_s"]
-    warm = next(r for r in rows if r["elapsed_s"] >= warm_at)
-    after = [r for r in rows if r["elapsed_s"] >= warm["elapsed_s"]]
+    total = rows[-1]["elapsed_s"]
+    warm_at, width = warmup_fraction * total, window_fraction * total
+    first_after = next(r for r in rows if r["elapsed_s"] >= warm_at)
+    warm_window = [r for r in rows if warm_at <= r["elapsed_s"] <= warm_at + width] or [first_after]
+    end_window = [r for r in rows if r["elapsed_s"] >= total - width] or [rows[-1]]
+    warm = max(warm_window, key=lambda r: r["rss_mib"])
+    end = max(end_window, key=lambda r: r["rss_mib"])
+    after = [r for r in rows if r["elapsed_s"] >= warm_at]
     peak = max(after, key=lambda r: r["rss_mib"])
-    growth = 100.0 * (end["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"]
-    # A least-squares slope after warm-up says whether the end sample is a trend or noise.
+    # A least-squares slope after warm-up says whether the ends differ by a trend or by noise.
     n = len(after)
     mean_t = sum(r["elapsed_s"] for r in after) / n
     mean_r = sum(r["rss_mib"] for r in after) / n
     var_t = sum((r["elapsed_s"] - mean_t) ** 2 for r in after)
     slope = (sum((r["elapsed_s"] - mean_t) * (r["rss_mib"] - mean_r) for r in after) / var_t
              * 3600.0 if var_t > 0 else 0.0)
-    return {"warm": warm, "end": end, "peak": peak, "growth": growth,
+    growth = 100.0 * (end["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"]
+    return {"warm_at": warm_at, "width": width, "warm": warm, "end": end, "peak": peak,
+            "first_after": first_after, "last": rows[-1], "growth": growth,
             "peak_growth": 100.0 * (peak["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"],
             "slope_mib_per_hour": slope, "passed": growth < limit_percent}
 
 
 def report(rows, summary, warmup_fraction, limit_percent, what):
-    w, e, p = summary["warm"], summary["end"], summary["peak"]
+    s = summary
+    total, w0, width = s["last"]["elapsed_s"], s["warm_at"], s["width"]
     print(f"soak: {what}")
-    print(f"samples: {len(rows)} over {e['elapsed_s'] / 60:.1f} min")
-    print(f"warm-up end: the first sample at or after {warmup_fraction:.0%} of the run, "
-          f"t = {w['elapsed_s']:.0f} s: RSS {w['rss_mib']:.1f} MiB")
-    print(f"end: t = {e['elapsed_s']:.0f} s: RSS {e['rss_mib']:.1f} MiB, VmHWM {e['hwm_mib']:.1f} MiB")
-    print(f"max after warm-up: {p['rss_mib']:.1f} MiB at t = {p['elapsed_s']:.0f} s "
-          f"({summary['peak_growth']:+.2f}%)")
-    print(f"slope after warm-up: {summary['slope_mib_per_hour']:+.2f} MiB/h")
+    print(f"samples: {len(rows)} over {total / 60:.1f} min; warm-up: the first "
+          f"{warmup_fraction:.0%} of the run (to t = {w0:.0f} s); each end is the largest RSS "
+          f"in a window of {width:.0f} s")
+    print(f"after warm-up: {s['warm']['rss_mib']:.1f} MiB (max over t = {w0:.0f}-{w0 + width:.0f}"
+          f" s; the sample at {s['first_after']['elapsed_s']:.0f} s: "
+          f"{s['first_after']['rss_mib']:.1f} MiB)")
+    print(f"end: {s['end']['rss_mib']:.1f} MiB (max over t = {total - width:.0f}-{total:.0f} s; "
+          f"last sample, t = {total:.1f} s: {s['last']['rss_mib']:.1f} MiB, VmHWM "
+          f"{s['last']['hwm_mib']:.1f} MiB)")
+    print(f"max after warm-up: {s['peak']['rss_mib']:.1f} MiB at t = {s['peak']['elapsed_s']:.0f} s "
+          f"({s['peak_growth']:+.2f}%)")
+    print(f"slope after warm-up: {s['slope_mib_per_hour']:+.2f} MiB/h")
     # The curve at every tenth of the run, for quoting.
     curve = []
     for k in range(11):
-        t = k / 10 * e["elapsed_s"]
+        t = k / 10 * total
         r = min(rows, key=lambda r: abs(r["elapsed_s"] - t))
-        curve.append(f"{r['elapsed_s'] / 60:.1f}m {r['rss_mib']:.1f}")
+        curve.append(f"{r['elapsed_s'] / 60:.1f} {r['rss_mib']:.1f}")
     print("curve (min MiB): " + ", ".join(curve))
-    verdict = "PASS" if summary["passed"] else "FAIL"
-    print(f"growth after warm-up: {summary['growth']:+.2f}% -> {verdict} (limit {limit_percent:g}%)")
+    verdict = "PASS" if s["passed"] else "FAIL"
+    print(f"growth after warm-up: {s['growth']:+.2f}% -> {verdict} (limit {limit_percent:g}%)")
 
 
 def write_outputs(out, rows, columns, summary, warmup_fraction, limit_percent, title):
@@ -154,6 +171,27 @@ def write_outputs(out, rows, columns, summary, warmup_fraction, limit_percent, t
         for r in rows:
             w.writerow({k: ("" if r.get(k) is None else
                             f"{r[k]:.3f}" if isinstance(r[k], float) else r[k]) for k in columns})
+    draw(out, rows, summary, warmup_fraction, limit_percent, title)
+
+
+def read_samples(out):
+    """rss.csv back (elapsed_s, rss_mib, hwm_mib as numbers; the rest as written)."""
+    path = os.path.join(out, "rss.csv")
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        fail(f"{path}: {e.strerror}")
+    try:
+        for r in rows:
+            for k in ("elapsed_s", "rss_mib", "hwm_mib"):
+                r[k] = float(r[k])
+    except (KeyError, TypeError, ValueError):
+        fail(f"{path}: not an rss.csv of soak.py (elapsed_s, rss_mib, hwm_mib numbers)")
+    return rows
+
+
+def draw(out, rows, summary, warmup_fraction, limit_percent, title):
     os.environ.setdefault("MPLBACKEND", "Agg")
     import matplotlib.pyplot as plt
 
@@ -163,7 +201,7 @@ def write_outputs(out, rows, columns, summary, warmup_fraction, limit_percent, t
     ax.plot(minutes, [r["hwm_mib"] for r in rows], label="VmHWM (top process)", color="tab:gray",
             linestyle=":")
     warm = summary["warm"]
-    ax.axvline(warm["elapsed_s"] / 60, color="tab:orange", linestyle="--",
+    ax.axvline(summary["warm_at"] / 60, color="tab:orange", linestyle="--",
                label=f"warm-up end ({warmup_fraction:.0%})")
     ax.axhline(warm["rss_mib"] * (1 + limit_percent / 100), color="tab:red", linestyle="--",
                linewidth=0.8, label=f"+{limit_percent:g}% of warm-up end")
@@ -199,6 +237,14 @@ def run_train(a):
     started = time.monotonic()
     rows, terminated = [], False
     while True:
+        # Wait first: a sample at once would catch the forked child before its exec.
+        try:
+            child.wait(timeout=a.interval)
+            break
+        except subprocess.TimeoutExpired:
+            pass
+        except KeyboardInterrupt:  # the child got the Ctrl-C too and stops cleanly
+            pass
         sample = sample_tree(child.pid)
         if sample is None or child.poll() is not None:
             break
@@ -210,13 +256,6 @@ def run_train(a):
         if time.monotonic() > deadline and not terminated:
             child.send_signal(signal.SIGTERM)
             terminated = True
-        try:
-            child.wait(timeout=a.interval)
-            break
-        except subprocess.TimeoutExpired:
-            pass
-        except KeyboardInterrupt:  # the child got the Ctrl-C too and stops cleanly
-            pass
     code = child.wait()
     # Exit 4: stopped by --time-limit, the normal end here; 0: the budget ended first.
     if code not in (0, 4):
@@ -226,7 +265,7 @@ def run_train(a):
             f"{a.minutes:g} min limit, exit {code}{' after SIGTERM' if terminated else ''}, "
             f"reached {progress[0] if progress else '?'} updates, "
             f"{progress[1] if progress else '?'} env steps")
-    summary = summarise(rows, a.warmup, a.limit)
+    summary = summarise(rows, a.warmup, a.window, a.limit)
     write_outputs(a.out, rows, ["elapsed_s", "rss_mib", "hwm_mib", "processes",
                                 "global_updates", "env_steps"],
                   summary, a.warmup, a.limit, os.path.basename(a.config))
@@ -282,10 +321,19 @@ def run_vector_env(a):
     what = (f"advat.vector_env({os.path.relpath(a.scenario, ROOT)}, num_envs={a.num_envs}, "
             f"threads={vec.threads}), random actions, {done:,} joint steps in {seconds:.0f} s "
             f"({done / seconds:,.0f}/s)")
-    summary = summarise(rows, a.warmup, a.limit)
+    summary = summarise(rows, a.warmup, a.window, a.limit)
     write_outputs(a.out, rows, ["elapsed_s", "rss_mib", "hwm_mib", "joint_steps"],
                   summary, a.warmup, a.limit, f"vector_env, {a.num_envs} envs")
     report(rows, summary, a.warmup, a.limit, what)
+    return 0 if summary["passed"] else 1
+
+
+def run_summary(a):
+    rows = read_samples(a.out)
+    summary = summarise(rows, a.warmup, a.window, a.limit)
+    title = a.title or os.path.basename(os.path.normpath(a.out))
+    draw(a.out, rows, summary, a.warmup, a.limit, title)
+    report(rows, summary, a.warmup, a.limit, f"{os.path.join(a.out, 'rss.csv')} again")
     return 0 if summary["passed"] else 1
 
 
@@ -297,6 +345,8 @@ def main():
     common.add_argument("--interval", type=float, default=10.0, help="seconds between samples")
     common.add_argument("--warmup", type=float, default=0.2,
                         help="fraction of the run counted as warm-up")
+    common.add_argument("--window", type=float, default=0.1,
+                        help="fraction of the run each end's largest RSS is taken over")
     common.add_argument("--limit", type=float, default=1.0, help="growth limit in percent")
     t = sub.add_parser("train", parents=[common], help="an advat train child")
     t.add_argument("--config", required=True)
@@ -313,12 +363,17 @@ def main():
     v.add_argument("--scenario", default=os.path.join(ROOT, "scenarios", "grid_block_ram.yaml"))
     v.add_argument("--python-path", default=os.path.join(ROOT, "build", "python"),
                    help="put this first on sys.path (the build tree's package)")
+    r = sub.add_parser("summary", parents=[common],
+                       help="judge OUT/rss.csv again and redraw OUT/rss.png")
+    r.add_argument("--title", default=None, help="of the plot (default: OUT's name)")
     a = p.parse_args()
     if not 0 <= a.warmup < 1:
         fail(f"--warmup {a.warmup}: a fraction in [0, 1)")
     if a.interval <= 0:
         fail(f"--interval {a.interval}: must be positive")
-    return run_train(a) if a.mode == "train" else run_vector_env(a)
+    if not 0 < a.window <= 1 - a.warmup:
+        fail(f"--window {a.window}: a fraction in (0, 1 - warmup]")
+    return {"train": run_train, "vector-env": run_vector_env, "summary": run_summary}[a.mode](a)
 
 
 if __name__ == "__main__":

@@ -1,6 +1,6 @@
 """bench/soak.py works (docs/testing.md, "Memory over a long run"): both modes for a few
 seconds with a short sampling interval, then their rss.csv, rss.png, printed summary and exit
-code are checked against each other. Times nothing and judges no memory figure.
+code are checked against each other and against `soak.py summary` of the same CSV. Times nothing and judges no memory figure.
 
     /usr/bin/python3 tests/soak_smoke_test.py --advat build/advat --python-path build/python
 """
@@ -30,7 +30,7 @@ def run_soak(args, out):
     return r
 
 
-def check_outputs(r, out, progress_column):
+def check_outputs(r, out, progress_column, judge_again=False):
     """The CSV parses, time runs forward, RSS is plausible, and the printed verdict is the
     exit code's and matches the CSV's numbers."""
     check(r.returncode in (0, 1), f"exit {r.returncode} (0 PASS or 1 FAIL expected)")
@@ -49,9 +49,18 @@ def check_outputs(r, out, progress_column):
     m = re.search(r"growth after warm-up: ([+-][0-9.]+)% -> (PASS|FAIL)", r.stdout)
     check(m is not None, "no growth line in the output")
     check((m.group(2) == "PASS") == (r.returncode == 0), "verdict and exit code disagree")
-    m_end = re.search(r"^end: t = \d+ s: RSS ([0-9.]+) MiB", r.stdout, re.M)
-    check(m_end and abs(float(m_end.group(1)) - rss[-1]) < 0.05,
-          "the printed end RSS is not the CSV's last sample")
+    m_end = re.search(r"^end: ([0-9.]+) MiB \(max over .*last sample, t = ([0-9.]+) s: ([0-9.]+) "
+                      r"MiB", r.stdout, re.M)
+    check(m_end and abs(float(m_end.group(2)) - times[-1]) < 0.051
+          and abs(float(m_end.group(3)) - rss[-1]) < 0.051,
+          "the printed last sample is not the CSV's last row")
+    check(max(rss) + 0.05 >= float(m_end.group(1)) >= rss[-1] - 0.05,
+          "the printed end RSS is not the largest of a window ending at the last row")
+    if judge_again:  # from the CSV alone, the verdict and growth must come out the same
+        again = run_soak(["summary"], out)
+        m_again = re.search(r"growth after warm-up: ([+-][0-9.]+)% -> (PASS|FAIL)", again.stdout)
+        check(m_again and m_again.groups() == m.groups() and again.returncode == r.returncode,
+              "soak.py summary judges the CSV differently from the run")
     return rows
 
 
@@ -62,18 +71,18 @@ def main():
     a = p.parse_args()
     with tempfile.TemporaryDirectory(prefix="soak_smoke_") as work:
         out = os.path.join(work, "vec")
-        r = run_soak(["vector-env", "--steps", "200000", "--num-envs", "16", "--threads", "1",
+        r = run_soak(["vector-env", "--steps", "100000", "--num-envs", "16", "--threads", "1",
                       "--interval", "0.05", "--python-path", a.python_path], out)
         rows = check_outputs(r, out, "joint_steps")
         steps = [int(x["joint_steps"]) for x in rows]
-        check(steps == sorted(steps) and steps[0] == 0 and steps[-1] == 200000,
-              f"joint_steps should rise from 0 to 200000: {steps}")
+        check(steps == sorted(steps) and steps[0] == 0 and steps[-1] == 100000,
+              f"joint_steps should rise from 0 to 100000: {steps}")
 
         out = os.path.join(work, "train")
         r = run_soak(["train", "--config", os.path.join(ROOT, "configs", "advat_2d.yaml"),
-                      "--minutes", "0.06", "--workers", "1", "--interval", "0.5",
+                      "--minutes", "0.04", "--workers", "1", "--interval", "0.3",
                       "--advat", a.advat], out)
-        rows = check_outputs(r, out, "global_updates")
+        rows = check_outputs(r, out, "global_updates", judge_again=True)
         check(os.path.isfile(os.path.join(out, "run", "last.ckpt")),
               "the training left no last.ckpt (did it stop at its time limit?)")
         check("exit 4" in r.stdout, "advat train did not end by its time limit (exit 4)")
