@@ -164,14 +164,26 @@ def report(rows, summary, warmup_fraction, limit_percent, what):
     print(f"growth after warm-up: {s['growth']:+.2f}% -> {verdict} (limit {limit_percent:g}%)")
 
 
-def write_outputs(out, rows, columns, summary, warmup_fraction, limit_percent, title):
-    with open(os.path.join(out, "rss.csv"), "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore", lineterminator="\n")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if r.get(k) is None else
-                            f"{r[k]:.3f}" if isinstance(r[k], float) else r[k]) for k in columns})
-    draw(out, rows, summary, warmup_fraction, limit_percent, title)
+class SampleLog:
+    """rss.csv, each row flushed as it is taken, so a soak that is killed keeps its curve."""
+
+    def __init__(self, out, columns):
+        self.rows, self.columns = [], columns
+        self.file = open(os.path.join(out, "rss.csv"), "w", newline="")
+        self.writer = csv.DictWriter(self.file, fieldnames=columns, lineterminator="\n")
+        self.writer.writeheader()
+        self.file.flush()
+
+    def add(self, row):
+        # Kept as written, so that `summary` of the CSV judges exactly the same numbers.
+        row = {k: round(v, 3) if isinstance(v, float) else v for k, v in row.items()}
+        self.rows.append(row)
+        self.writer.writerow({k: "" if row.get(k) is None else row[k] for k in self.columns})
+        self.file.flush()
+
+    def close(self):
+        self.file.close()
+        return self.rows
 
 
 def read_samples(out):
@@ -235,7 +247,9 @@ def run_train(a):
     # past that and a grace period it is stopped by SIGTERM and the run is reported as such.
     deadline = time.monotonic() + a.minutes * 60 + a.grace
     started = time.monotonic()
-    rows, terminated = [], False
+    log_rows = SampleLog(a.out, ["elapsed_s", "rss_mib", "hwm_mib", "processes",
+                                 "global_updates", "env_steps"])
+    terminated = False
     while True:
         # Wait first: a sample at once would catch the forked child before its exec.
         try:
@@ -249,14 +263,15 @@ def run_train(a):
         if sample is None or child.poll() is not None:
             break
         progress = last_line_matching(log_path, PROGRESS)
-        rows.append({"elapsed_s": time.monotonic() - started, "rss_mib": sample[0],
-                     "hwm_mib": sample[1], "processes": sample[2],
-                     "global_updates": int(progress[0]) if progress else None,
-                     "env_steps": int(progress[1]) if progress else None})
+        log_rows.add({"elapsed_s": time.monotonic() - started, "rss_mib": sample[0],
+                      "hwm_mib": sample[1], "processes": sample[2],
+                      "global_updates": int(progress[0]) if progress else None,
+                      "env_steps": int(progress[1]) if progress else None})
         if time.monotonic() > deadline and not terminated:
             child.send_signal(signal.SIGTERM)
             terminated = True
     code = child.wait()
+    rows = log_rows.close()
     # Exit 4: stopped by --time-limit, the normal end here; 0: the budget ended first.
     if code not in (0, 4):
         print(f"soak.py: advat train exited with {code} (see {log_path})", file=sys.stderr)
@@ -266,9 +281,7 @@ def run_train(a):
             f"reached {progress[0] if progress else '?'} updates, "
             f"{progress[1] if progress else '?'} env steps")
     summary = summarise(rows, a.warmup, a.window, a.limit)
-    write_outputs(a.out, rows, ["elapsed_s", "rss_mib", "hwm_mib", "processes",
-                                "global_updates", "env_steps"],
-                  summary, a.warmup, a.limit, os.path.basename(a.config))
+    draw(a.out, rows, summary, a.warmup, a.limit, os.path.basename(a.config))
     report(rows, summary, a.warmup, a.limit, what)
     if code not in (0, 4) or terminated:
         return 3
@@ -293,13 +306,14 @@ def run_vector_env(a):
     actions = {agent: vec.action_space(agent).n for agent in ("tracker", "target")}
     rng = np.random.default_rng(1)
     done = 0  # joint steps so far; read by the sampler thread
-    rows, stop = [], threading.Event()
+    log_rows, stop = SampleLog(a.out, ["elapsed_s", "rss_mib", "hwm_mib", "joint_steps"]), \
+        threading.Event()
     started = time.monotonic()
 
     def sample():
         s = status_kib("self")
-        rows.append({"elapsed_s": time.monotonic() - started, "rss_mib": s["VmRSS"] / 1024.0,
-                     "hwm_mib": s["VmHWM"] / 1024.0, "joint_steps": done})
+        log_rows.add({"elapsed_s": time.monotonic() - started, "rss_mib": s["VmRSS"] / 1024.0,
+                      "hwm_mib": s["VmHWM"] / 1024.0, "joint_steps": done})
 
     def sampler():
         while not stop.wait(a.interval):
@@ -317,13 +331,13 @@ def run_vector_env(a):
     stop.set()
     thread.join()
     sample()
+    rows = log_rows.close()
     seconds = rows[-1]["elapsed_s"]
     what = (f"advat.vector_env({os.path.relpath(a.scenario, ROOT)}, num_envs={a.num_envs}, "
             f"threads={vec.threads}), random actions, {done:,} joint steps in {seconds:.0f} s "
             f"({done / seconds:,.0f}/s)")
     summary = summarise(rows, a.warmup, a.window, a.limit)
-    write_outputs(a.out, rows, ["elapsed_s", "rss_mib", "hwm_mib", "joint_steps"],
-                  summary, a.warmup, a.limit, f"vector_env, {a.num_envs} envs")
+    draw(a.out, rows, summary, a.warmup, a.limit, f"vector_env, {a.num_envs} envs")
     report(rows, summary, a.warmup, a.limit, what)
     return 0 if summary["passed"] else 1
 
