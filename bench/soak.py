@@ -107,6 +107,11 @@ def last_line_matching(path, pattern, tail_bytes=8192):
 PROGRESS = re.compile(r"updates\s+(\d+)/\d+ .*?env steps\s+(\d+)")
 
 
+def until(rows, seconds):
+    """The samples taken up to `seconds`."""
+    return [r for r in rows if r["elapsed_s"] <= seconds]
+
+
 def summarise(rows, warmup_fraction, window_fraction, limit_percent):
     """Growth of rss_mib after warm-up over rows (dicts with elapsed_s, rss_mib): the largest
     sample of the window just after warm-up against the largest of the run's last window.
@@ -137,10 +142,13 @@ def summarise(rows, warmup_fraction, window_fraction, limit_percent):
             "slope_mib_per_hour": slope, "passed": growth < limit_percent}
 
 
-def report(rows, summary, warmup_fraction, limit_percent, what):
+def report(rows, summary, warmup_fraction, limit_percent, what, left_out=0):
     s = summary
     total, w0, width = s["last"]["elapsed_s"], s["warm_at"], s["width"]
     print(f"soak: {what}")
+    if left_out:
+        print(f"judged: the samples up to t = {total:.0f} s; {left_out} later one(s), the "
+              f"shutdown after the time limit, are in rss.csv and the plot only")
     print(f"samples: {len(rows)} over {total / 60:.1f} min; warm-up: the first "
           f"{warmup_fraction:.0%} of the run (to t = {w0:.0f} s); each end is the largest RSS "
           f"in a window of {width:.0f} s")
@@ -280,9 +288,12 @@ def run_train(a):
             f"{a.minutes:g} min limit, exit {code}{' after SIGTERM' if terminated else ''}, "
             f"reached {progress[0] if progress else '?'} updates, "
             f"{progress[1] if progress else '?'} env steps")
-    summary = summarise(rows, a.warmup, a.window, a.limit)
+    # Past the time limit the workers have stopped and last.ckpt is being written: that is
+    # the shutdown, not the run, and is drawn but not judged.
+    judged = until(rows, a.minutes * 60)
+    summary = summarise(judged, a.warmup, a.window, a.limit)
     draw(a.out, rows, summary, a.warmup, a.limit, os.path.basename(a.config))
-    report(rows, summary, a.warmup, a.limit, what)
+    report(judged, summary, a.warmup, a.limit, what, len(rows) - len(judged))
     if code not in (0, 4) or terminated:
         return 3
     return 0 if summary["passed"] else 1
@@ -344,10 +355,12 @@ def run_vector_env(a):
 
 def run_summary(a):
     rows = read_samples(a.out)
-    summary = summarise(rows, a.warmup, a.window, a.limit)
+    judged = until(rows, a.until) if a.until is not None else rows
+    summary = summarise(judged, a.warmup, a.window, a.limit)
     title = a.title or os.path.basename(os.path.normpath(a.out))
     draw(a.out, rows, summary, a.warmup, a.limit, title)
-    report(rows, summary, a.warmup, a.limit, f"{os.path.join(a.out, 'rss.csv')} again")
+    report(judged, summary, a.warmup, a.limit, f"{os.path.join(a.out, 'rss.csv')} again",
+           len(rows) - len(judged))
     return 0 if summary["passed"] else 1
 
 
@@ -380,6 +393,9 @@ def main():
     r = sub.add_parser("summary", parents=[common],
                        help="judge OUT/rss.csv again and redraw OUT/rss.png")
     r.add_argument("--title", default=None, help="of the plot (default: OUT's name)")
+    r.add_argument("--until", type=float, default=None,
+                   help="judge only the samples up to this many seconds (a train run: its "
+                        "--minutes x 60, the rest is its shutdown; the train mode does that)")
     a = p.parse_args()
     if not 0 <= a.warmup < 1:
         fail(f"--warmup {a.warmup}: a fraction in [0, 1)")

@@ -30,9 +30,9 @@ def run_soak(args, out):
     return r
 
 
-def check_outputs(r, out, progress_column, judge_again=False):
+def check_outputs(r, out, progress_column, judged_until=None, judge_again=False):
     """The CSV parses, time runs forward, RSS is plausible, and the printed verdict is the
-    exit code's and matches the CSV's numbers."""
+    exit code's and matches the CSV's numbers (those up to judged_until seconds)."""
     check(r.returncode in (0, 1), f"exit {r.returncode} (0 PASS or 1 FAIL expected)")
     with open(os.path.join(out, "rss.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
@@ -46,6 +46,9 @@ def check_outputs(r, out, progress_column, judge_again=False):
     check(all(float(r["hwm_mib"]) >= float(r["rss_mib"]) for r in rows
               if r.get("processes", "1") == "1"), "VmHWM below VmRSS")
     check(os.path.getsize(os.path.join(out, "rss.png")) > 1000, "rss.png missing or empty")
+    if judged_until is not None:
+        judged = [x for t, x in zip(times, rss) if t <= judged_until]
+        times, rss = times[:len(judged)], judged
     m = re.search(r"growth after warm-up: ([+-][0-9.]+)% -> (PASS|FAIL)", r.stdout)
     check(m is not None, "no growth line in the output")
     check((m.group(2) == "PASS") == (r.returncode == 0), "verdict and exit code disagree")
@@ -57,7 +60,8 @@ def check_outputs(r, out, progress_column, judge_again=False):
     check(max(rss) + 0.05 >= float(m_end.group(1)) >= rss[-1] - 0.05,
           "the printed end RSS is not the largest of a window ending at the last row")
     if judge_again:  # from the CSV alone, the verdict and growth must come out the same
-        again = run_soak(["summary"], out)
+        again = run_soak(["summary"] + (["--until", str(judged_until)] if judged_until else []),
+                         out)
         m_again = re.search(r"growth after warm-up: ([+-][0-9.]+)% -> (PASS|FAIL)", again.stdout)
         check(m_again and m_again.groups() == m.groups() and again.returncode == r.returncode,
               "soak.py summary judges the CSV differently from the run")
@@ -82,7 +86,7 @@ def main():
         r = run_soak(["train", "--config", os.path.join(ROOT, "configs", "advat_2d.yaml"),
                       "--minutes", "0.04", "--workers", "1", "--interval", "0.3",
                       "--advat", a.advat], out)
-        rows = check_outputs(r, out, "global_updates", judge_again=True)
+        rows = check_outputs(r, out, "global_updates", judged_until=0.04 * 60, judge_again=True)
         check(os.path.isfile(os.path.join(out, "run", "last.ckpt")),
               "the training left no last.ckpt (did it stop at its time limit?)")
         check("exit 4" in r.stdout, "advat train did not end by its time limit (exit 4)")
