@@ -12,8 +12,9 @@ OUT/rss.png, and judges the growth after warm-up against 1%.
 Warm-up is the first --warmup fraction of the run by time (default 0.2: 6 of 30 minutes).
 Growth is (E - W) / W, W the largest RSS sample in the --window (default 0.1 of the run) right
 after warm-up, E the largest in the run's last window: RSS rises and falls with every
-validation, so single samples would measure the phase of that cycle. The verdict is PASS
-when the growth is under --limit percent (default 1). Exit 0 PASS, 1 FAIL, 2 a usage error,
+validation, so single samples would measure the phase of that cycle. The same with the least
+sample of each window is the baseline's growth. The verdict is PASS when both are under
+--limit percent (default 1). Exit 0 PASS, 1 FAIL, 2 a usage error,
 3 the training child failed or had to be stopped. Not a ctest: tests/soak_smoke_test.py only
 checks that the modes run and write what they should.
 """
@@ -136,10 +137,16 @@ def summarise(rows, warmup_fraction, window_fraction, limit_percent):
     slope = (sum((r["elapsed_s"] - mean_t) * (r["rss_mib"] - mean_r) for r in after) / var_t
              * 3600.0 if var_t > 0 else 0.0)
     growth = 100.0 * (end["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"]
+    # The least of each window is the baseline between validations, where a leak shows first.
+    base_warm = min(r["rss_mib"] for r in warm_window)
+    base_end = min(r["rss_mib"] for r in end_window)
+    base_growth = 100.0 * (base_end - base_warm) / base_warm
     return {"warm_at": warm_at, "width": width, "warm": warm, "end": end, "peak": peak,
             "first_after": first_after, "last": rows[-1], "growth": growth,
+            "base_warm": base_warm, "base_end": base_end, "base_growth": base_growth,
             "peak_growth": 100.0 * (peak["rss_mib"] - warm["rss_mib"]) / warm["rss_mib"],
-            "slope_mib_per_hour": slope, "passed": growth < limit_percent}
+            "slope_mib_per_hour": slope,
+            "passed": growth < limit_percent and base_growth < limit_percent}
 
 
 def report(rows, summary, warmup_fraction, limit_percent, what, left_out=0):
@@ -160,6 +167,8 @@ def report(rows, summary, warmup_fraction, limit_percent, what, left_out=0):
           f"{s['last']['hwm_mib']:.1f} MiB)")
     print(f"max after warm-up: {s['peak']['rss_mib']:.1f} MiB at t = {s['peak']['elapsed_s']:.0f} s "
           f"({s['peak_growth']:+.2f}%)")
+    print(f"baseline (least RSS of each window): {s['base_warm']:.1f} -> {s['base_end']:.1f} MiB "
+          f"({s['base_growth']:+.2f}%)")
     print(f"slope after warm-up: {s['slope_mib_per_hour']:+.2f} MiB/h")
     # The curve at every tenth of the run, for quoting.
     curve = []
@@ -169,7 +178,8 @@ def report(rows, summary, warmup_fraction, limit_percent, what, left_out=0):
         curve.append(f"{r['elapsed_s'] / 60:.1f} {r['rss_mib']:.1f}")
     print("curve (min MiB): " + ", ".join(curve))
     verdict = "PASS" if s["passed"] else "FAIL"
-    print(f"growth after warm-up: {s['growth']:+.2f}% -> {verdict} (limit {limit_percent:g}%)")
+    print(f"growth after warm-up: {s['growth']:+.2f}% (baseline {s['base_growth']:+.2f}%) -> "
+          f"{verdict} (limit {limit_percent:g}% for both)")
 
 
 class SampleLog:
@@ -228,7 +238,8 @@ def draw(out, rows, summary, warmup_fraction, limit_percent, title):
     ax.set_xlabel("minutes")
     ax.set_ylabel("MiB")
     verdict = "PASS" if summary["passed"] else "FAIL"
-    ax.set_title(f"{title}: growth {summary['growth']:+.2f}% after warm-up ({verdict})")
+    ax.set_title(f"{title}: growth {summary['growth']:+.2f}% after warm-up, baseline "
+                 f"{summary['base_growth']:+.2f}% ({verdict})")
     ax.legend(loc="lower right")
     ax.grid(alpha=0.3)
     fig.tight_layout()

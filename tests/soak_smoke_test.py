@@ -49,9 +49,11 @@ def check_outputs(r, out, progress_column, judged_until=None, judge_again=False)
     if judged_until is not None:
         judged = [x for t, x in zip(times, rss) if t <= judged_until]
         times, rss = times[:len(judged)], judged
-    m = re.search(r"growth after warm-up: ([+-][0-9.]+)% -> (PASS|FAIL)", r.stdout)
+    m = re.search(r"growth after warm-up: ([+-][0-9.]+)% \(baseline ([+-][0-9.]+)%\) -> (PASS|FAIL)", r.stdout)
     check(m is not None, "no growth line in the output")
-    check((m.group(2) == "PASS") == (r.returncode == 0), "verdict and exit code disagree")
+    check((m.group(3) == "PASS") == (r.returncode == 0), "verdict and exit code disagree")
+    check((m.group(3) == "PASS") == (float(m.group(1)) < 1 and float(m.group(2)) < 1),
+          "the verdict is not growth and baseline growth both under 1%")
     m_end = re.search(r"^end: ([0-9.]+) MiB \(max over .*last sample, t = ([0-9.]+) s: ([0-9.]+) "
                       r"MiB", r.stdout, re.M)
     check(m_end and abs(float(m_end.group(2)) - times[-1]) < 0.051
@@ -62,7 +64,7 @@ def check_outputs(r, out, progress_column, judged_until=None, judge_again=False)
     if judge_again:  # from the CSV alone, the verdict and growth must come out the same
         again = run_soak(["summary"] + (["--until", str(judged_until)] if judged_until else []),
                          out)
-        m_again = re.search(r"growth after warm-up: ([+-][0-9.]+)% -> (PASS|FAIL)", again.stdout)
+        m_again = re.search(r"growth after warm-up: ([+-][0-9.]+)% \(baseline ([+-][0-9.]+)%\) -> (PASS|FAIL)", again.stdout)
         check(m_again and m_again.groups() == m.groups() and again.returncode == r.returncode,
               "soak.py summary judges the CSV differently from the run")
     return rows
