@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include <algorithm>
 #include <cinttypes>
@@ -33,6 +36,16 @@ bool is_learner_statistic(const std::string& column) {
 }
 
 double mean_or_nan(const RunningStat& s) { return s.count() ? s.mean() : NAN; }
+
+// A validation builds a whole world and the snapshot's networks, then frees them (a 3D world
+// with its renderer: ~50-140 MiB). glibc's malloc kept much of that in the worker's arena, so a
+// 3D run's RSS stepped up ~8% over its first validations (docs/testing.md, the soak). Giving
+// the free pages back after each validation costs little: validations are rare.
+void return_freed_memory() {
+#ifdef __GLIBC__
+  malloc_trim(0);
+#endif
+}
 
 }  // namespace
 
@@ -307,6 +320,8 @@ void TrainingSession::validate(int64_t update) {
     throw;
   }
   if (linked) fs::remove(previous, ec);
+  snap.reset();
+  return_freed_memory();
 }
 
 void TrainingSession::progress_line(bool final) {
