@@ -4,15 +4,17 @@
 Two checks, both run by ctest (tests/results/CMakeLists.txt):
 
 1. Every data folder is remade by the project's own report code: a folder docs/data/<section>/
-   whose run came in parts lists them in parts.txt (combine order); they are combined again with
-   `advat combine` into a temporary folder, `advat paired` is run on the result, and every CSV
-   table of the folder must come out byte-identical.
+   lists its runs (parts) in parts.txt (combine order, one line for a run in one piece); they
+   are combined again with `advat combine` into a temporary folder, `advat paired` is run on the
+   result when every arm has one trial, and every CSV table of the folder must come out
+   byte-identical.
 2. Every markdown table of docs/results.md is preceded by a marker comment naming its data,
        <!-- data: data/figure4_150k/evaluation.csv -->
    or saying plainly that it has none in the repository,
        <!-- data: none (why) -->
    and every number of a table with data equals its CSV rounded as the table prints it.
-   evaluation.csv tables have columns "AR <arm>" / "EL <arm>" and cells "mean [lo, hi]";
+   evaluation.csv tables have columns "AR <arm>" / "EL <arm>" and cells "mean [lo, hi]" (a row
+   "average" holds each column's mean over the table's settings, as a plain number);
    evaluation_paired.csv tables have columns "<arm a> - <arm b>" and cells "+d [+lo, +hi]",
    bold exactly where the interval excludes 0.
    An `advat tune` trials.csv table has rows "p0007 (best)" (a point; "(start)" marks the
@@ -85,7 +87,20 @@ def signed(x):
 def check_evaluation(rows, header, body, where):
     by = {(key(r["map"]), key(r["target"]), r["arm"], r["metric"]): r for r in rows}
     errors = []
+    settings = [(key(c[0]), key(c[1])) for _, c in body if key(c[0]) != "average"]
     for line, cells in body:
+        if key(cells[0]) == "average":  # the mean of the column's settings, as a plain number
+            for name, cell in zip(header[2:], cells[2:]):
+                metric, arm = name.split(" ", 1)
+                got = [by.get(s + (arm, metric.lower())) for s in settings]
+                if None in got or not got:
+                    errors.append(f"{where}:{line}: average {name}: a setting has no row")
+                    continue
+                want = rounded(sum(float(r["mean"]) for r in got) / len(got))
+                if cell != want:
+                    errors.append(f"{where}:{line}: average {name} says '{cell}', the data "
+                                  f"gives '{want}'")
+            continue
         for name, cell in zip(header[2:], cells[2:]):
             metric, arm = name.split(" ", 1)
             r = by.get((key(cells[0]), key(cells[1]), arm, metric.lower()))
@@ -191,6 +206,12 @@ def check_text(root):
     return errors
 
 
+def one_trial_per_arm(out):
+    """`advat paired` compares arms of one trial each by their episodes."""
+    arms = [r["arm"] for r in read_csv(os.path.join(out, "trials.csv"))]
+    return len(arms) == len(set(arms))
+
+
 def check_remake(advat, root):
     errors = []
     data = os.path.join(root, "docs", "data")
@@ -205,7 +226,10 @@ def check_remake(advat, root):
             parts = [os.path.join(folder, p.strip()) for p in f if p.strip()]
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, section)
-            for command in ([advat, "combine", out] + parts, [advat, "paired", out]):
+            commands = [[advat, "combine", out] + parts, [advat, "paired", out]]
+            for command in commands:
+                if command[1] == "paired" and not one_trial_per_arm(out):
+                    continue  # arms with seeds: combine's tables compare them over seeds
                 run = subprocess.run(command, capture_output=True, text=True)
                 if run.returncode != 0:
                     errors.append(f"{' '.join(command)} failed: {run.stderr.strip()}")

@@ -1,0 +1,4 @@
+config: /work/runs/t1-src/configs/ram_2d.yaml
+overrides:
+  - learner.seed=3
+  - learner.workers=1
