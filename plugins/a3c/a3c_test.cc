@@ -346,6 +346,47 @@ TEST(TrainingSession, AnOvertakenValidationIsDropped) {
   fs::remove_all(dir);
 }
 
+// Validation keeps one match for the run and seats each snapshot in it, validating from
+// whichever worker reaches the point. The same weights must score the same every time:
+// the kept match may carry nothing from one validation to the next.
+TEST(TrainingSession, EveryValidationOfTheSameWeightsScoresTheSame) {
+  auto dir = temp_dir("kept_validation_match");
+  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 6),
+                                   {"validation.every=2", "validation.episodes=3"});
+  run.out_dir = (dir / "run").string();
+  run.workers = 2;
+  fs::create_directories(run.out_dir);
+  class RandomTrackerSnapshot : public StillSnapshot {
+   public:
+    std::unique_ptr<Policy> tracker_policy() const override {
+      struct Random : Policy {
+        int act(const PolicyInput&, Rng& rng) override { return int(rng.uniform_int(uint64_t{3})); }
+      };
+      return std::make_unique<Random>();
+    }
+  };
+  TrainingSession session(run, [] { return std::make_unique<RandomTrackerSnapshot>(); });
+  std::atomic<int> turn{0};  // worker 0 validates at 2, worker 1 at 4 and 6
+  session.run_workers([&](int w) {
+    while (turn.load() != w) std::this_thread::yield();
+    const int n = w == 0 ? 2 : 4;
+    for (int i = 0; i < n; ++i) session.finish_update(session.claim_update(1), nullptr);
+    turn = w + 1;
+  });
+  const auto rows = metrics_without_time(run.out_dir);
+  ASSERT_EQ(rows.size(), 4u);  // header + 2, 4, 6
+  const auto column = [&](const std::string& name) {
+    return size_t(std::find(rows[0].begin(), rows[0].end(), name) - rows[0].begin());
+  };
+  const size_t ar = column("val_ar_mean"), el = column("val_el_mean");
+  ASSERT_LT(el, rows[0].size());
+  for (size_t i : {2u, 3u}) {
+    EXPECT_EQ(rows[i][ar], rows[1][ar]) << "validation " << i;
+    EXPECT_EQ(rows[i][el], rows[1][el]) << "validation " << i;
+  }
+  fs::remove_all(dir);
+}
+
 using testing::FileSizeLimit;
 
 // A validation whose metrics row cannot be written leaves last.ckpt at the previous
