@@ -305,5 +305,37 @@ TEST(NnBatch, InferBatchAgreesWithStepBatch) {
   EXPECT_THROW(net.step_batch(cs.params.data(), in, wrong, ro), std::invalid_argument);
 }
 
+// A sub-batch of 3 episodes through a scratch made for 5 gives the bits of infer_batch at
+// batch 3, with the state kept by the caller; then the same scratch at 1 and at its full 5.
+TEST(NnBatch, InferSubBatchGivesInferBatchOfThatSize) {
+  Network<double> net(spec_file("target_2d.yaml"), kIo2d);
+  BatchCase cs(net, 3, 5, 43);
+  Rollout<double> wide = net.make_rollout(1, 5);
+  const size_t obs = kIo2d.observation.size();
+  for (int k : {3, 1, 5}) {
+    Rollout<double> exact = net.make_rollout(1, k);
+    BatchState<double> a = net.make_batch_state(k), b = net.make_batch_state(k);
+    for (int t = 0; t < 3; ++t) {
+      const size_t col = size_t(t) * 5;
+      BatchInput<double> in{cs.own.data() + col * obs, cs.tracker.data() + col * obs,
+                            cs.tracker_actions.data() + col, nullptr};
+      const BatchOutput<double> x = net.infer_batch(cs.params.data(), in, a, exact);
+      const BatchOutput<double> y =
+          net.infer_sub_batch(cs.params.data(), in, k, b.h.data(), b.c.data(), wide);
+      for (int i = 0; i < 4 * k; ++i) EXPECT_EQ(x.logits[i], y.logits[i]) << k << " " << t;
+      for (int j = 0; j < k; ++j) EXPECT_EQ(x.values[j], y.values[j]) << k << " " << t;
+      for (int j = 0; j < k; ++j) EXPECT_EQ(x.trp[j], y.trp[j]) << k << " " << t;
+    }
+    EXPECT_EQ(a.h, b.h) << k;
+    EXPECT_EQ(a.c, b.c) << k;
+    EXPECT_GT(a.h.norm(), 0.0) << k;
+  }
+  EXPECT_EQ(wide.batch(), 5) << "the scratch keeps its batch";
+  BatchState<double> six = net.make_batch_state(6);
+  BatchInput<double> in{cs.own.data(), cs.tracker.data(), cs.tracker_actions.data(), nullptr};
+  EXPECT_THROW(net.infer_sub_batch(cs.params.data(), in, 6, six.h.data(), six.c.data(), wide),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace advat::a3c::nn

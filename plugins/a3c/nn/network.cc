@@ -476,6 +476,24 @@ BatchOutput<S> Network<S>::infer_batch(const S* params, const BatchInput<S>& in,
 }
 
 template <typename S>
+BatchOutput<S> Network<S>::infer_sub_batch(const S* params, const BatchInput<S>& in, int batch,
+                                           S* h, S* c, Rollout<S>& scratch) const {
+  if (batch < 1 || batch > scratch.batch_)
+    throw std::invalid_argument(fmt::format("infer_sub_batch: {} episodes, scratch of batch {}",
+                                            batch, scratch.batch_));
+  // Every buffer of scratch holds at least `batch` columns of step 0; forward_at lays them
+  // out by scratch.batch_, so narrow it for this call.
+  struct Restore {
+    Rollout<S>& ro;
+    int batch;
+    ~Restore() { ro.batch_ = batch; }
+  } restore{scratch, scratch.batch_};
+  scratch.batch_ = batch;
+  scratch.size_ = 0;
+  return forward_at(params, in, h, c, scratch, 0, false);
+}
+
+template <typename S>
 void Network<S>::backward(const S* params, Rollout<S>& ro, const S* d_logits, const S* d_values,
                           const S* d_trp, S* grads) const {
   const int steps = ro.size_, batch = ro.batch_;

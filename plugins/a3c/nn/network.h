@@ -189,6 +189,12 @@ class Network {
   // state's batch (capacity 1 is enough) and is cleared.
   BatchOutput<S> infer_batch(const S* params, const BatchInput<S>& in, BatchState<S>& state,
                              Rollout<S>& scratch) const;
+  // infer_batch() of `batch` episodes whose LSTM state h, c (H x batch, column-major; null
+  // without an LSTM) the caller keeps, on a scratch made for at least `batch` episodes: for a
+  // sub-batch whose size changes from step to step (a2c's opponent-pool seats) without a
+  // Rollout per size. Throws std::invalid_argument if scratch is too small.
+  BatchOutput<S> infer_sub_batch(const S* params, const BatchInput<S>& in, int batch, S* h, S* c,
+                                 Rollout<S>& scratch) const;
 
   // BPTT over the ro.size() recorded steps of ro.batch() episodes, the state before the
   // first step (and at every recorded episode start) a constant. d_logits: num_actions x
