@@ -8,7 +8,10 @@
 // the same `a3c` agents as the a3c learner (which roles learn, frozen opponents, validated
 // role: the same rules, from a3c/learner_common.h) and writes a3c checkpoints, so its
 // runs play through eval and crossplay as `policy: a3c, checkpoint: RUN/best.ckpt`. A
-// global update is one rollout of all B episodes (B x T env steps).
+// global update is one rollout of all B episodes (B x T env steps). With
+// learner.opponent_pool, an episode may seat a frozen pool snapshot in one role: the
+// snapshots' networks act batched over the episodes that meet them, and those episodes'
+// steps give that role no gradient.
 #include "advat/learner.h"
 
 #include <fmt/format.h>
@@ -41,9 +44,13 @@ using a3c::Net;
 
 // Seed streams of the shards' episodes and action draws (network init: a3c's kInitStream;
 // the session validates on stream 2).
-constexpr uint64_t kEpisodeStream = 11, kActionStream = 12;
-static_assert(kValidationSeedStream != kEpisodeStream && kValidationSeedStream != kActionStream);
-static_assert(a3c::kInitStream != kEpisodeStream && a3c::kInitStream != kActionStream);
+// The opponent pool's draws take their episode seeds from a stream of their own, so that a
+// pool shifts no action draw (latest_share 1 gives the run without a pool).
+constexpr uint64_t kEpisodeStream = 11, kActionStream = 12, kPoolStream = 13;
+static_assert(kValidationSeedStream != kEpisodeStream && kValidationSeedStream != kActionStream &&
+              kValidationSeedStream != kPoolStream);
+static_assert(a3c::kInitStream != kEpisodeStream && a3c::kInitStream != kActionStream &&
+              a3c::kInitStream != kPoolStream);
 
 // The registered policy the vector env holds in the learning roles; it is never asked (the
 // learner's networks choose those actions).
@@ -90,6 +97,52 @@ ParamSpecs learner_params() {
   return p;
 }
 
+// A pool snapshot's weights of one role, as TrainingSession::draw_opponent hands them out:
+// the learner plays them in its batched networks (ShardAgent::seat), never through act().
+class PoolWeights : public Policy {
+ public:
+  explicit PoolWeights(std::shared_ptr<const FloatVec> w) : weights(std::move(w)) {}
+  int act(const PolicyInput&, Rng&) override {
+    throw Error("an a2c pool snapshot plays only in the a2c learner's batched networks");
+  }
+  const std::shared_ptr<const FloatVec> weights;
+};
+
+// An opponent-pool entry read back: the snapshot (saved and validated as any) and its
+// weights by role, shared with the episodes that meet it (no copy per episode).
+class PoolEntry : public TrainingSnapshot {
+ public:
+  PoolEntry(std::unique_ptr<TrainingSnapshot> snapshot,
+            PerRole<std::shared_ptr<const FloatVec>> weights)
+      : snapshot_(std::move(snapshot)), weights_(std::move(weights)) {}
+  std::unique_ptr<Policy> tracker_policy() const override { return snapshot_->tracker_policy(); }
+  std::unique_ptr<Policy> target_policy() const override { return snapshot_->target_policy(); }
+  void save(const std::string& path, const TrainingProgress& p) const override {
+    snapshot_->save(path, p);
+  }
+  std::unique_ptr<Policy> opponent_policy(Role r) const override {
+    return std::make_unique<PoolWeights>(weights_[r]);
+  }
+
+ private:
+  std::unique_ptr<TrainingSnapshot> snapshot_;
+  PerRole<std::shared_ptr<const FloatVec>> weights_;
+};
+
+// With an opponent pool: which episodes a snapshot plays in one agent's seat, and what its
+// batched forward needs. Allocated once per shard; empty without a pool.
+struct PoolSeat {
+  std::vector<std::shared_ptr<const FloatVec>> weights;  // n: of the running episode; null: live
+  a3c::nn::BatchState<float> state;                      // n: the snapshots' LSTM states
+  // One snapshot's sub-batch, gathered contiguous: its episodes, their inputs and states.
+  std::vector<int> envs;
+  std::vector<uint8_t> gathered;  // n: episode already in a sub-batch this step
+  std::vector<float> obs, tracker_obs;
+  std::vector<int32_t> tracker_action;
+  a3c::nn::BatchState<float> sub_state;
+  a3c::nn::Rollout<float> scratch;  // capacity 1, batch n
+};
+
 // What one agent's network keeps for one shard's rollout.
 struct ShardAgent {
   LearningAgent* agent = nullptr;
@@ -109,6 +162,17 @@ struct ShardAgent {
   a3c::nn::BatchState<float> state0, replay_state;
   std::vector<float> old_logp;
   std::vector<double> advantages, returns;
+  // With an opponent pool: per column (T x n) whether this agent acted there (0: a snapshot
+  // did, and the column gives no gradient), and how many did this rollout.
+  PoolSeat seat;
+  std::vector<uint8_t> learns;
+  int64_t learned_columns = 0;
+};
+
+// An episode that ended during a rollout: its statistics, and whether it met a snapshot.
+struct FinishedEpisode {
+  EpisodeStats stats;
+  bool met_pool = false;
 };
 
 // A fixed slice of the B episodes, stepped and differentiated by one thread.
@@ -125,7 +189,11 @@ struct Shard {
   std::vector<int32_t> saved_tracker_action;          // T x n
   std::vector<uint8_t> saved_starts;                  // T x n
   std::vector<double> tracker_return, target_return;  // of the running episodes
-  std::vector<EpisodeStats> finished;                 // during this rollout
+  std::vector<FinishedEpisode> finished;              // during this rollout
+  // With an opponent pool: whether env j's running episode met a snapshot; the seeds of the
+  // pool's draws, one per episode start.
+  std::vector<uint8_t> met_pool;
+  uint64_t pool_seed = 0, pool_draws = 0;
   int n() const { return env->num_envs(); }
 };
 
@@ -138,7 +206,12 @@ class A2cLearner : public Learner {
  private:
   TrainingProgress setup(const TrainRun& run);
   Shard make_shard(int w, int count) const;
-  void rollout(Shard& s) const;
+  void rollout(Shard& s, TrainingSession& session) const;
+  // Pool: at env j's episode start, the session's draw seats a snapshot (or none).
+  void draw_seats(Shard& s, TrainingSession& session, int j) const;
+  // Pool: the snapshots in sa's seat act for their episodes, batched per snapshot.
+  void play_seats(Shard& s, ShardAgent& sa, int t) const;
+  std::unique_ptr<TrainingSnapshot> load_pool_entry(const std::string& path) const;
   void gradients(Shard& s, int epoch) const;
   void segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const;
   // ppo: the rollout's advantages and returns (a3c's GAE and n-step returns per segment).
@@ -158,6 +231,7 @@ class A2cLearner : public Learner {
   a3c::LearningAgents agents_;  // tracker first
   LearningAgent* tracker_ = nullptr;
   std::optional<Role> only_learner_;  // unset: both roles learn
+  bool pool_ = false;                 // learner.opponent_pool is on
   int64_t start_updates_ = 0;
   std::vector<Shard> shards_;
   std::unique_ptr<std::barrier<>> sync_;
@@ -177,6 +251,7 @@ TrainingProgress A2cLearner::setup(const TrainRun& run) {
   agents_ = a3c::make_learning_agents(run, cfg_.adam);
   tracker_ = a3c::find_agent(agents_, Role::kTracker);
   if (agents_.size() == 1) only_learner_ = agents_[0]->setup.role;
+  pool_ = run.opponent_pool.on();
   return a3c::resume_agents(run, agents_);
 }
 
@@ -213,6 +288,21 @@ Shard A2cLearner::make_shard(int w, int count) const {
       sa.advantages.assign(cols, 0.0);
       sa.returns.assign(cols, 0.0);
     }
+    if (pool_) {
+      PoolSeat& seat = sa.seat;
+      const size_t obs = run_->train.world_spec.observation[a->setup.role].size();
+      seat.weights.assign(n, nullptr);
+      seat.state = seat.sub_state = a->net->make_batch_state(count);
+      seat.envs.reserve(n);
+      seat.gathered.assign(n, 0);
+      seat.obs.assign(n * obs, 0.f);
+      if (a->net->tracker_aware()) {
+        seat.tracker_obs.assign(n * run_->train.world_spec.observation.tracker.size(), 0.f);
+        seat.tracker_action.assign(n, 0);
+      }
+      seat.scratch = a->net->make_rollout(1, count);
+      sa.learns.assign(cols, 1);
+    }
     s.agents.push_back(std::move(sa));
   }
   s.starts.assign(n, 1);
@@ -227,20 +317,102 @@ Shard A2cLearner::make_shard(int w, int count) const {
   }
   s.tracker_return.assign(n, 0.0);
   s.target_return.assign(n, 0.0);
+  if (pool_) {
+    s.met_pool.assign(n, 0);
+    s.pool_seed = derive_seed(run_->seed, kPoolStream, uint64_t(w), round);
+  }
   return s;
+}
+
+void A2cLearner::draw_seats(Shard& s, TrainingSession& session, int j) const {
+  PoolOpponent o = session.draw_opponent(derive_seed(s.pool_seed, s.pool_draws++));
+  std::shared_ptr<const FloatVec> weights;
+  if (o.policy) {
+    const auto* pw = dynamic_cast<const PoolWeights*>(o.policy.get());
+    if (!pw) throw Error("a2c: an opponent-pool entry that is not the a2c learner's");
+    weights = pw->weights;
+  }
+  s.met_pool[j] = weights != nullptr;
+  for (ShardAgent& sa : s.agents) {
+    PoolSeat& seat = sa.seat;
+    seat.weights[j] = weights && sa.agent->setup.role == o.role ? weights : nullptr;
+    if (seat.weights[j]) seat.state.reset(j);
+  }
+}
+
+// Each snapshot in the seat acts once for the sub-batch of episodes that meet it (in order
+// of their first episode, so a run stays bit-identical), drawing from the shard's stream
+// after the live network; its actions replace the live ones there.
+void A2cLearner::play_seats(Shard& s, ShardAgent& sa, int t) const {
+  const int n = s.n();
+  PoolSeat& seat = sa.seat;
+  uint8_t* learns = sa.learns.data() + size_t(t) * n;
+  for (int j = 0; j < n; ++j) {
+    learns[j] = seat.weights[j] == nullptr;
+    sa.learned_columns += learns[j];
+  }
+  const Net& net = *sa.agent->net;
+  const Role role = sa.agent->setup.role;
+  const VectorEnv& env = *s.env;
+  const size_t obs = env.obs[role].size() / size_t(n);
+  const size_t tracker_obs = env.obs[Role::kTracker].size() / size_t(n);
+  const int A = net.num_actions();
+  const int32_t* tracker_now = tracker_ ? s.agents[0].now.data() : env.tracker_action.data();
+  std::fill(seat.gathered.begin(), seat.gathered.end(), 0);
+  for (int first = 0; first < n; ++first) {
+    const FloatVec* weights = seat.weights[first].get();
+    if (!weights || seat.gathered[first]) continue;
+    seat.envs.clear();
+    for (int j = first; j < n; ++j)
+      if (seat.weights[j].get() == weights) seat.envs.push_back(j), seat.gathered[j] = 1;
+    const int k = int(seat.envs.size());
+    for (int i = 0; i < k; ++i) {
+      const int j = seat.envs[i];
+      std::copy_n(env.obs[role].begin() + ptrdiff_t(j * obs), obs, seat.obs.begin() + i * obs);
+      if (net.tracker_aware()) {
+        std::copy_n(env.obs[Role::kTracker].begin() + ptrdiff_t(j * tracker_obs), tracker_obs,
+                    seat.tracker_obs.begin() + i * tracker_obs);
+        seat.tracker_action[i] = tracker_now[j];
+      }
+      if (net.has_lstm()) {
+        seat.sub_state.h.col(i) = seat.state.h.col(j);
+        seat.sub_state.c.col(i) = seat.state.c.col(j);
+      }
+    }
+    a3c::nn::BatchInput<float> in{seat.obs.data(), nullptr, nullptr, nullptr};
+    if (net.tracker_aware()) {
+      in.tracker_observation = seat.tracker_obs.data();
+      in.tracker_action = seat.tracker_action.data();
+    }
+    const auto out = net.infer_sub_batch(weights->data(), in, k, seat.sub_state.h.data(),
+                                         seat.sub_state.c.data(), seat.scratch);
+    for (int i = 0; i < k; ++i) {
+      const int j = seat.envs[i];
+      if (net.has_lstm()) {
+        seat.state.h.col(j) = seat.sub_state.h.col(i);
+        seat.state.c.col(j) = seat.sub_state.c.col(i);
+      }
+      sa.now[j] = a3c::sample_action(out.logits + size_t(i) * A, A, s.rng);
+      sa.actions[size_t(t) * n + j] = sa.now[j];
+    }
+  }
 }
 
 // T steps of the shard's episodes: each learning network acts on all of them at once (the
 // tracker first, so that a tracker-aware target sees the tracker's action of the step).
-void A2cLearner::rollout(Shard& s) const {
+void A2cLearner::rollout(Shard& s, TrainingSession& session) const {
   const int n = s.n(), T = cfg_.rollout_steps;
   VectorEnv& env = *s.env;
   s.finished.clear();
   for (ShardAgent& sa : s.agents) {
     sa.rollout.clear();
+    sa.learned_columns = 0;
     if (cfg_.ppo) sa.state0.h = sa.state.h, sa.state0.c = sa.state.c;
   }
   for (int t = 0; t < T; ++t) {
+    if (pool_)
+      for (int j = 0; j < n; ++j)
+        if (s.starts[j]) draw_seats(s, session, j);
     if (cfg_.ppo) {
       for (Role r : kRoles)
         std::copy(env.obs[r].begin(), env.obs[r].end(),
@@ -261,6 +433,8 @@ void A2cLearner::rollout(Shard& s) const {
         sa.now[j] = a3c::sample_action(out.logits + size_t(j) * A, A, s.rng);
         sa.actions[size_t(t) * n + j] = sa.now[j];
       }
+      // Before the target acts: a tracker-aware one sees the tracker's action as played.
+      if (pool_) play_seats(s, sa, t);
     }
     const int32_t* tracker_now = tracker_ ? s.agents[0].now.data() : env.tracker_action.data();
     std::copy(tracker_now, tracker_now + n, s.tracker_acted.begin());
@@ -288,13 +462,15 @@ void A2cLearner::rollout(Shard& s) const {
       s.dones[k] = done;
       s.starts[j] = done;
       if (!done) continue;
-      EpisodeStats e;
+      FinishedEpisode f;
+      EpisodeStats& e = f.stats;
       e.tracker_return = s.tracker_return[j];
       e.target_return = s.target_return[j];
       e.length = env.episode_length[j];
       e.terminated = env.terminated[j];
       e.truncated = env.truncated[j];
-      s.finished.push_back(e);
+      f.met_pool = pool_ && s.met_pool[j];
+      s.finished.push_back(f);
       s.tracker_return[j] = s.target_return[j] = 0;
     }
   }
@@ -302,12 +478,22 @@ void A2cLearner::rollout(Shard& s) const {
 
 // A3C's loss of episode j's steps [t0, t1) of the rollout (one segment: the rollout's
 // steps of one episode), its output gradients scattered back into the rollout's columns,
-// scaled by 1/B so that the shards' sum is the mean over the B episodes.
+// scaled by 1/B so that the shards' sum is the mean over the B episodes. A segment a pool
+// snapshot played in this agent's seat has no loss: its output gradients are zero.
 void A2cLearner::segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const {
   const Net& net = *sa.agent->net;
   const int A = net.num_actions(), len = t1 - t0;
   const bool trp = net.has_trp();
   auto& ro = sa.rollout;
+  if (!sa.learns.empty() && !sa.learns[size_t(t0) * n + j]) {
+    for (int t = t0; t < t1; ++t) {
+      const size_t k = size_t(t) * n + j;
+      std::fill_n(ro.d_logits() + k * A, A, 0.f);
+      ro.d_values()[k] = 0;
+      if (trp) ro.d_trp()[k] = 0;
+    }
+    return;
+  }
   for (int t = t0; t < t1; ++t) {
     const size_t k = size_t(t) * n + j, s = size_t(t - t0);
     std::memcpy(sa.seg_logits.data() + s * A, ro.logits() + k * A, sizeof(float) * A);
@@ -413,7 +599,7 @@ void A2cLearner::segment_targets(ShardAgent& sa, int n, int j, int t0, int t1,
 
 // PPO's clipped surrogate, critic and TRP losses of every column of the rollout as it
 // stands (epoch 0: as acted, ratio 1: a3c's policy gradient), output gradients scaled by
-// 1/B.
+// 1/B; none for the columns a pool snapshot played in this agent's seat.
 void A2cLearner::ppo_loss(ShardAgent& sa, int n) const {
   const Net& net = *sa.agent->net;
   auto& ro = sa.rollout;
@@ -424,6 +610,12 @@ void A2cLearner::ppo_loss(ShardAgent& sa, int n) const {
   const float scale = 1.0f / float(cfg_.num_envs);
   float logp[a3c::nn::kMaxActions], dent[a3c::nn::kMaxActions];
   for (size_t k = 0; k < cols; ++k) {
+    if (!sa.learns.empty() && !sa.learns[k]) {
+      std::fill_n(ro.d_logits() + k * A, A, 0.f);
+      ro.d_values()[k] = 0;
+      if (net.has_trp()) ro.d_trp()[k] = 0;
+      continue;
+    }
     const float* z = ro.logits() + k * A;
     const int a = sa.actions[k];
     a3c::nn::log_softmax(z, A, logp);
@@ -503,6 +695,19 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
       terms.value_loss += sa.terms.value_loss;
       terms.trp_loss += sa.terms.trp_loss;
     }
+    // With a pool, the gradient is the mean over the steps this agent played (T / the
+    // columns it learned from, in place of 1/B), so its scale does not depend on how many
+    // episodes met a snapshot; with none at all it takes no Adam step (as in a3c).
+    double learned = double(B) * T;
+    if (pool_) {
+      int64_t columns = 0;
+      for (const Shard& s : shards_) columns += s.agents[a].learned_columns;
+      if (columns == 0) continue;
+      if (columns < int64_t(B) * T) {
+        learned = double(columns);
+        sum *= float(double(B) * T / learned);
+      }
+    }
     const double norm2 = double(sum.cast<double>().squaredNorm());
     const Role role = agent.setup.role;
     if (!std::isfinite(terms.total) || !std::isfinite(norm2)) {
@@ -515,12 +720,12 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
     }
     agent.shared->adam_update(g.data(), agent.adam, a3c::clip_scale(cfg_.grad_clip, norm2));
     if (epoch > 0) continue;  // the statistics of the rollout as acted
-    a3c::add_loss_statistics(session, role, agent.net->has_trp(), terms, double(B) * T);
+    a3c::add_loss_statistics(session, role, agent.net->has_trp(), terms, learned);
   }
   // The epochs of an update run whole, whatever stop is requested meanwhile.
   if (epoch + 1 < cfg_.ppo_epochs) return true;
   for (const Shard& s : shards_)
-    for (const EpisodeStats& e : s.finished) session.count_episode(e);
+    for (const FinishedEpisode& f : s.finished) session.count_episode(f.stats, f.met_pool);
   session.finish_update(update, nullptr);
   return !session.stopping();
 }
@@ -528,7 +733,7 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
 void A2cLearner::worker(TrainingSession& session, int w) {
   try {
     for (;;) {
-      rollout(shards_[w]);
+      rollout(shards_[w], session);
       for (int epoch = 0; epoch < cfg_.ppo_epochs; ++epoch) {
         if (epoch > 0) replay(shards_[w]);
         gradients(shards_[w], epoch);
@@ -555,6 +760,24 @@ std::unique_ptr<TrainingSnapshot> A2cLearner::snapshot() const {
   return a3c::make_snapshot(a3c::agents_checkpoint(*run_, agents_), agents_);
 }
 
+// An opponent-pool snapshot read back (as a3c's): only its weights, checked against this
+// run's networks.
+std::unique_ptr<TrainingSnapshot> A2cLearner::load_pool_entry(const std::string& path) const {
+  a3c::Checkpoint c = a3c::load_checkpoint(path);
+  PerRole<std::shared_ptr<const FloatVec>> weights;
+  for (const auto& a : agents_) {
+    a3c::AgentCheckpoint* ac = nullptr;
+    for (auto& x : c.agents)
+      if (x.role == role_name(a->setup.role)) ac = &x;
+    if (!ac || ac->params.size() != a->shared->params.size())
+      throw Error(
+          fmt::format("{}: does not match this run's {} network", path, role_name(a->setup.role)));
+    FloatVec().swap(ac->m), FloatVec().swap(ac->v), FloatVec().swap(ac->vmax);
+    weights[a->setup.role] = std::make_shared<const FloatVec>(ac->params);
+  }
+  return std::make_unique<PoolEntry>(a3c::make_snapshot(std::move(c), agents_), std::move(weights));
+}
+
 void A2cLearner::train(const TrainRun& run) {
   const TrainingProgress progress = setup(run);
   start_updates_ = progress.global_updates;
@@ -569,6 +792,8 @@ void A2cLearner::train(const TrainRun& run) {
   TrainingSession session(
       run, [this] { return snapshot(); }, validated_role(run));
   session.resume_from(progress);
+  session.use_opponent_pool([this](const std::string& path) { return load_pool_entry(path); },
+                            {tracker_ != nullptr, a3c::find_agent(agents_, Role::kTarget) != nullptr});
   session.run_workers([this, &session](int w) { worker(session, w); });
 }
 
