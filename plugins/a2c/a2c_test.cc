@@ -1,7 +1,10 @@
 // The a2c learner end to end on the 2D grid: bit-identical runs for a fixed (seed, B, W),
-// checkpoints that play through eval, a clean stop and resume, learning roles as a3c's.
+// checkpoints that play through eval, a clean stop and resume, learning roles as a3c's, and
+// opponent pools.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -12,6 +15,7 @@
 #include "advat/error.h"
 #include "advat/learner.h"
 #include "advat/registry.h"
+#include "csv_docs.h"
 
 namespace advat {
 namespace {
@@ -181,6 +185,145 @@ TEST(A2cTraining, BadSettingsAreOneLineErrors) {
   }
   EXPECT_THROW(train_into(cfg, dir / "run", false, {"learner.num_envs=0"}), Error);
   EXPECT_THROW(train_into(cfg, dir / "run", false, {"tracker.policy=oracle"}), Error);
+  fs::remove_all(dir);
+}
+
+std::string pool_override(int size, int every, double latest_share) {
+  return fmt::format("learner.opponent_pool={{size: {}, every: {}, latest_share: {}}}", size, every,
+                     latest_share);
+}
+
+std::vector<double> metrics_column(const fs::path& run, const std::string& name) {
+  const auto rows = read_csv((run / "metrics.csv").string());
+  std::vector<double> v;
+  const auto it = std::find(rows.at(0).begin(), rows.at(0).end(), name);
+  EXPECT_NE(it, rows[0].end()) << "no column " << name;
+  if (it == rows[0].end()) return v;
+  for (size_t r = 1; r < rows.size(); ++r) v.push_back(std::stod(rows[r][it - rows[0].begin()]));
+  return v;
+}
+
+std::vector<std::string> pool_files(const fs::path& run) {
+  std::vector<std::string> out;
+  for (const auto& f : fs::directory_iterator(run / "pool")) out.push_back(f.path().filename());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int64_t adam_steps(const fs::path& run, const char* role) {
+  return a3c::load_checkpoint((run / "last.ckpt").string()).find(role)->adam_step;
+}
+
+TEST(A2cOpponentPool, EpisodesMeetSnapshotsAndRunsRepeat) {
+  auto dir = temp_dir("pool");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 16);
+  // latest_share 0: the first snapshot enters at update 4 (after the first row); episodes
+  // last at most 3 rollouts, so every episode of the rows from update 12 on began with it.
+  train_into(cfg, dir / "a", false, {pool_override(2, 4, 0)});
+  const auto pool = metrics_column(dir / "a", "pool_episodes");
+  const auto episodes = metrics_column(dir / "a", "train_episodes");
+  ASSERT_EQ(pool.size(), 4u);
+  EXPECT_EQ(pool[0], 0);
+  EXPECT_GT(pool[1], 0);
+  for (size_t i = 2; i < pool.size(); ++i) {
+    EXPECT_GT(episodes[i], 0) << "row " << i;
+    EXPECT_EQ(pool[i], episodes[i]) << "row " << i;
+  }
+  EXPECT_EQ(pool_files(dir / "a"),
+            (std::vector<std::string>{"u0000000012.ckpt", "u0000000016.ckpt"}));
+  advat::testing::expect_documented_header("metrics.csv",
+                                           read_csv((dir / "a" / "metrics.csv").string())[0]);
+  // The loss statistics are per step each agent played: a seated snapshot's steps add none
+  // (they would lift a nearly uniform policy's entropy above log 4, the most it can be).
+  for (const char* c : {"tracker_entropy", "target_entropy"})
+    for (double x : metrics_column(dir / "a", c)) {
+      EXPECT_GT(x, 0.5 * std::log(4.0)) << c;
+      EXPECT_LE(x, std::log(4.0) + 1e-6) << c;
+    }
+  // The same seed, B and W: the same run, bit for bit; ppo too.
+  train_into(cfg, dir / "b", false, {pool_override(2, 4, 0)});
+  EXPECT_EQ(metrics_without_time(dir / "a"), metrics_without_time(dir / "b"));
+  for (const char* role : {"tracker", "target"})
+    EXPECT_EQ(weights(dir / "a", role), weights(dir / "b", role)) << role;
+  const std::vector<std::string> ppo = {pool_override(2, 4, 0.5), "learner.algorithm=ppo",
+                                        "learner.ppo_epochs=2"};
+  train_into(cfg, dir / "ppo", false, ppo);
+  train_into(cfg, dir / "ppo_b", false, ppo);
+  EXPECT_EQ(metrics_without_time(dir / "ppo"), metrics_without_time(dir / "ppo_b"));
+  EXPECT_GT(metrics_column(dir / "ppo", "pool_episodes").back(), 0);
+  // latest_share 1: never a snapshot; the pool's draws shift no action draw, so the run is
+  // the run without a pool.
+  train_into(cfg, dir / "live", false, {pool_override(2, 4, 1)});
+  train_into(cfg, dir / "none");
+  for (double x : metrics_column(dir / "live", "pool_episodes")) EXPECT_EQ(x, 0);
+  auto live = metrics_without_time(dir / "live");
+  for (auto& row : live) row.pop_back();  // pool_episodes
+  EXPECT_EQ(live, metrics_without_time(dir / "none"));
+  for (const char* role : {"tracker", "target"})
+    EXPECT_EQ(weights(dir / "live", role), weights(dir / "none", role)) << role;
+  EXPECT_FALSE(fs::exists(dir / "none" / "pool"));
+  fs::remove_all(dir);
+}
+
+// One episode (B = 1) of at most 8 steps, one step per rollout, latest_share 0: once the
+// pool has a snapshot (update 20), every episode seats it in one role, whose steps give no
+// gradient, so each update then moves one agent only (an Adam step of none would still move
+// the weights). Only the first 20 updates and the rest of the episode they end in update
+// both; without the mask both agents would take all 200 steps.
+TEST(A2cOpponentPool, ASeatedSnapshotsRoleGetsNoGradient) {
+  auto dir = temp_dir("pool_mask");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 200);
+  const std::vector<std::string> one = {"learner.num_envs=1", "learner.workers=1",
+                                        "learner.rollout_steps=1", "validation.every=100",
+                                        "episode.max_steps=8"};
+  std::vector<std::string> pooled = one;
+  pooled.push_back(pool_override(1, 20, 0));
+  train_into(cfg, dir / "pool", false, pooled);
+  const int64_t tracker = adam_steps(dir / "pool", "tracker"),
+                target = adam_steps(dir / "pool", "target");
+  EXPECT_LT(tracker, 200 - 20) << "the tracker sat out its seated episodes";
+  EXPECT_LT(target, 200 - 20) << "the target sat out its seated episodes";
+  EXPECT_GE(tracker + target, 200 + 20);
+  EXPECT_LE(tracker + target, 200 + 20 + 8);
+  const auto pool = metrics_column(dir / "pool", "pool_episodes");
+  ASSERT_EQ(pool.size(), 2u);
+  EXPECT_EQ(pool[1], metrics_column(dir / "pool", "train_episodes")[1]);
+  train_into(cfg, dir / "none", false, one);
+  EXPECT_EQ(adam_steps(dir / "none", "tracker"), 200);
+  EXPECT_EQ(adam_steps(dir / "none", "target"), 200);
+  fs::remove_all(dir);
+}
+
+// --resume reads the pool back: every episode after it meets the snapshots of updates 4
+// and 8 (without them the pool would be empty until update 12).
+TEST(A2cOpponentPool, ResumedRunHasItsPoolAgain) {
+  auto dir = temp_dir("pool_resume");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 8);
+  train_into(cfg, dir / "run", false, {pool_override(8, 4, 0)});
+  EXPECT_EQ(pool_files(dir / "run").size(), 2u);
+  train_into(cfg, dir / "run", true, {pool_override(8, 4, 0), "learner.global_updates=16"});
+  const auto pool = metrics_column(dir / "run", "pool_episodes");
+  const auto episodes = metrics_column(dir / "run", "train_episodes");
+  ASSERT_EQ(pool.size(), 4u);
+  for (size_t i = 2; i < pool.size(); ++i) {
+    EXPECT_GT(episodes[i], 0) << "row " << i;
+    EXPECT_EQ(pool[i], episodes[i]) << "row " << i;
+  }
+  EXPECT_EQ(pool_files(dir / "run").size(), 4u);
+  EXPECT_EQ(a3c::load_checkpoint((dir / "run" / "last.ckpt").string()).global_updates, 16);
+  fs::remove_all(dir);
+}
+
+TEST(A2cOpponentPool, NeedsBothAgentsLearning) {
+  auto dir = temp_dir("pool_errors");
+  try {
+    train_into(write_config(dir, "{policy: navigator}", 4), dir / "run", false,
+               {pool_override(2, 4, 0.5)});
+    FAIL() << "a pool with a scripted target";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs both agents learning"), std::string::npos)
+        << e.what();
+  }
   fs::remove_all(dir);
 }
 
