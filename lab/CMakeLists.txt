@@ -88,4 +88,8 @@ if(TARGET video_test AND FFMPEG_FOUND)
   target_compile_definitions(video_test PRIVATE ADVAT_HAVE_FFMPEG)
 endif()
 advat_test(psro_test SOURCES psro_test.cc LIBS advat_lab)
+# The exploit, tune and psro config checks on the shipped configs, which name the grid world,
+# its rewards and opponents and the A3C learner: linked in, as the program links them.
+advat_test(config_check_test SOURCES config_check_test.cc
+           LIBS advat_lab advat_gridworld advat_rewards advat_opponents advat_a3c)
 advat_bench(nash_bench SOURCES ${PROJECT_SOURCE_DIR}/bench/nash_bench.cc LIBS advat_lab)

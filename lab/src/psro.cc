@@ -289,6 +289,16 @@ PsroPlan read_plan(const PsroOptions& o, std::ostream& log) {
   return plan;
 }
 
+// The options with o.out absolute (mixture files name the best responses' checkpoints, so
+// they work from anywhere), the plan read and checked before anything runs:
+// check_psro_config and run_psro share it.
+PsroPlan read_checked_plan(PsroOptions& o, std::ostream& log) {
+  o.out = fs::absolute(o.out).lexically_normal().string();
+  PsroPlan plan = read_plan(o, log);
+  check_crossplay(plan.population);
+  return plan;
+}
+
 // Cross-play cells and best-response trainings, on disk under the run's directory.
 class DiskOracle : public PsroOracle {
  public:
@@ -453,13 +463,15 @@ void write_tables(const std::string& out, const std::vector<PsroIteration>& rows
 
 }  // namespace
 
+void check_psro_config(const PsroOptions& given, std::ostream& log) {
+  PsroOptions o = given;
+  read_checked_plan(o, log);
+}
+
 void run_psro(const PsroOptions& given, std::ostream& log) {
   const auto start = Clock::now();
-  // Mixture files name the best responses' checkpoints: absolute, to work from anywhere.
   PsroOptions o = given;
-  o.out = fs::absolute(given.out).lexically_normal().string();
-  const PsroPlan plan = read_plan(o, log);
-  check_crossplay(plan.population);
+  const PsroPlan plan = read_checked_plan(o, log);
   const fs::path record = fs::path(o.out) / "resolved.yaml";
   if (fs::exists(record) && read_file(record.string()) != plan.record)
     throw Error(fmt::format("{}: holds a PSRO run of another config; use another --out", o.out));

@@ -137,9 +137,9 @@ std::string value_text(const TuneField& f, double v) {
   return f.integer ? fmt::format("{}", int64_t(v)) : format_number(v);
 }
 
-}  // namespace
-
-void run_tune(const TuneSearchOptions& o, std::ostream& log) {
+// The config with the command line's keys: the tune config's own applied to it, the others
+// added to the run's training overrides. check_tune_config and run_tune share it.
+TuneConfig read_tune_config(const TuneSearchOptions& o, std::ostream& log) {
   std::vector<std::string> config_keys = kTuneBlocks;
   for (const auto& spec : tune_params()) config_keys.push_back(spec.name);
   const CommandOverrides overrides = split_command_overrides(o.overrides, config_keys);
@@ -150,6 +150,15 @@ void run_tune(const TuneSearchOptions& o, std::ostream& log) {
   std::vector<RunSpec> runs = {c.run};
   add_training_overrides(runs, overrides.training, log);
   c.run = runs.front();
+  return c;
+}
+
+}  // namespace
+
+void check_tune_config(const TuneSearchOptions& o, std::ostream& log) { read_tune_config(o, log); }
+
+void run_tune(const TuneSearchOptions& o, std::ostream& log) {
+  const TuneConfig c = read_tune_config(o, log);
   make_dirs(o.out);
   const fs::path out(o.out);
 

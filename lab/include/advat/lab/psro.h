@@ -114,6 +114,14 @@ struct PsroOptions {
                      const std::string& what)>
       draw_plots;
 };
+// Every check run_psro makes of its config before it trains or plays, with the same errors:
+// the config and o.overrides read, the initial population built and loaded (every scenario,
+// every agent, each initial agent playing its role), `best_response:` (both roles' first
+// trainings against uniform mixtures must train their role) and `statistics:`. Creates and
+// writes nothing (it reads the files the config names); a command-line key only some
+// trainings accept is said on `log`. Whether o.out holds a run of another config is
+// run_psro's own check. Throws advat::Error.
+void check_psro_config(const PsroOptions& o, std::ostream& log);
 // `advat psro`: resumable (finished cells and best responses are kept; an interrupted best
 // response is trained again from its start, so a one-worker run's psro.csv does not depend
 // on interruptions). Writes psro.csv, meta_strategies.csv, tracker_mixture.yaml and
