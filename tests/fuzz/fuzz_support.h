@@ -14,8 +14,10 @@
 namespace advat::fuzz {
 
 // A folder of this process's own under the system temp folder, made on first use and
-// holding `configs/` and links to the source tree's scenarios/ and configs/ (so that the
-// shipped configs' relative paths resolve from a file written into configs/).
+// holding links to the source tree's scenarios/ and plugins/, and `configs/` with a link to
+// each file of the source tree's configs/ (so that the shipped configs' relative paths,
+// `../scenarios/...` and `train: advat_2d.yaml`, resolve from a file written into configs/;
+// the input, configs/config.yaml, is this process's own).
 inline const std::filesystem::path& scratch() {
   static const std::filesystem::path dir = [] {
     namespace fs = std::filesystem;
@@ -24,6 +26,8 @@ inline const std::filesystem::path& scratch() {
     std::error_code ec;
     fs::create_directory_symlink(fs::path(ADVAT_SOURCE_DIR) / "scenarios", d / "scenarios", ec);
     fs::create_directory_symlink(fs::path(ADVAT_SOURCE_DIR) / "plugins", d / "plugins", ec);
+    for (const auto& e : fs::directory_iterator(fs::path(ADVAT_SOURCE_DIR) / "configs"))
+      fs::create_symlink(e.path(), d / "configs" / e.path().filename(), ec);
     // Left behind when libFuzzer exits from a crash; cleaned on a normal exit.
     std::atexit([] {
       std::error_code e;
@@ -34,9 +38,11 @@ inline const std::filesystem::path& scratch() {
   return dir;
 }
 
-// Writes bytes to `name` under scratch() and returns its path.
+// Writes bytes to `name` under scratch() and returns its path. A link there is replaced, never
+// written through (the links point into the source tree).
 inline std::string write_input(const std::string& name, const std::string& bytes) {
   const std::string path = (scratch() / name).string();
+  if (std::filesystem::is_symlink(path)) std::filesystem::remove(path);
   std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), bytes.size());
   return path;
 }
