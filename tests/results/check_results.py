@@ -20,6 +20,8 @@ Two checks, both run by ctest (tests/results/CMakeLists.txt):
    An `advat tune` trials.csv table has rows "p0007 (best)" (a point; "(start)" marks the
    first, "(best)" the search's best), a column per tuned field (its value to 3 decimals) and
    the objective as "mean [lo, hi]" to one decimal.
+   An `advat exploit` exploit.csv table has rows "map | tracker | mean [lo, hi] | worst (...)":
+   the tracker's AR against its own best responses and its worst cell overall, one decimal.
 
 Usage: check_results.py ADVAT_BINARY REPOSITORY_ROOT [--text-only]
   (--text-only: the second check alone, for the drift self-test's text mutations)
@@ -138,6 +140,28 @@ def check_paired(rows, header, body, where):
     return errors
 
 
+def check_exploit(rows, header, body, where):
+    """exploit.csv of `advat exploit`: rows "map | frozen agent | br mean [lo, hi] | worst (why)",
+    the agent named by a cell starting with its label ("Ram-trained" for Ram), one decimal."""
+    errors = []
+    for line, cells in body:
+        found = [r for r in rows if key(r["scenario"]) == key(cells[0])
+                 and key(cells[1]).startswith(key(r["agent"]))]
+        found.sort(key=lambda r: -len(r["agent"]))  # "AD-VAT 2" before "AD-VAT"
+        if not found:
+            errors.append(f"{where}:{line}: no exploit.csv row for {cells[0]}/{cells[1]}")
+            continue
+        r = found[0]
+        want = [f"{float(r['br_ar_mean']):.1f} [{float(r['br_ar_low']):.1f}, "
+                f"{float(r['br_ar_high']):.1f}]", f"{float(r['overall_worst_ar']):.1f}"]
+        got = [cells[2], cells[3].split(" ", 1)[0]]
+        for name, g, w in zip(header[2:4], got, want):
+            if g != w:
+                errors.append(f"{where}:{line}: {cells[0]}/{cells[1]} {name} says '{g}', the "
+                              f"data gives '{w}'")
+    return errors
+
+
 def decimals3(x):
     return f"{float(x):.3f}".rstrip("0").rstrip(".")
 
@@ -194,13 +218,15 @@ def check_text(root):
                               f"{header[1:-1]}")
             else:
                 errors += check_tune(rows, header, body, where, fields)
+        elif "br_ar_mean" in columns:
+            errors += check_exploit(rows, header, body, where)
         elif "arm_a" in columns:
             errors += check_paired(rows, header, body, where)
         elif "arm" in columns:
             errors += check_evaluation(rows, header, body, where)
         else:
-            errors.append(f"{where}:{line}: {marker} is neither evaluation.csv nor "
-                          "evaluation_paired.csv shaped")
+            errors.append(f"{where}:{line}: {marker} is not shaped as evaluation.csv, "
+                          "evaluation_paired.csv, a tune trials.csv or exploit.csv")
         backed += 1
     print(f"{where}: {backed} tables checked against their data, {unbacked} marked without data")
     return errors

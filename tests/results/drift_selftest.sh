@@ -2,7 +2,7 @@
 # check_results.py shown to fail: on a copy of docs/results.md and docs/data, a number of the
 # figure 4 table changed, a paired cell unbolded, a table's marker removed, and an episode's
 # AR changed (combine and paired remake every table from the episodes) and a tuning point's
-# objective and best mark changed must each be reported
+# objective and best mark changed, and an exploitability cell changed must each be reported
 # with the place named.
 set -euo pipefail
 advat=$1 root=$2 python=$3
@@ -35,3 +35,5 @@ expect_failure episodes "" \
 fresh; sed -i 's/| p0008 (best) | 4.14 | 0.153 | 226.0 \[222.6, 229.4\] |/| p0008 | 4.14 | 0.153 | 226.1 [222.6, 229.4] |/' "$tmp/copy/docs/results.md"
 expect_failure tune --text-only "p0008 should be marked ['best']" \
   "p0008 auc_val_ar says '226.1 [222.6, 229.4]', the data gives '226.0 [222.6, 229.4]'"
+fresh; sed -i 's/| Block | AD-VAT | 255.1 \[247.3, 259.1\] | 247.3 (/| Block | AD-VAT | 255.1 [247.3, 259.1] | 247.4 (/' "$tmp/copy/docs/results.md"
+expect_failure exploit --text-only "Block/AD-VAT worst over all targets says '247.4', the data gives '247.3'"
