@@ -760,21 +760,14 @@ std::unique_ptr<TrainingSnapshot> A2cLearner::snapshot() const {
   return a3c::make_snapshot(a3c::agents_checkpoint(*run_, agents_), agents_);
 }
 
-// An opponent-pool snapshot read back (as a3c's): only its weights, checked against this
-// run's networks.
+// An opponent-pool snapshot read back (a3c::load_pool_checkpoint), its weights shared with
+// the episodes that meet it.
 std::unique_ptr<TrainingSnapshot> A2cLearner::load_pool_entry(const std::string& path) const {
-  a3c::Checkpoint c = a3c::load_checkpoint(path);
+  a3c::Checkpoint c = a3c::load_pool_checkpoint(path, agents_);
   PerRole<std::shared_ptr<const FloatVec>> weights;
-  for (const auto& a : agents_) {
-    a3c::AgentCheckpoint* ac = nullptr;
-    for (auto& x : c.agents)
-      if (x.role == role_name(a->setup.role)) ac = &x;
-    if (!ac || ac->params.size() != a->shared->params.size())
-      throw Error(
-          fmt::format("{}: does not match this run's {} network", path, role_name(a->setup.role)));
-    FloatVec().swap(ac->m), FloatVec().swap(ac->v), FloatVec().swap(ac->vmax);
-    weights[a->setup.role] = std::make_shared<const FloatVec>(ac->params);
-  }
+  for (const auto& a : agents_)
+    weights[a->setup.role] =
+        std::make_shared<const FloatVec>(c.find(role_name(a->setup.role))->params);
   return std::make_unique<PoolEntry>(a3c::make_snapshot(std::move(c), agents_), std::move(weights));
 }
 

@@ -113,20 +113,8 @@ std::unique_ptr<TrainingSnapshot> A3cLearner::snapshot() const {
   return make_snapshot(agents_checkpoint(*run_, agents_), agents_);
 }
 
-// An opponent-pool snapshot read back: only the weights (the pool plays them, never
-// resumes their training), checked against this run's networks.
 std::unique_ptr<TrainingSnapshot> A3cLearner::load_pool_entry(const std::string& path) const {
-  Checkpoint c = load_checkpoint(path);
-  for (const auto& a : agents_) {
-    AgentCheckpoint* ac = nullptr;
-    for (auto& x : c.agents)
-      if (x.role == role_name(a->setup.role)) ac = &x;
-    if (!ac || ac->params.size() != a->shared->params.size())
-      throw Error(
-          fmt::format("{}: does not match this run's {} network", path, role_name(a->setup.role)));
-    FloatVec().swap(ac->m), FloatVec().swap(ac->v), FloatVec().swap(ac->vmax);
-  }
-  return make_snapshot(std::move(c), agents_);
+  return make_snapshot(load_pool_checkpoint(path, agents_), agents_);
 }
 
 // One agent's A3C update from the rollout its policy just recorded. Returns false (after

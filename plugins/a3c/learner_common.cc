@@ -180,6 +180,20 @@ Checkpoint agents_checkpoint(const TrainRun& run, const LearningAgents& agents) 
   return c;
 }
 
+Checkpoint load_pool_checkpoint(const std::string& path, const LearningAgents& agents) {
+  Checkpoint c = load_checkpoint(path);
+  for (const auto& a : agents) {
+    AgentCheckpoint* ac = nullptr;
+    for (auto& x : c.agents)
+      if (x.role == role_name(a->setup.role)) ac = &x;
+    if (!ac || ac->params.size() != a->shared->params.size())
+      throw Error(
+          fmt::format("{}: does not match this run's {} network", path, role_name(a->setup.role)));
+    FloatVec().swap(ac->m), FloatVec().swap(ac->v), FloatVec().swap(ac->vmax);
+  }
+  return c;
+}
+
 std::unique_ptr<TrainingSnapshot> make_snapshot(Checkpoint c, const LearningAgents& agents) {
   return std::make_unique<AgentsSnapshot>(std::move(c), nets_of(agents));
 }

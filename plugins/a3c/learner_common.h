@@ -51,6 +51,10 @@ TrainingProgress resume_agents(const TrainRun& run, LearningAgents& agents);
 Checkpoint agents_checkpoint(const TrainRun& run, const LearningAgents& agents);
 // A snapshot playing checkpoint c with the agents' networks.
 std::unique_ptr<TrainingSnapshot> make_snapshot(Checkpoint c, const LearningAgents& agents);
+// An opponent-pool snapshot read back (learner.opponent_pool): only the weights (the pool
+// plays them, never resumes their training; the Adam moments are dropped), checked against
+// the run's networks. Throws advat::Error naming the file.
+Checkpoint load_pool_checkpoint(const std::string& path, const LearningAgents& agents);
 
 // "tracker: ...; target ...": what learns, for the line a training starts with.
 std::string agents_summary(const TrainRun& run, const LearningAgents& agents);
