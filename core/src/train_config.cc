@@ -100,7 +100,8 @@ TrainRun load_train_config(const std::string& path, const std::vector<std::strin
 
   const YAML::Node learner = root["learner"];
   const auto& learners = Registry::global().learners;
-  if (!learner.IsMap() || !learner["name"].IsDefined())
+  // IsDefined first: a missing key of a const map is a node that throws on IsMap().
+  if (!learner.IsDefined() || !learner.IsMap() || !learner["name"].IsDefined())
     throw Error(fmt::format("{}learner.name is required (registered learners: {})",
                             doc.where(learner.IsDefined() ? learner : root, "learner"),
                             fmt::join(learners.names(), ", ")));

@@ -85,6 +85,13 @@ TEST(ConfigRefusals, Experiment) {
             "1:1: an experiment config needs an evaluate: block (episodes, seed, settings)");
 }
 
+// A training config with no learner: block (config_fuzz found it ending in yaml-cpp's
+// "invalid node; first invalid key" instead of this line).
+TEST(ConfigRefusals, TrainingWithoutALearner) {
+  EXPECT_EQ(refusal("train", "train.yaml", "scenario: " + kScenario + "\n"),
+            "1:1: learner.name is required (registered learners: a2c, a3c)");
+}
+
 const std::string kCrossplay =
     "description: refusals\n"  // 1
     "episodes: 5\n"            // 2
