@@ -181,7 +181,7 @@ void run_experiment(const ExperimentOptions& o, std::ostream& log) {
                 "built without video support for .mp4 (FFmpeg's libraries)");
   std::vector<SettingSpec> settings;
   const YAML::Node sn = ev["settings"];
-  if (!sn.IsSequence() || sn.size() == 0)
+  if (!sn.IsDefined() || !sn.IsSequence() || sn.size() == 0)  // IsDefined first: see load_train_config
     throw Error(doc.where(sn.IsDefined() ? sn : ev, "evaluate.settings") +
                 "evaluate.settings must be a list of {map, target, scenario}");
   for (size_t i = 0; i < sn.size(); ++i) {

@@ -81,6 +81,9 @@ TEST(ConfigRefusals, Experiment) {
             "5:13: evaluate key 'episodes' must be an integer in [1, 1000000], got 0");
   EXPECT_EQ(refusal("experiment", "exp.yaml", with_line(with_line(kExperiment, 3, ""), 2, "")),
             "1:1: 'runs' must map run names to training configs");
+  // No settings: at all (it ended in yaml-cpp's "invalid node; first invalid key").
+  EXPECT_EQ(refusal("experiment", "exp.yaml", with_line(with_line(kExperiment, 7, ""), 6, "")),
+            "5:3: evaluate.settings must be a list of {map, target, scenario}");
   EXPECT_EQ(refusal("experiment", "exp.yaml", kExperiment.substr(0, kExperiment.find("evaluate:"))),
             "1:1: an experiment config needs an evaluate: block (episodes, seed, settings)");
 }
