@@ -1,0 +1,5 @@
+config: /work/runs/src/configs/nav_2d.yaml
+overrides:
+  - profile=code
+  - learner.seed=2
+  - learner.workers=1

@@ -1,0 +1,51 @@
+# Fully resolved scenario (from Block_Ram_Nav/seed1); every parameter, defaults included.
+profile: code
+world:
+  name: gridworld
+  map: block
+  size: 80
+  block_ratio_max: 0.15
+  maze_ratio_max: 0.03
+  fixed_ratio: -1
+  start: code
+  view: 13
+  encoding: raw
+  shared_cell: own
+  noop: false
+reward:
+  name: pzr
+  A: 1
+  zeta: 2
+  xi: 0
+  rho_star: 0
+  rho_max: 6
+  theta_star: 0
+  theta_max: 360
+  mu: 1
+  nu: 0
+  target_penalty: paper
+tracker:
+  policy: a3c
+  checkpoint: /work/runs/t1/code/Nav/seed1/best.ckpt
+  network: ""
+  tracker_aware: false
+  trp: false
+  trp_weight: 1
+  lr: 0.001
+  entropy: 0.01
+  greedy: true
+  label: Nav
+target:
+  policy: rambler
+  hold_min: 1
+  hold_max: 9
+  sequence_prob: 0.5
+  hold_overlap: true
+  first_sequence: true
+episode:
+  max_steps: 500
+  lost_steps: 11
+  lost_rule: distance
+  lost_distance: 6
+  lost_reward: -0.99
+plugins: []
