@@ -188,28 +188,6 @@ TEST(A2cTraining, BadSettingsAreOneLineErrors) {
   fs::remove_all(dir);
 }
 
-std::string pool_override(int size, int every, double latest_share) {
-  return fmt::format("learner.opponent_pool={{size: {}, every: {}, latest_share: {}}}", size, every,
-                     latest_share);
-}
-
-std::vector<double> metrics_column(const fs::path& run, const std::string& name) {
-  const auto rows = read_csv((run / "metrics.csv").string());
-  std::vector<double> v;
-  const auto it = std::find(rows.at(0).begin(), rows.at(0).end(), name);
-  EXPECT_NE(it, rows[0].end()) << "no column " << name;
-  if (it == rows[0].end()) return v;
-  for (size_t r = 1; r < rows.size(); ++r) v.push_back(std::stod(rows[r][it - rows[0].begin()]));
-  return v;
-}
-
-std::vector<std::string> pool_files(const fs::path& run) {
-  std::vector<std::string> out;
-  for (const auto& f : fs::directory_iterator(run / "pool")) out.push_back(f.path().filename());
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
 int64_t adam_steps(const fs::path& run, const char* role) {
   return a3c::load_checkpoint((run / "last.ckpt").string()).find(role)->adam_step;
 }

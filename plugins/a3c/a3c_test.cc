@@ -436,20 +436,6 @@ TEST(A3cTraining, LastCheckpointDoesNotGetAheadOfAMetricsRowThatFailed) {
   fs::remove_all(dir);
 }
 
-// The value of column `name` in every data row of metrics.csv; a file without data rows is a
-// failure, so that the loops over the values below cannot pass on nothing.
-std::vector<double> metrics_column(const fs::path& dir, const std::string& name) {
-  const auto rows = read_csv((dir / "metrics.csv").string());
-  std::vector<double> v;
-  EXPECT_GE(rows.size(), 2u) << (dir / "metrics.csv") << " has no rows";
-  if (rows.size() < 2) return v;
-  const auto it = std::find(rows[0].begin(), rows[0].end(), name);
-  EXPECT_NE(it, rows[0].end()) << "no column " << name;
-  if (it == rows[0].end()) return v;
-  for (size_t r = 1; r < rows.size(); ++r) v.push_back(std::stod(rows[r][it - rows[0].begin()]));
-  return v;
-}
-
 fs::path g_header_only;  // EXPECT_NONFATAL_FAILURE cannot see local variables
 
 TEST(A3cTraining, MetricsColumnFailsOnAFileWithoutRows) {
@@ -661,23 +647,10 @@ TEST(A3cTraining, WithoutAPoolMetricsAreThoseOfTheBuildBeforePools) {
   fs::remove_all(dir);
 }
 
-std::string pool_override(int size, int every, double latest_share) {
-  return fmt::format("learner.opponent_pool={{size: {}, every: {}, latest_share: {}}}", size, every,
-                     latest_share);
-}
-
 int64_t sum_from(const std::vector<double>& v, size_t from) {
   double s = 0;
   for (size_t i = from; i < v.size(); ++i) s += v[i];
   return int64_t(s);
-}
-
-// Pool files of a run directory, sorted.
-std::vector<std::string> pool_files(const fs::path& run) {
-  std::vector<std::string> out;
-  for (const auto& f : fs::directory_iterator(run / "pool")) out.push_back(f.path().filename());
-  std::sort(out.begin(), out.end());
-  return out;
 }
 
 TEST(OpponentPool, EpisodesMeetPoolSnapshotsInTheShareAsked) {
