@@ -13,12 +13,26 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <mutex>
 #include <numbers>
 
 #include "advat/error.h"
 
 namespace advat::odeworld {
 namespace {
+
+// All OpenGL work of the process is done under this lock, because llvmpipe (Mesa 22.3) is not
+// safe with contexts rendering in several threads at once: before any CPU access to a resource
+// (every glReadPixels, every upload) llvmpipe_flush_resource asks *every* context of the process
+// whether one of its scenes references it, walking those scenes' resource lists while the
+// threads that own them bin and retire them. A scene freed meanwhile is read after free: advat
+// died of SIGSEGV in that walk (lp_scene_is_resource_referenced) about once per 20 minutes of
+// two 3D worlds in two threads. The lock costs little: llvmpipe already rasterises one scene at
+// a time per process (its screen's rast_mutex), and rasterising is most of a frame.
+std::mutex& gl_lock() {
+  static std::mutex m;
+  return m;
+}
 
 struct Vertex {
   float p[3], n[3], uv[2], mat[2];  // mat = (texture layer, specular weight)
@@ -296,6 +310,7 @@ Renderer::Renderer(int width, int height, double agent_radius, double agent_heig
       height_(height),
       agent_radius_(agent_radius),
       agent_height_(agent_height) {
+  std::lock_guard<std::mutex> lock(gl_lock());
   // Respect the user's settings; otherwise rasterise in the calling thread with llvmpipe.
   setenv("GALLIUM_DRIVER", "llvmpipe", 0);
   setenv("LP_NUM_THREADS", "0", 0);
@@ -359,6 +374,7 @@ Renderer::Renderer(int width, int height, double agent_radius, double agent_heig
 
 Renderer::~Renderer() {
   if (!ctx_) return;
+  std::lock_guard<std::mutex> lock(gl_lock());
   make_current();
   free_target(view_target_);
   const GLuint vaos[2] = {vao_, agent_vao_}, vbos[2] = {vbo_, agent_vbo_};
@@ -509,6 +525,7 @@ void Renderer::draw(const Scene& scene, const float* view_proj, const AgentDraw*
 
 void Renderer::render_view(const Scene& scene, const Camera& cam, const AgentDraw* agents, int n,
                            uint8_t* rgba) {
+  std::lock_guard<std::mutex> lock(gl_lock());
   make_current();
   sync(scene);
   // Camera looking along the heading, z up: view rows are right, up, -forward.
@@ -546,6 +563,7 @@ void Renderer::render_view(const Scene& scene, const Camera& cam, const AgentDra
 
 Image Renderer::render_top_down(const Scene& scene, const AgentDraw* agents, int n,
                                 double pixels_per_unit, double margin) {
+  std::lock_guard<std::mutex> lock(gl_lock());
   make_current();
   sync(scene);
   const double span_x = scene.size_x + 2 * margin, span_y = scene.size_y + 2 * margin;
