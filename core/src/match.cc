@@ -48,6 +48,13 @@ Match::Match(std::unique_ptr<World> world, std::unique_ptr<RewardShape> reward,
   last_.terminated = true;  // not started: done() until reset()
 }
 
+std::unique_ptr<Policy> Match::replace_policy(Role r, std::unique_ptr<Policy> policy) {
+  if (!policy) throw Error(std::string("Match::replace_policy: no policy given for the ") + role_name(r));
+  if (!done()) throw Error("Match::replace_policy: an episode is being played");
+  std::swap(r == Role::kTracker ? tracker_ : target_, policy);
+  return policy;
+}
+
 void Match::reset(uint64_t episode_seed) {
   world_rng_.reseed(derive_seed(episode_seed, 0));
   rng_.tracker.reseed(derive_seed(episode_seed, 1));

@@ -9,7 +9,9 @@
 #include <algorithm>
 #include <cinttypes>
 #include <cmath>
+#include <condition_variable>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <thread>
 #include <utility>
@@ -82,8 +84,72 @@ std::string pool_path(const std::string& out_dir, int64_t update) {
   return (fs::path(out_dir) / "pool" / fmt::format("u{:010d}.ckpt", update)).string();
 }
 
+// Every validation plays one match, built at the first and kept for the run: rebuilding a
+// 3D world (ODE, its renderer) per validation stepped a run's RSS up (docs/testing.md, the
+// soak). Validations come from any worker, but an OSMesa context may be current on one
+// thread at a time and ODE keeps per-thread data, so the match is built, played and freed
+// on this one thread; the validating worker waits for it (it holds the validation lock).
+class TrainingSession::Validator {
+ public:
+  Validator() : thread_([this] { serve(); }) {}
+  ~Validator() {
+    try {
+      run([this] { match.reset(); });
+    } catch (...) {  // a world that throws while freed must not end the process here
+    }
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stopping_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  // Runs `task` on the validation thread and waits for it; rethrows what it threw.
+  void run(const std::function<void()>& task) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    task_ = &task;
+    finished_ = false;
+    wake_.notify_all();
+    wake_.wait(lock, [this] { return finished_; });
+    if (std::exception_ptr e = std::exchange(error_, nullptr)) std::rethrow_exception(e);
+  }
+
+  std::unique_ptr<Match> match;  // only touched by tasks
+  int64_t physics_warnings = 0;  // the match's world's count at the last validation
+
+ private:
+  void serve() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stopping_ || task_; });
+      if (!task_) return;
+      const std::function<void()>* task = std::exchange(task_, nullptr);
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        (*task)();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      error_ = error;
+      finished_ = true;
+      wake_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  const std::function<void()>* task_ = nullptr;
+  bool finished_ = false, stopping_ = false;
+  std::exception_ptr error_;
+  std::thread thread_;  // last: starts after the members it reads
+};
+
 TrainingSession::TrainingSession(const TrainRun& run, SnapshotFn snapshot, Role validated)
     : run_(run), snapshot_(std::move(snapshot)), validated_(validated) {}
+
+TrainingSession::~TrainingSession() = default;
 
 void TrainingSession::resume_from(const TrainingProgress& p) {
   start_ = p;
@@ -231,13 +297,26 @@ void TrainingSession::validate(int64_t update) {
   TrainingProgress p = progress_at(update);  // the counters of the snapshot's moment
   EvalSummary val;
   {
-    PerRole<std::unique_ptr<Policy>> replace;
-    replace[validated_] =
+    std::unique_ptr<Policy> snapshot_policy =
         validated_ == Role::kTracker ? snap->tracker_policy() : snap->target_policy();
-    auto match = make_match(run_.validation, std::move(replace));
-    for (int i = 0; i < run_.validation_episodes; ++i)
-      val.add(match->play_episode(derive_seed(run_.seed, kValidationSeedStream, uint64_t(i))));
-    count_physics_warnings(match->world().physics_warnings());
+    if (!validator_) validator_ = std::make_unique<Validator>();
+    validator_->run([&] {
+      Validator& v = *validator_;
+      if (v.match) {
+        v.match->replace_policy(validated_, std::move(snapshot_policy));
+      } else {
+        PerRole<std::unique_ptr<Policy>> replace;
+        replace[validated_] = std::move(snapshot_policy);
+        v.match = make_match(run_.validation, std::move(replace));
+      }
+      // Worlds forget their history at reset (the world conformance suite checks it), so
+      // the kept match plays the episodes a fresh one would: a resumed run validates alike.
+      for (int i = 0; i < run_.validation_episodes; ++i)
+        val.add(v.match->play_episode(derive_seed(run_.seed, kValidationSeedStream, uint64_t(i))));
+      const int64_t warnings = v.match->world().physics_warnings();
+      count_physics_warnings(warnings - v.physics_warnings);
+      v.physics_warnings = warnings;
+    });
   }
   // A learning target is best when the frozen tracker does worst against it.
   const bool best = validations_ == 0 || (validated_ == Role::kTracker ? val.ar.mean() > best_ar_

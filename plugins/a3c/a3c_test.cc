@@ -346,8 +346,9 @@ TEST(TrainingSession, AnOvertakenValidationIsDropped) {
   fs::remove_all(dir);
 }
 
-// Validations from either worker play the same fixed episode seeds, so the same weights
-// score the same every time (and a validation may carry nothing over from the last one).
+// Validation keeps one match for the run and seats each snapshot in it, validating from
+// whichever worker reaches the point. The same weights must score the same every time:
+// the kept match may carry nothing from one validation to the next.
 TEST(TrainingSession, EveryValidationOfTheSameWeightsScoresTheSame) {
   auto dir = temp_dir("kept_validation_match");
   TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 6),

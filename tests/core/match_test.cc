@@ -228,6 +228,22 @@ TEST(Match, OutOfRangeExternalActionIsAClearError) {
   EXPECT_EQ(m.step(JointAction{0, 0}).t, 0);  // a rejected action does not advance the episode
 }
 
+TEST(Match, AReplacedPolicyPlaysTheNextEpisodesAndOnlyBetweenEpisodes) {
+  Match m(std::make_unique<LineWorld>(), std::make_unique<DistanceReward>(),
+          std::make_unique<ScriptedPolicy>(1), std::make_unique<ScriptedPolicy>(1), rules(5, 9, 100));
+  m.play_episode(3);
+  EXPECT_EQ(m.last().action.tracker, 1);
+  std::unique_ptr<Policy> old = m.replace_policy(Role::kTracker, std::make_unique<ScriptedPolicy>(2));
+  ASSERT_NE(dynamic_cast<ScriptedPolicy*>(old.get()), nullptr);
+  EXPECT_EQ(dynamic_cast<ScriptedPolicy*>(old.get())->action_, 1);
+  m.play_episode(3);
+  EXPECT_EQ(m.last().action.tracker, 2);
+  EXPECT_EQ(m.last().action.target, 1);  // the other seat is untouched
+  m.reset(4);
+  EXPECT_THROW(m.replace_policy(Role::kTarget, std::make_unique<ScriptedPolicy>(0)), Error);
+  EXPECT_THROW(m.replace_policy(Role::kTarget, nullptr), Error);
+}
+
 TEST(EpisodeRules, FamilyDefaultsFollowThePaper) {
   EpisodeRules grid =
       EpisodeRules::from(Params::defaults(EpisodeRules::specs(WorldFamily::kGrid2d), "episode"));

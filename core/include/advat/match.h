@@ -86,6 +86,10 @@ class Match {
   const Transition& last() const { return last_; }
   Policy& policy(Role r) { return r == Role::kTracker ? *tracker_ : *target_; }
   const Policy& policy(Role r) const { return r == Role::kTracker ? *tracker_ : *target_; }
+  // Seats `policy` in role `r` for the next episodes (the world, reward and the other policy
+  // stay: a validation keeps one match and seats each new snapshot); only between episodes.
+  // Returns the policy it replaces.
+  std::unique_ptr<Policy> replace_policy(Role r, std::unique_ptr<Policy> policy);
   // The observation the agent will act on in the next step.
   const float* observation(Role r) const { return obs_[r].data(); }
 

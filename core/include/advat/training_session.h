@@ -41,7 +41,8 @@ std::vector<std::string> metrics_columns(bool opponent_pool = false);
 class TrainingSnapshot {
  public:
   virtual ~TrainingSnapshot() = default;
-  // The tracker of this snapshot, playing greedily (paper 4.3's evaluation).
+  // The tracker of this snapshot, playing greedily (paper 4.3's evaluation). Policies must
+  // not refer to the snapshot: validation keeps the last one after the snapshot is gone.
   virtual std::unique_ptr<Policy> tracker_policy() const = 0;
   // The learned target of this snapshot, greedy; needed only by a session that validates
   // the target (a target trained against a frozen tracker).
@@ -97,6 +98,7 @@ class TrainingSession {
   // tracker (best = highest AR), or a target learning against a frozen tracker (best =
   // lowest AR: the target that exploits the tracker most).
   TrainingSession(const TrainRun& run, SnapshotFn snapshot, Role validated = Role::kTracker);
+  ~TrainingSession();
   TrainingSession(const TrainingSession&) = delete;
   TrainingSession& operator=(const TrainingSession&) = delete;
 
@@ -178,6 +180,10 @@ class TrainingSession {
 
   std::mutex validation_mutex_;
   int64_t validations_ = 0, last_validated_ = -1;
+  // The validation's match and the one thread that builds, plays and frees it (started at
+  // the first validation).
+  class Validator;
+  std::unique_ptr<Validator> validator_;
   double best_ar_ = -1e300;
   std::unique_ptr<CsvWriter> metrics_;
   std::atomic<double> last_val_ar_{0}, last_val_el_{0};
