@@ -88,13 +88,16 @@ std::string pool_path(const std::string& out_dir, int64_t update) {
 // 3D world (ODE, its renderer) per validation stepped a run's RSS up (docs/testing.md, the
 // soak). Validations come from any worker, but an OSMesa context may be current on one
 // thread at a time and ODE keeps per-thread data, so the match is built, played and freed
-// on this one thread; the validating worker waits for it (it holds the validation lock).
+// on this one thread. The worker that hands it a snapshot trains on meanwhile (a blocked
+// batched learner idled every core for the whole validation); it waits only when the
+// validation before is still running, so at most one is in flight.
 class TrainingSession::Validator {
  public:
   Validator() : thread_([this] { serve(); }) {}
   ~Validator() {
     try {
-      run([this] { match.reset(); });
+      post([this] { match.reset(); });
+      wait();
     } catch (...) {  // a world that throws while freed must not end the process here
     }
     {
@@ -104,52 +107,74 @@ class TrainingSession::Validator {
     wake_.notify_all();
     thread_.join();
   }
-  // Runs `task` on the validation thread and waits for it; rethrows what it threw.
-  void run(const std::function<void()>& task) {
+  // Starts `task` on the validation thread once the task before it has finished, and
+  // returns without waiting for it. Rethrows what the task before threw.
+  void post(std::function<void()> task) {
     std::unique_lock<std::mutex> lock(mutex_);
-    task_ = &task;
-    finished_ = false;
+    idle_locked(lock);
+    task_ = std::move(task);
+    busy_ = true;
     wake_.notify_all();
-    wake_.wait(lock, [this] { return finished_; });
-    if (std::exception_ptr e = std::exchange(error_, nullptr)) std::rethrow_exception(e);
+  }
+  // Waits until no task runs; rethrows what the last one threw.
+  void wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    idle_locked(lock);
   }
 
   std::unique_ptr<Match> match;  // only touched by tasks
   int64_t physics_warnings = 0;  // the match's world's count at the last validation
 
  private:
+  void idle_locked(std::unique_lock<std::mutex>& lock) {
+    wake_.wait(lock, [this] { return !busy_; });
+    if (std::exception_ptr e = std::exchange(error_, nullptr)) std::rethrow_exception(e);
+  }
   void serve() {
     std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
-      wake_.wait(lock, [this] { return stopping_ || task_; });
-      if (!task_) return;
-      const std::function<void()>* task = std::exchange(task_, nullptr);
+      wake_.wait(lock, [this] { return stopping_ || busy_; });
+      if (!busy_) return;
+      std::function<void()> task = std::move(task_);
       lock.unlock();
       std::exception_ptr error;
       try {
-        (*task)();
+        task();
       } catch (...) {
         error = std::current_exception();
       }
+      task = nullptr;  // what it holds (a snapshot's weights) goes now, not at the next task
       lock.lock();
       error_ = error;
-      finished_ = true;
+      busy_ = false;
       wake_.notify_all();
     }
   }
 
   std::mutex mutex_;
   std::condition_variable wake_;
-  const std::function<void()>* task_ = nullptr;
-  bool finished_ = false, stopping_ = false;
+  std::function<void()> task_;
+  bool busy_ = false, stopping_ = false;
   std::exception_ptr error_;
   std::thread thread_;  // last: starts after the members it reads
+};
+
+// What a validation's metrics.csv row says of the training since the row before, taken
+// when its snapshot is (the workers go on counting for the next row meanwhile).
+struct TrainingSession::ValidationJob {
+  int64_t update = 0;
+  std::unique_ptr<TrainingSnapshot> snapshot;
+  TrainingProgress progress;
+  RunningStat tracker_return, target_return;
+  std::map<std::string, RunningStat> statistics;
+  int64_t pool_episodes = 0, physics_warnings = 0;
 };
 
 TrainingSession::TrainingSession(const TrainRun& run, SnapshotFn snapshot, Role validated)
     : run_(run), snapshot_(std::move(snapshot)), validated_(validated) {}
 
-TrainingSession::~TrainingSession() = default;
+// The validation in flight, if any, finishes first: it writes metrics_ and the checkpoints.
+TrainingSession::~TrainingSession() { validator_.reset(); }
 
 void TrainingSession::resume_from(const TrainingProgress& p) {
   start_ = p;
@@ -200,6 +225,7 @@ void TrainingSession::finish_update(int64_t update, const EpisodeStats* finished
 // file, so a run and its resumed continuation draw from the same kind of entry.
 void TrainingSession::add_to_pool(int64_t update) {
   std::lock_guard<std::mutex> lock(validation_mutex_);
+  wait_for_validation();  // as keep_snapshot
   const std::string path = pool_path(run_.out_dir, update);
   snapshot_()->save(path, progress_at(update));
   std::shared_ptr<const TrainingSnapshot> entry = load_(path);
@@ -261,6 +287,7 @@ PoolOpponent TrainingSession::draw_opponent(uint64_t episode_seed) {
 // is its update, so a resumed run rewrites a snapshot it redoes instead of adding one.
 void TrainingSession::keep_snapshot(int64_t update) {
   std::lock_guard<std::mutex> lock(validation_mutex_);
+  wait_for_validation();  // its counters (best AR, validations) are in the snapshot's progress
   snapshot_()->save(snapshot_path(run_.out_dir, update), progress_at(update));
 }
 
@@ -284,8 +311,14 @@ TrainingProgress TrainingSession::progress_at(int64_t update) const {
   return p;
 }
 
+void TrainingSession::wait_for_validation() {
+  if (validator_) validator_->wait();
+}
+
 // Greedy validation of a snapshot's learning role against the validation scenario's other
-// role, on fixed episode seeds so that validations are comparable.
+// role, on fixed episode seeds so that validations are comparable. The snapshot and the
+// row's training counters are taken here; the episodes, checkpoints and row follow on the
+// validation thread (record_validation).
 void TrainingSession::validate(int64_t update) {
   std::lock_guard<std::mutex> lock(validation_mutex_);
   // A worker descheduled between claiming update u and finishing it can be overtaken by
@@ -293,40 +326,64 @@ void TrainingSession::validate(int64_t update) {
   // last.ckpt would come after the later ones (metrics.csv out of order, last.ckpt moved
   // back, and the final validation done twice): drop it.
   if (update <= last_validated_) return;
-  std::unique_ptr<TrainingSnapshot> snap = snapshot_();
-  TrainingProgress p = progress_at(update);  // the counters of the snapshot's moment
+  last_validated_ = update;
+  // The validation before must be recorded first: its row comes first, and best_ar_ and
+  // validations_ (which progress_at reads) are its to write.
+  wait_for_validation();
+  auto job = std::make_shared<ValidationJob>();
+  job->update = update;
+  job->snapshot = snapshot_();
+  job->progress = progress_at(update);  // the counters of the snapshot's moment
+  {
+    std::lock_guard<std::mutex> s(stats_mutex_);
+    std::swap(job->tracker_return, train_tracker_return_);
+    std::swap(job->target_return, train_target_return_);
+    std::swap(job->statistics, statistics_);
+    job->pool_episodes = std::exchange(pool_episodes_, 0);  // counted with the same episodes
+  }
+  job->physics_warnings = physics_warnings_.exchange(0);
+  if (!validator_) validator_ = std::make_unique<Validator>();
+  validator_->post([this, job] {
+    try {
+      record_validation(*job);
+    } catch (const std::exception& e) {
+      fail(e.what());  // the workers stop now, not at the next validation
+    }
+  });
+}
+
+void TrainingSession::record_validation(ValidationJob& job) {
+  const int64_t update = job.update;
+  TrainingProgress& p = job.progress;
   EvalSummary val;
   {
-    std::unique_ptr<Policy> snapshot_policy =
-        validated_ == Role::kTracker ? snap->tracker_policy() : snap->target_policy();
-    if (!validator_) validator_ = std::make_unique<Validator>();
-    validator_->run([&] {
-      Validator& v = *validator_;
-      if (v.match) {
-        v.match->replace_policy(validated_, std::move(snapshot_policy));
-      } else {
-        PerRole<std::unique_ptr<Policy>> replace;
-        replace[validated_] = std::move(snapshot_policy);
-        v.match = make_match(run_.validation, std::move(replace));
-      }
-      // Worlds forget their history at reset (the world conformance suite checks it), so
-      // the kept match plays the episodes a fresh one would: a resumed run validates alike.
-      for (int i = 0; i < run_.validation_episodes; ++i)
-        val.add(v.match->play_episode(derive_seed(run_.seed, kValidationSeedStream, uint64_t(i))));
-      const int64_t warnings = v.match->world().physics_warnings();
-      count_physics_warnings(warnings - v.physics_warnings);
-      v.physics_warnings = warnings;
-    });
+    Validator& v = *validator_;
+    std::unique_ptr<Policy> snapshot_policy = validated_ == Role::kTracker
+                                                  ? job.snapshot->tracker_policy()
+                                                  : job.snapshot->target_policy();
+    if (v.match) {
+      v.match->replace_policy(validated_, std::move(snapshot_policy));
+    } else {
+      PerRole<std::unique_ptr<Policy>> replace;
+      replace[validated_] = std::move(snapshot_policy);
+      v.match = make_match(run_.validation, std::move(replace));
+    }
+    // Worlds forget their history at reset (the world conformance suite checks it), so
+    // the kept match plays the episodes a fresh one would: a resumed run validates alike.
+    for (int i = 0; i < run_.validation_episodes; ++i)
+      val.add(v.match->play_episode(derive_seed(run_.seed, kValidationSeedStream, uint64_t(i))));
+    const int64_t warnings = v.match->world().physics_warnings();
+    job.physics_warnings += warnings - v.physics_warnings;
+    v.physics_warnings = warnings;
   }
   // A learning target is best when the frozen tracker does worst against it.
   const bool best = validations_ == 0 || (validated_ == Role::kTracker ? val.ar.mean() > best_ar_
                                                                        : val.ar.mean() < best_ar_);
   ++validations_;
-  last_validated_ = update;
   if (best) best_ar_ = val.ar.mean();
   p.best_validation_ar = best_ar_;
   p.validations = validations_;
-  if (best) snap->save((fs::path(run_.out_dir) / "best.ckpt").string(), p);
+  if (best) job.snapshot->save((fs::path(run_.out_dir) / "best.ckpt").string(), p);
   // last.ckpt must not get ahead of metrics.csv: a resume continues after its update and
   // would never write this validation's row. Until the row is written the previous
   // last.ckpt keeps a second name (a hard link: no space), and comes back if the row cannot
@@ -345,7 +402,7 @@ void TrainingSession::validate(int64_t update) {
     fs::remove(previous, ec);  // rename leaves both names when last.ckpt was not replaced
   };
   try {
-    snap->save(last, p);
+    job.snapshot->save(last, p);
   } catch (...) {
     roll_back();
     throw;
@@ -354,42 +411,32 @@ void TrainingSession::validate(int64_t update) {
   last_val_el_ = val.el.mean();
   validated_once_ = true;
 
-  RunningStat tracker_return, target_return;
-  std::map<std::string, RunningStat> statistics;
-  int64_t pool_episodes = 0;
-  {
-    std::lock_guard<std::mutex> s(stats_mutex_);
-    std::swap(tracker_return, train_tracker_return_);
-    std::swap(target_return, train_target_return_);
-    std::swap(statistics, statistics_);
-    pool_episodes = std::exchange(pool_episodes_, 0);  // counted with the same episodes
-  }
   const std::map<std::string, double> values = {
       {"global_updates", double(update)},
       {"env_steps", double(p.env_steps)},
       {"wall_seconds", p.wall_seconds},
-      {"train_tracker_return", mean_or_nan(tracker_return)},
-      {"train_target_return", mean_or_nan(target_return)},
-      {"train_episodes", double(tracker_return.count())},
+      {"train_tracker_return", mean_or_nan(job.tracker_return)},
+      {"train_target_return", mean_or_nan(job.target_return)},
+      {"train_episodes", double(job.tracker_return.count())},
       {"val_ar_mean", val.ar.mean()},
       {"val_ar_std", val.ar.std()},
       {"val_el_mean", val.el.mean()},
       {"val_el_std", val.el.std()},
       {"val_success_rate", val.success.mean()},
-      {"physics_warnings", double(physics_warnings_.exchange(0))},
+      {"physics_warnings", double(job.physics_warnings)},
       {"best", best ? 1.0 : 0.0},
   };
   std::map<std::string, double> pool_values;
-  if (load_) pool_values["pool_episodes"] = double(pool_episodes);
+  if (load_) pool_values["pool_episodes"] = double(job.pool_episodes);
   std::vector<std::string> row;
   for (const std::string& column : metrics_columns(load_ != nullptr)) {
     if (auto it = values.find(column); it != values.end()) {
       row.push_back(format_number(it->second));
-    } else if (auto p = pool_values.find(column); p != pool_values.end()) {
-      row.push_back(format_number(p->second));
+    } else if (auto pv = pool_values.find(column); pv != pool_values.end()) {
+      row.push_back(format_number(pv->second));
     } else {
-      auto st = statistics.find(column);
-      row.push_back(format_number(st == statistics.end() ? NAN : mean_or_nan(st->second)));
+      auto st = job.statistics.find(column);
+      row.push_back(format_number(st == job.statistics.end() ? NAN : mean_or_nan(st->second)));
     }
   }
   try {
@@ -399,7 +446,7 @@ void TrainingSession::validate(int64_t update) {
     throw;
   }
   if (linked) fs::remove(previous, ec);
-  snap.reset();
+  job.snapshot.reset();
   return_freed_memory();
 }
 
@@ -422,6 +469,15 @@ void TrainingSession::progress_line(bool final) {
   else
     std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
+}
+
+// After the workers: the validation in flight is recorded (or its error is the run's).
+void TrainingSession::drain_validation() {
+  try {
+    wait_for_validation();
+  } catch (const std::exception& e) {
+    fail(e.what());
+  }
 }
 
 void TrainingSession::run_workers(const std::function<void(int)>& worker) {
@@ -474,6 +530,7 @@ void TrainingSession::run_workers(const std::function<void(int)>& worker) {
     }
     for (auto& t : threads) t.join();
   }
+  drain_validation();
   progress_line(true);
   if (!failure_.empty()) throw Error(failure_);
   // Workers may count past the budget before they see it; a run resumed past its budget
@@ -482,6 +539,8 @@ void TrainingSession::run_workers(const std::function<void(int)>& worker) {
   if (done >= budget) {
     // No worker reached the final validation: do it, so best.ckpt and metrics.csv end here.
     if (last_validated_ < done) validate(done);
+    drain_validation();
+    if (!failure_.empty()) throw Error(failure_);
     return;
   }
   const fs::path last = fs::path(run_.out_dir) / "last.ckpt";

@@ -7,11 +7,15 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <mutex>
 
 #include "a3c/checkpoint.h"
 #include "a3c/learner_common.h"
@@ -318,6 +322,26 @@ class StillSnapshot : public TrainingSnapshot {
   }
 };
 
+// A StillSnapshot that logs each save as "<file name>:<update>" (validations save from the
+// session's validation thread).
+class LoggingSnapshot : public StillSnapshot {
+ public:
+  struct Log {
+    std::mutex mutex;
+    std::vector<std::string> saves;
+  };
+  explicit LoggingSnapshot(Log& log) : log_(log) {}
+  void save(const std::string& path, const TrainingProgress& p) const override {
+    StillSnapshot::save(path, p);
+    std::lock_guard<std::mutex> lock(log_.mutex);
+    log_.saves.push_back(fs::path(path).filename().string() + ":" +
+                         std::to_string(p.global_updates));
+  }
+
+ private:
+  Log& log_;
+};
+
 // Two workers' updates finishing out of order: update 2 (a validation point) finishes after
 // update 4 was validated. Its validation is dropped, so metrics.csv stays in update order,
 // last.ckpt never moves back and the final validation is not repeated.
@@ -327,22 +351,102 @@ TEST(TrainingSession, AnOvertakenValidationIsDropped) {
                                    {"validation.every=2", "validation.episodes=1"});
   run.out_dir = (dir / "run").string();
   fs::create_directories(run.out_dir);
-  std::vector<int64_t> last_ckpt_after;  // last.ckpt's update after each finish_update
-  TrainingSession session(run, [] { return std::make_unique<StillSnapshot>(); });
+  LoggingSnapshot::Log log;
+  TrainingSession session(run, [&] { return std::make_unique<LoggingSnapshot>(log); });
   session.run_workers([&](int) {
     std::vector<int64_t> u;
     for (int i = 0; i < 4; ++i) u.push_back(session.claim_update(1));
     ASSERT_EQ(u, (std::vector<int64_t>{1, 2, 3, 4}));
-    for (int64_t update : {u[0], u[3], u[1], u[2]}) {
-      session.finish_update(update, nullptr);
-      if (fs::exists(fs::path(run.out_dir) / "last.ckpt"))
-        last_ckpt_after.push_back(std::stoll(read_all(fs::path(run.out_dir) / "last.ckpt")));
-    }
+    for (int64_t update : {u[0], u[3], u[1], u[2]}) session.finish_update(update, nullptr);
   });
   const auto rows = metrics_without_time(run.out_dir);
   ASSERT_EQ(rows.size(), 2u);  // header + the validation at 4; the one at 2 was overtaken
   EXPECT_EQ(rows[1][0], "4");
-  EXPECT_EQ(last_ckpt_after, (std::vector<int64_t>{4, 4, 4}));
+  EXPECT_EQ(log.saves, (std::vector<std::string>{"best.ckpt:4", "last.ckpt:4"}));
+  fs::remove_all(dir);
+}
+
+// A validation runs on the session's validation thread while the worker that asked for it
+// trains on (update 3 is claimed while the validation at 2 plays); the next validation
+// waits for it, so every row is written, in update order, with the training counters of
+// its snapshot's moment.
+TEST(TrainingSession, WorkersTrainOnWhileASnapshotIsValidated) {
+  auto dir = temp_dir("async_validation");
+  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 6),
+                                   {"validation.every=2", "validation.episodes=1"});
+  run.out_dir = (dir / "run").string();
+  fs::create_directories(run.out_dir);
+  LoggingSnapshot::Log log;
+  std::mutex gate_mutex;
+  std::condition_variable gate;
+  bool validating = false, release = false;
+  // The snapshot's tracker blocks its first episode until the worker has gone on to the
+  // next update: a validation that held the worker up would never be released.
+  class GatedSnapshot : public LoggingSnapshot {
+   public:
+    GatedSnapshot(Log& log, std::function<void()> on_play)
+        : LoggingSnapshot(log), on_play_(std::move(on_play)) {}
+    std::unique_ptr<Policy> tracker_policy() const override {
+      struct Gated : Policy {
+        std::function<void()> on_play;
+        bool first = true;
+        int act(const PolicyInput&, Rng&) override {
+          if (std::exchange(first, false)) on_play();
+          return 0;
+        }
+      };
+      auto p = std::make_unique<Gated>();
+      p->on_play = on_play_;
+      return p;
+    }
+
+   private:
+    std::function<void()> on_play_;
+  };
+  bool released_during_validation = false;
+  TrainingSession session(run, [&] {
+    return std::make_unique<GatedSnapshot>(log, [&] {
+      std::unique_lock<std::mutex> lock(gate_mutex);
+      if (std::exchange(validating, true)) return;  // only the first validation waits
+      gate.notify_all();
+      // A validation that held its worker up times out here instead of hanging the test.
+      released_during_validation =
+          gate.wait_for(lock, std::chrono::seconds(20), [&] { return release; });
+    });
+  });
+  std::vector<int64_t> claimed_while_validating;
+  session.run_workers([&](int) {
+    for (int64_t u; (u = session.claim_update(1)) != 0;) {
+      EpisodeStats e;
+      e.tracker_return = double(u);
+      session.finish_update(u, &e);
+      if (u == 2) {
+        std::unique_lock<std::mutex> lock(gate_mutex);
+        gate.wait(lock, [&] { return validating; });
+        claimed_while_validating.push_back(session.claim_update(1));  // update 3
+        release = true;
+        gate.notify_all();
+        lock.unlock();
+        e.tracker_return = 3;
+        session.finish_update(3, &e);
+      }
+    }
+  });
+  EXPECT_TRUE(released_during_validation);
+  EXPECT_EQ(claimed_while_validating, (std::vector<int64_t>{3}));
+  const CsvTable t((fs::path(run.out_dir) / "metrics.csv").string());
+  ASSERT_EQ(t.size(), 4u);  // header + validations at 2, 4, 6
+  const size_t u = t.column("global_updates", ""), r = t.column("train_tracker_return", "");
+  EXPECT_EQ(t.field(1, u), "2");
+  EXPECT_EQ(t.field(2, u), "4");
+  EXPECT_EQ(t.field(3, u), "6");
+  // Row 2 counts the episodes of updates 1-2; row 4 those of 3-4 (3 finished during the
+  // validation at 2, so after its snapshot).
+  EXPECT_EQ(std::stod(t.field(1, r)), 1.5);
+  EXPECT_EQ(std::stod(t.field(2, r)), 3.5);
+  EXPECT_EQ(std::stod(t.field(3, r)), 5.5);
+  std::lock_guard<std::mutex> lock(log.mutex);
+  EXPECT_EQ(log.saves.back(), "last.ckpt:6");
   fs::remove_all(dir);
 }
 

@@ -151,6 +151,10 @@ class TrainingSession {
 
  private:
   void validate(int64_t update);
+  struct ValidationJob;
+  void record_validation(ValidationJob& job);  // on the validation thread
+  void wait_for_validation();  // until the validation in flight is recorded; rethrows its error
+  void drain_validation();     // the same, its error made the run's failure
   void keep_snapshot(int64_t update);
   void add_to_pool(int64_t update);
   void load_pool();
