@@ -10,6 +10,7 @@
 
 #include "a3c/checkpoint.h"
 #include "a3c/learner_test_util.h"
+#include "advat/build.h"
 #include "advat/config.h"
 #include "advat/csv.h"
 #include "advat/error.h"
@@ -92,6 +93,37 @@ TEST(A2cTraining, PpoWithOneEpochIsA2cAndMoreEpochsAreDeterministic) {
   const a3c::Checkpoint last = a3c::load_checkpoint((dir / "ppo3" / "last.ckpt").string());
   EXPECT_EQ(last.global_updates, 4);
   EXPECT_EQ(last.find("tracker")->adam_step, 4 * 3) << "one Adam step per epoch";
+  fs::remove_all(dir);
+}
+
+// FNV-1a over the bits of both roles' final weights (last.ckpt), tracker first.
+uint64_t weights_hash(const fs::path& run) {
+  uint64_t h = 14695981039346656037ull;
+  for (const char* role : {"tracker", "target"}) {
+    const a3c::FloatVec w = weights(run, role);
+    const auto* bytes = reinterpret_cast<const unsigned char*>(w.data());
+    for (size_t i = 0; i < w.size() * sizeof(float); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+  }
+  return h;
+}
+
+// ppo_minibatches: 1 is the ppo of the build before minibatches existed: these hashes of the
+// final weights were recorded by it (commit d88f765, x86-64-v4) from the same configs, with
+// and without an opponent pool.
+TEST(A2cTraining, PpoWithOneMinibatchIsThePpoOfTheBuildBeforeMinibatches) {
+  if (std::string(build_info().isa) != "x86-64-v4")
+    GTEST_SKIP() << "the recorded weights are of an x86-64-v4 build; this one is "
+                 << build_info().isa;
+  auto dir = temp_dir("ppo_m1");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 8);
+  const std::vector<std::string> ppo = {"learner.algorithm=ppo", "learner.ppo_epochs=3"};
+  std::vector<std::string> pooled = ppo;
+  pooled.push_back(pool_override(2, 2, 0.5));
+  train_into(cfg, dir / "ppo", false, ppo);
+  EXPECT_EQ(fmt::format("{:016x}", weights_hash(dir / "ppo")), "3d8ffb4fb9d2b274");
+  train_into(cfg, dir / "pool", false, pooled);
+  EXPECT_GT(metrics_column(dir / "pool", "pool_episodes").back(), 0);
+  EXPECT_EQ(fmt::format("{:016x}", weights_hash(dir / "pool")), "1ff3f50576997cd3");
   fs::remove_all(dir);
 }
 
