@@ -96,6 +96,10 @@ TEST(A2cTraining, PpoWithOneEpochIsA2cAndMoreEpochsAreDeterministic) {
   fs::remove_all(dir);
 }
 
+int64_t adam_steps(const fs::path& run, const char* role) {
+  return a3c::load_checkpoint((run / "last.ckpt").string()).find(role)->adam_step;
+}
+
 // FNV-1a over the bits of both roles' final weights (last.ckpt), tracker first.
 uint64_t weights_hash(const fs::path& run) {
   uint64_t h = 14695981039346656037ull;
@@ -121,9 +125,97 @@ TEST(A2cTraining, PpoWithOneMinibatchIsThePpoOfTheBuildBeforeMinibatches) {
   pooled.push_back(pool_override(2, 2, 0.5));
   train_into(cfg, dir / "ppo", false, ppo);
   EXPECT_EQ(fmt::format("{:016x}", weights_hash(dir / "ppo")), "3d8ffb4fb9d2b274");
+  std::vector<std::string> one = ppo;
+  one.push_back("learner.ppo_minibatches=1");
+  train_into(cfg, dir / "m1", false, one);
+  EXPECT_EQ(fmt::format("{:016x}", weights_hash(dir / "m1")), "3d8ffb4fb9d2b274");
   train_into(cfg, dir / "pool", false, pooled);
   EXPECT_GT(metrics_column(dir / "pool", "pool_episodes").back(), 0);
   EXPECT_EQ(fmt::format("{:016x}", weights_hash(dir / "pool")), "1ff3f50576997cd3");
+  fs::remove_all(dir);
+}
+
+TEST(A2cTraining, PpoMinibatchesAreDeterministicAndTakeOneAdamStepEach) {
+  auto dir = temp_dir("ppo_minibatches");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 4);
+  const std::vector<std::string> ppo = {"learner.algorithm=ppo", "learner.ppo_epochs=3"};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> o = ppo;
+    o.insert(o.end(), extra.begin(), extra.end());
+    return o;
+  };
+  // B = 8 on 2 threads: 4 episodes per shard, one of each shard per minibatch.
+  train_into(cfg, dir / "m4", false, with({"learner.ppo_minibatches=4"}));
+  train_into(cfg, dir / "m4b", false, with({"learner.ppo_minibatches=4"}));
+  train_into(cfg, dir / "m1", false, ppo);
+  EXPECT_EQ(metrics_without_time(dir / "m4"), metrics_without_time(dir / "m4b"));
+  for (const char* role : {"tracker", "target"}) {
+    EXPECT_EQ(weights(dir / "m4", role), weights(dir / "m4b", role)) << role;
+    EXPECT_NE(weights(dir / "m4", role), weights(dir / "m1", role)) << role;
+    EXPECT_EQ(adam_steps(dir / "m4", role), 4 * 4 * 3) << "M x epochs Adam steps per rollout";
+    EXPECT_EQ(adam_steps(dir / "m1", role), 4 * 3) << role;
+  }
+  train_into(cfg, dir / "w1", false, with({"learner.ppo_minibatches=2", "learner.workers=1"}));
+  train_into(cfg, dir / "w1b", false, with({"learner.ppo_minibatches=2", "learner.workers=1"}));
+  EXPECT_EQ(metrics_without_time(dir / "w1"), metrics_without_time(dir / "w1b"));
+  for (const char* role : {"tracker", "target"})
+    EXPECT_EQ(weights(dir / "w1", role), weights(dir / "w1b", role)) << role;
+  fs::remove_all(dir);
+}
+
+// A minibatch's gradient is that of its own episodes, scaled as the mean over them. With a
+// learning rate of 0 the weights stay the initial ones, so every epoch's gradients are
+// those of the rollout as acted, and with adam_beta1 = 0 the checkpoint's first moment m is
+// the last Adam step's gradient. B = 2 episodes, M = 2: the last step's gradient is that of
+// one episode, which one depends on the epochs' permutations (runs of 1, 2, ... epochs until
+// both have been last). The two must differ, and
+// their mean must be the gradient of both (M = 1, the same rollout: the permutations draw
+// from a stream of their own). Of the second rollout, so that the replays start from the
+// episodes' LSTM states at its start rather than from zero.
+TEST(A2cTraining, PpoMinibatchGradientIsItsEpisodesGradient) {
+  auto dir = temp_dir("ppo_split");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 2);
+  const std::vector<std::string> frozen = {"learner.algorithm=ppo", "learner.num_envs=2",
+                                           "learner.workers=1",     "tracker.lr=0",
+                                           "target.lr=0",           "learner.adam_beta1=0"};
+  auto first_moment = [](const fs::path& run, const char* role) {
+    return a3c::load_checkpoint((run / "last.ckpt").string()).find(role)->m;
+  };
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> o = frozen;
+    o.insert(o.end(), extra.begin(), extra.end());
+    return o;
+  };
+  train_into(cfg, dir / "whole", false, with({"learner.ppo_epochs=1"}));
+  const std::vector<const char*> roles = {"tracker", "target"};
+  std::vector<std::vector<a3c::FloatVec>> halves(roles.size());  // distinct last-step gradients
+  for (int epochs = 1; epochs <= 10 && halves[0].size() < 2; ++epochs) {
+    const fs::path run = dir / fmt::format("m2_{}", epochs);
+    train_into(cfg, run, false,
+               with({"learner.ppo_minibatches=2", fmt::format("learner.ppo_epochs={}", epochs)}));
+    for (size_t r = 0; r < roles.size(); ++r) {
+      EXPECT_EQ(weights(run, roles[r]), weights(dir / "whole", roles[r])) << "lr 0 moves nothing";
+      const a3c::FloatVec g = first_moment(run, roles[r]);
+      if (std::find(halves[r].begin(), halves[r].end(), g) == halves[r].end())
+        halves[r].push_back(g);
+    }
+  }
+  for (size_t r = 0; r < roles.size(); ++r) {
+    const char* role = roles[r];
+    ASSERT_EQ(halves[r].size(), 2u) << role << ": each step's gradient is one episode's";
+    const a3c::FloatVec whole = first_moment(dir / "whole", role);
+    const a3c::FloatVec &a = halves[r][0], &b = halves[r][1];
+    double diff = 0, norm = 0, apart = 0;
+    for (size_t i = 0; i < whole.size(); ++i) {
+      const double mean = 0.5 * (double(a[i]) + double(b[i]));
+      diff += (mean - whole[i]) * (mean - whole[i]);
+      norm += double(whole[i]) * whole[i];
+      apart += (double(a[i]) - whole[i]) * (double(a[i]) - whole[i]);
+    }
+    ASSERT_GT(norm, 0) << role;
+    EXPECT_LT(std::sqrt(diff), 1e-4 * std::sqrt(norm)) << role << ": the mean of the halves";
+    EXPECT_GT(std::sqrt(apart), 0.1 * std::sqrt(norm)) << role << ": a half is not the whole";
+  }
   fs::remove_all(dir);
 }
 
@@ -216,12 +308,22 @@ TEST(A2cTraining, BadSettingsAreOneLineErrors) {
     EXPECT_NE(std::string(e.what()).find("learner.num_envs=8"), std::string::npos) << e.what();
   }
   EXPECT_THROW(train_into(cfg, dir / "run", false, {"learner.num_envs=0"}), Error);
+  try {
+    train_into(cfg, dir / "run", false, {"learner.algorithm=ppo", "learner.ppo_minibatches=3"});
+    FAIL() << "3 minibatches of 4 episodes per worker";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("learner.ppo_minibatches=3 does not divide"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(train_into(cfg, dir / "run", false,
+                          {"learner.algorithm=ppo", "learner.ppo_minibatches=2",
+                           "learner.num_envs=7", "learner.workers=1"}),
+               Error);
+  EXPECT_THROW(train_into(cfg, dir / "run", false, {"learner.ppo_minibatches=2"}), Error)
+      << "minibatches without ppo";
   EXPECT_THROW(train_into(cfg, dir / "run", false, {"tracker.policy=oracle"}), Error);
   fs::remove_all(dir);
-}
-
-int64_t adam_steps(const fs::path& run, const char* role) {
-  return a3c::load_checkpoint((run / "last.ckpt").string()).find(role)->adam_step;
 }
 
 TEST(A2cOpponentPool, EpisodesMeetSnapshotsAndRunsRepeat) {
@@ -301,6 +403,46 @@ TEST(A2cOpponentPool, ASeatedSnapshotsRoleGetsNoGradient) {
   train_into(cfg, dir / "none", false, one);
   EXPECT_EQ(adam_steps(dir / "none", "tracker"), 200);
   EXPECT_EQ(adam_steps(dir / "none", "target"), 200);
+  fs::remove_all(dir);
+}
+
+// ppo minibatches with a pool: the same run twice, and the mask and the no-step rule per
+// minibatch. B = 2 episodes, one per minibatch, one step per rollout, latest_share 0: once
+// the pool has a snapshot (update 20) every episode seats it in one role, so each
+// minibatch's Adam step moves only the agent that played its episode (L = 0 for the other:
+// no step). Without a pool, or with a zero-gradient step for the seated role, both agents
+// would take 2 steps per update.
+TEST(A2cOpponentPool, PpoMinibatchesMaskTheirSeatedRole) {
+  auto dir = temp_dir("pool_minibatches");
+  const std::vector<std::string> ppo = {pool_override(2, 4, 0.5), "learner.algorithm=ppo",
+                                        "learner.ppo_epochs=2", "learner.ppo_minibatches=2"};
+  const std::string cfg16 = write_config(dir, "{policy: a3c}", 16);
+  train_into(cfg16, dir / "a", false, ppo);
+  train_into(cfg16, dir / "b", false, ppo);
+  EXPECT_EQ(metrics_without_time(dir / "a"), metrics_without_time(dir / "b"));
+  for (const char* role : {"tracker", "target"})
+    EXPECT_EQ(weights(dir / "a", role), weights(dir / "b", role)) << role;
+  EXPECT_GT(metrics_column(dir / "a", "pool_episodes").back(), 0);
+
+  const std::string cfg = write_config(dir, "{policy: a3c}", 200);
+  const std::vector<std::string> two = {"learner.num_envs=2",      "learner.workers=1",
+                                        "learner.rollout_steps=1", "validation.every=100",
+                                        "episode.max_steps=8",     "learner.algorithm=ppo",
+                                        "learner.ppo_epochs=1",    "learner.ppo_minibatches=2"};
+  std::vector<std::string> pooled = two;
+  pooled.push_back(pool_override(1, 20, 0));
+  train_into(cfg, dir / "pool", false, pooled);
+  const int64_t tracker = adam_steps(dir / "pool", "tracker"),
+                target = adam_steps(dir / "pool", "target");
+  EXPECT_LT(tracker, 2 * (200 - 20)) << "the tracker sat out its seated episodes";
+  EXPECT_LT(target, 2 * (200 - 20)) << "the target sat out its seated episodes";
+  // Both agents in both minibatches of the first 20 updates and of the rest of the
+  // episodes then running (at most 8 steps each), one agent per minibatch after.
+  EXPECT_GE(tracker + target, 2 * 2 * 20 + 2 * (200 - 20));
+  EXPECT_LE(tracker + target, 2 * 2 * 20 + 2 * (200 - 20) + 2 * 8);
+  train_into(cfg, dir / "none", false, two);
+  EXPECT_EQ(adam_steps(dir / "none", "tracker"), 2 * 200);
+  EXPECT_EQ(adam_steps(dir / "none", "target"), 2 * 200);
   fs::remove_all(dir);
 }
 

@@ -46,11 +46,12 @@ using a3c::Net;
 // the session validates on stream 2).
 // The opponent pool's draws take their episode seeds from a stream of their own, so that a
 // pool shifts no action draw (latest_share 1 gives the run without a pool).
-constexpr uint64_t kEpisodeStream = 11, kActionStream = 12, kPoolStream = 13;
+// ppo's minibatches are drawn from one more (so that M = 1 draws nothing and is ppo as before).
+constexpr uint64_t kEpisodeStream = 11, kActionStream = 12, kPoolStream = 13, kMinibatchStream = 14;
 static_assert(kValidationSeedStream != kEpisodeStream && kValidationSeedStream != kActionStream &&
-              kValidationSeedStream != kPoolStream);
+              kValidationSeedStream != kPoolStream && kValidationSeedStream != kMinibatchStream);
 static_assert(a3c::kInitStream != kEpisodeStream && a3c::kInitStream != kActionStream &&
-              a3c::kInitStream != kPoolStream);
+              a3c::kInitStream != kPoolStream && a3c::kInitStream != kMinibatchStream);
 
 // The registered policy the vector env holds in the learning roles; it is never asked (the
 // learner's networks choose those actions).
@@ -60,6 +61,7 @@ struct LearnerConfig {
   int rollout_steps = 20, num_envs = 64;
   bool ppo = false;  // learner.algorithm: ppo
   int ppo_epochs = 1;
+  int ppo_minibatches = 1;  // M: Adam steps per epoch, each on 1/M of every shard's episodes
   double ppo_clip = 0.2;
   a3c::nn::A3cLossConfig loss;
   a3c::AdamConfig adam;
@@ -71,6 +73,7 @@ struct LearnerConfig {
     c.num_envs = int(p.get_int("num_envs"));
     c.ppo = p.get_string("algorithm") == "ppo";
     c.ppo_epochs = c.ppo ? int(p.get_int("ppo_epochs")) : 1;
+    c.ppo_minibatches = int(p.get_int("ppo_minibatches"));
     c.ppo_clip = p.get_double("ppo_clip");
     a3c::read_loss_and_adam(p, c.loss, c.adam);
     c.grad_clip = p.get_double("grad_clip");
@@ -84,6 +87,9 @@ ParamSpecs learner_params() {
                         "a2c: one Adam step per rollout; ppo: ppo_epochs steps on the clipped "
                         "surrogate of the same rollout"),
       ParamSpec::Int("ppo_epochs", 4, 1, 100, "ppo: Adam steps (epochs) per rollout"),
+      ParamSpec::Int("ppo_minibatches", 1, 1, 65536,
+                     "ppo: M, Adam steps per epoch, each on whole episode sequences of 1/M of "
+                     "every worker's episodes (M must divide them)"),
       ParamSpec::Double("ppo_clip", 0.2, 0, 10, "ppo: the ratio's clip range epsilon"),
       ParamSpec::Int("num_envs", 64, 1, 65536,
                      "B: episodes played side by side, one matrix product per layer over them"),
@@ -156,17 +162,23 @@ struct ShardAgent {
   std::vector<float> seg_logits, seg_values, seg_rewards, seg_trp, seg_trp_target;
   std::vector<float> seg_d_logits, seg_d_values, seg_d_trp;
   std::vector<int> seg_actions;
-  a3c::nn::A3cLossTerms terms;  // summed over this rollout's segments
+  a3c::nn::A3cLossTerms terms;        // of the coming Adam step's columns
+  a3c::nn::A3cLossTerms acted_terms;  // of the whole rollout as acted (the statistics)
   // ppo: the state before the rollout (each epoch replays it from there), the action's
   // log-probability when it was drawn, GAE advantages and n-step returns (T x n).
   a3c::nn::BatchState<float> state0, replay_state;
   std::vector<float> old_logp;
   std::vector<double> advantages, returns;
+  // ppo with M > 1 minibatches: the replay of one minibatch (T x n/M) from its episodes'
+  // states before the rollout.
+  a3c::nn::Rollout<float> minibatch;
+  a3c::nn::BatchState<float> minibatch_state;
   // With an opponent pool: per column (T x n) whether this agent acted there (0: a snapshot
   // did, and the column gives no gradient), and how many did this rollout.
   PoolSeat seat;
   std::vector<uint8_t> learns;
-  int64_t learned_columns = 0;
+  int64_t learned_columns = 0;  // of the rollout
+  int64_t step_columns = 0;     // of the coming Adam step's minibatch (M > 1)
 };
 
 // An episode that ended during a rollout: its statistics, and whether it met a snapshot.
@@ -186,8 +198,16 @@ struct Shard {
   std::vector<int32_t> tracker_acted;  // n: the tracker's action at the latest step
   // ppo: each step's inputs, to replay the rollout (observations T x n x size per role).
   PerRole<std::vector<float>> saved_obs;
-  std::vector<int32_t> saved_tracker_action;          // T x n
-  std::vector<uint8_t> saved_starts;                  // T x n
+  std::vector<int32_t> saved_tracker_action;  // T x n
+  std::vector<uint8_t> saved_starts;          // T x n
+  // ppo with M > 1 minibatches: this epoch's permutation of the episodes (minibatch m is
+  // its entries [m n/M, (m+1) n/M)), drawn from the stream kMinibatchStream; the coming
+  // minibatch's episodes (ascending), its columns in the rollout (T x n/M) and its inputs.
+  Rng minibatch_rng;
+  std::vector<int> order, minibatch_envs, minibatch_columns;
+  PerRole<std::vector<float>> minibatch_obs;
+  std::vector<int32_t> minibatch_tracker_action;
+  std::vector<uint8_t> minibatch_starts;
   std::vector<double> tracker_return, target_return;  // of the running episodes
   std::vector<FinishedEpisode> finished;              // during this rollout
   // With an opponent pool: whether env j's running episode met a snapshot; the seeds of the
@@ -216,12 +236,19 @@ class A2cLearner : public Learner {
   void segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const;
   // ppo: the rollout's advantages and returns (a3c's GAE and n-step returns per segment).
   void segment_targets(ShardAgent& sa, int n, int j, int t0, int t1, float bootstrap) const;
-  void ppo_loss(ShardAgent& sa, int n) const;
+  // ppo's loss of `count` columns of ro, column i being the rollout's column columns[i]
+  // (null: i); returns how many of them this agent played (a snapshot played the others).
+  int64_t ppo_loss(ShardAgent& sa, a3c::nn::Rollout<float>& ro, const int* columns, size_t count,
+                   float scale) const;
   void replay(Shard& s) const;
+  // ppo with M > 1: this epoch's split of the shard's episodes; minibatch m's replay from
+  // the rollout's start and its gradient into each agent's grads.
+  void draw_minibatches(Shard& s) const;
+  void minibatch_gradients(Shard& s, int m) const;
   // Thread 0, between the shards' passes: the summed gradient's Adam step and, around
-  // them, the session's bookkeeping (claim at epoch 0, finish at the last). Returns false
-  // when training ends.
-  bool update(TrainingSession& session, int epoch);
+  // them, the session's bookkeeping (claim at the first step, finish at the last). Returns
+  // false when training ends.
+  bool update(TrainingSession& session, int epoch, int minibatch);
   void worker(TrainingSession& session, int w);
   std::unique_ptr<TrainingSnapshot> snapshot() const;
 
@@ -248,6 +275,18 @@ TrainingProgress A2cLearner::setup(const TrainRun& run) {
         "{}: learner.workers={} exceeds learner.num_envs={}: each worker steps a share of "
         "the episodes",
         run.config_path, run.workers, cfg_.num_envs));
+  if (cfg_.ppo_minibatches > 1) {
+    const int B = cfg_.num_envs, W = run.workers, M = cfg_.ppo_minibatches;
+    if (!cfg_.ppo)
+      throw Error(fmt::format("{}: learner.ppo_minibatches={} needs learner.algorithm=ppo",
+                              run.config_path, M));
+    if (B % W != 0 || (B / W) % M != 0)
+      throw Error(fmt::format(
+          "{}: learner.ppo_minibatches={} does not divide the episodes of each worker "
+          "(learner.num_envs={} over learner.workers={}): a minibatch takes the same number of "
+          "whole episodes from every worker",
+          run.config_path, M, B, W));
+  }
   agents_ = a3c::make_learning_agents(run, cfg_.adam);
   tracker_ = a3c::find_agent(agents_, Role::kTracker);
   if (agents_.size() == 1) only_learner_ = agents_[0]->setup.role;
@@ -263,6 +302,7 @@ Shard A2cLearner::make_shard(int w, int count) const {
   s.env->reset(derive_seed(run_->seed, kEpisodeStream, uint64_t(w), round));
   s.rng.reseed(derive_seed(run_->seed, kActionStream, uint64_t(w), round));
   const size_t n = size_t(count), cols = n * cfg_.rollout_steps;
+  const int M = cfg_.ppo_minibatches, per_minibatch = count / M;
   for (const auto& a : agents_) {
     ShardAgent sa;
     sa.agent = a.get();
@@ -287,6 +327,10 @@ Shard A2cLearner::make_shard(int w, int count) const {
       sa.old_logp.assign(cols, 0.f);
       sa.advantages.assign(cols, 0.0);
       sa.returns.assign(cols, 0.0);
+      if (M > 1) {
+        sa.minibatch = a->net->make_rollout(cfg_.rollout_steps, per_minibatch);
+        sa.minibatch_state = a->net->make_batch_state(per_minibatch);
+      }
     }
     if (pool_) {
       PoolSeat& seat = sa.seat;
@@ -314,6 +358,19 @@ Shard A2cLearner::make_shard(int w, int count) const {
       s.saved_obs[r].assign(cols * run_->train.world_spec.observation[r].size(), 0.f);
     s.saved_tracker_action.assign(cols, 0);
     s.saved_starts.assign(cols, 0);
+    if (M > 1) {
+      const size_t minibatch_cols = size_t(per_minibatch) * cfg_.rollout_steps;
+      s.minibatch_rng.reseed(derive_seed(run_->seed, kMinibatchStream, uint64_t(w), round));
+      s.order.resize(n);
+      for (size_t j = 0; j < n; ++j) s.order[j] = int(j);
+      s.minibatch_envs.assign(size_t(per_minibatch), 0);
+      s.minibatch_columns.assign(minibatch_cols, 0);
+      for (Role r : kRoles)
+        s.minibatch_obs[r].assign(minibatch_cols * run_->train.world_spec.observation[r].size(),
+                                  0.f);
+      s.minibatch_tracker_action.assign(minibatch_cols, 0);
+      s.minibatch_starts.assign(minibatch_cols, 0);
+    }
   }
   s.tracker_return.assign(n, 0.0);
   s.target_return.assign(n, 0.0);
@@ -528,16 +585,19 @@ void A2cLearner::segment_loss(ShardAgent& sa, int n, int j, int t0, int t1, floa
 }
 
 // The shard's loss (segment by segment) and its gradient into each agent's grads. ppo:
-// epoch 0 also fixes the advantages and returns for the later epochs.
+// epoch 0 also fixes the advantages and returns for the later epochs; with minibatches it
+// computes only those and the statistics (each minibatch differentiates its own replay).
 void A2cLearner::gradients(Shard& s, int epoch) const {
   const int n = s.n(), T = cfg_.rollout_steps;
+  const size_t cols = size_t(T) * n;
+  const float scale = 1.0f / float(cfg_.num_envs);
   VectorEnv& env = *s.env;
   for (ShardAgent& sa : s.agents) {
     const Net& net = *sa.agent->net;
     const float* params = sa.agent->shared->params.data();
     sa.terms = {};
     if (epoch > 0) {
-      ppo_loss(sa, n);
+      ppo_loss(sa, sa.rollout, nullptr, cols, scale);
       std::fill(sa.grads.begin(), sa.grads.end(), 0.f);
       net.backward(params, sa.rollout, sa.rollout.d_logits(), sa.rollout.d_values(),
                    net.has_trp() ? sa.rollout.d_trp() : nullptr, sa.grads.data());
@@ -568,7 +628,9 @@ void A2cLearner::gradients(Shard& s, int epoch) const {
         t0 = t + 1;
       }
     }
-    if (cfg_.ppo) ppo_loss(sa, n);
+    if (cfg_.ppo) ppo_loss(sa, sa.rollout, nullptr, cols, scale);
+    sa.acted_terms = sa.terms;
+    if (cfg_.ppo_minibatches > 1) continue;
     std::fill(sa.grads.begin(), sa.grads.end(), 0.f);
     net.backward(params, sa.rollout, sa.rollout.d_logits(), sa.rollout.d_values(),
                  net.has_trp() ? sa.rollout.d_trp() : nullptr, sa.grads.data());
@@ -597,26 +659,28 @@ void A2cLearner::segment_targets(ShardAgent& sa, int n, int j, int t0, int t1,
   }
 }
 
-// PPO's clipped surrogate, critic and TRP losses of every column of the rollout as it
-// stands (epoch 0: as acted, ratio 1: a3c's policy gradient), output gradients scaled by
-// 1/B; none for the columns a pool snapshot played in this agent's seat.
-void A2cLearner::ppo_loss(ShardAgent& sa, int n) const {
+// PPO's clipped surrogate, critic and TRP losses of the columns of ro as it stands (epoch 0
+// of the whole rollout: as acted, ratio 1: a3c's policy gradient), output gradients scaled
+// by `scale`; none for the columns a pool snapshot played in this agent's seat.
+int64_t A2cLearner::ppo_loss(ShardAgent& sa, a3c::nn::Rollout<float>& ro, const int* columns,
+                             size_t count, float scale) const {
   const Net& net = *sa.agent->net;
-  auto& ro = sa.rollout;
   const int A = net.num_actions();
-  const size_t cols = size_t(cfg_.rollout_steps) * n;
   const double ew = sa.agent->setup.entropy, vw = cfg_.loss.value_weight, eps = cfg_.ppo_clip;
   const double tw = sa.agent->setup.trp_weight;
-  const float scale = 1.0f / float(cfg_.num_envs);
   float logp[a3c::nn::kMaxActions], dent[a3c::nn::kMaxActions];
-  for (size_t k = 0; k < cols; ++k) {
+  int64_t played = 0;
+  for (size_t i = 0; i < count; ++i) {
+    // i: the column in ro; k: the rollout's (actions, targets, who played it).
+    const size_t k = columns ? size_t(columns[i]) : i;
     if (!sa.learns.empty() && !sa.learns[k]) {
-      std::fill_n(ro.d_logits() + k * A, A, 0.f);
-      ro.d_values()[k] = 0;
-      if (net.has_trp()) ro.d_trp()[k] = 0;
+      std::fill_n(ro.d_logits() + i * A, A, 0.f);
+      ro.d_values()[i] = 0;
+      if (net.has_trp()) ro.d_trp()[i] = 0;
       continue;
     }
-    const float* z = ro.logits() + k * A;
+    ++played;
+    const float* z = ro.logits() + i * A;
     const int a = sa.actions[k];
     a3c::nn::log_softmax(z, A, logp);
     const double h = a3c::nn::softmax_entropy(z, A, dent);
@@ -628,20 +692,21 @@ void A2cLearner::ppo_loss(ShardAgent& sa, int n) const {
     const double coef = open ? adv * ratio : 0.0;
     sa.terms.policy_loss -= std::min(ratio * adv, clipped * adv) + ew * h;
     sa.terms.entropy += h;
-    for (int i = 0; i < A; ++i) {
-      const double p = std::exp(double(logp[i]));
-      ro.d_logits()[k * A + i] = scale * float(coef * (p - (i == a ? 1.0 : 0.0)) - ew * dent[i]);
+    for (int j = 0; j < A; ++j) {
+      const double p = std::exp(double(logp[j]));
+      ro.d_logits()[i * A + j] = scale * float(coef * (p - (j == a ? 1.0 : 0.0)) - ew * dent[j]);
     }
-    const double critic = sa.returns[k] - double(ro.values()[k]);
+    const double critic = sa.returns[k] - double(ro.values()[i]);
     sa.terms.value_loss += 0.5 * critic * critic;
-    ro.d_values()[k] = scale * float(vw * -critic);
+    ro.d_values()[i] = scale * float(vw * -critic);
     if (net.has_trp()) {
-      const double diff = double(ro.trp()[k]) - double(sa.trp_targets[k]);
+      const double diff = double(ro.trp()[i]) - double(sa.trp_targets[k]);
       sa.terms.trp_loss += std::abs(diff);
-      ro.d_trp()[k] = scale * float(tw * (diff > 0 ? 1.0 : diff < 0 ? -1.0 : 0.0));
+      ro.d_trp()[i] = scale * float(tw * (diff > 0 ? 1.0 : diff < 0 ? -1.0 : 0.0));
     }
   }
   sa.terms.total = sa.terms.policy_loss + vw * sa.terms.value_loss + tw * sa.terms.trp_loss;
+  return played;
 }
 
 // ppo: the rollout's forward again with the updated weights, from the state before it and
@@ -671,15 +736,76 @@ void A2cLearner::replay(Shard& s) const {
   }
 }
 
-bool A2cLearner::update(TrainingSession& session, int epoch) {
-  const int B = cfg_.num_envs, T = cfg_.rollout_steps;
+// A permutation of the shard's episodes, continuing the stream (Fisher-Yates).
+void A2cLearner::draw_minibatches(Shard& s) const {
+  for (int i = s.n() - 1; i > 0; --i)
+    std::swap(s.order[size_t(i)], s.order[s.minibatch_rng.uniform_int(uint64_t(i) + 1)]);
+}
+
+// Minibatch m of the shard: its n/M episodes' whole T-step sequences replayed through the
+// current weights from their states before the rollout (as replay() does for all), PPO's
+// loss on them scaled by M/B (the mean over the minibatch's B/M episodes, so that a step's
+// size does not shrink with M), and its gradient.
+void A2cLearner::minibatch_gradients(Shard& s, int m) const {
+  const int n = s.n(), T = cfg_.rollout_steps, k = n / cfg_.ppo_minibatches;
+  const PerRole<Shape>& shapes = run_->train.world_spec.observation;
+  std::copy_n(s.order.begin() + ptrdiff_t(m) * k, k, s.minibatch_envs.begin());
+  std::sort(s.minibatch_envs.begin(), s.minibatch_envs.end());
+  for (int t = 0; t < T; ++t)
+    for (int i = 0; i < k; ++i) {
+      const size_t from = size_t(t) * n + size_t(s.minibatch_envs[i]), to = size_t(t) * k + i;
+      s.minibatch_columns[to] = int(from);
+      for (Role r : kRoles) {
+        const size_t size = shapes[r].size();
+        std::copy_n(s.saved_obs[r].begin() + ptrdiff_t(from * size), size,
+                    s.minibatch_obs[r].begin() + ptrdiff_t(to * size));
+      }
+      s.minibatch_tracker_action[to] = s.saved_tracker_action[from];
+      s.minibatch_starts[to] = s.saved_starts[from];
+    }
+  const float scale = 1.0f / float(cfg_.num_envs / cfg_.ppo_minibatches);
+  for (ShardAgent& sa : s.agents) {
+    const Net& net = *sa.agent->net;
+    const Role role = sa.agent->setup.role;
+    const float* params = sa.agent->shared->params.data();
+    auto& ro = sa.minibatch;
+    ro.clear();
+    if (net.has_lstm())
+      for (int i = 0; i < k; ++i) {
+        sa.minibatch_state.h.col(i) = sa.state0.h.col(s.minibatch_envs[i]);
+        sa.minibatch_state.c.col(i) = sa.state0.c.col(s.minibatch_envs[i]);
+      }
+    for (int t = 0; t < T; ++t) {
+      const size_t col = size_t(t) * k;
+      a3c::nn::BatchInput<float> in{s.minibatch_obs[role].data() + col * shapes[role].size(),
+                                    nullptr, nullptr, s.minibatch_starts.data() + col};
+      if (net.tracker_aware()) {
+        in.tracker_observation =
+            s.minibatch_obs[Role::kTracker].data() + col * shapes[Role::kTracker].size();
+        in.tracker_action = s.minibatch_tracker_action.data() + col;
+      }
+      net.step_batch(params, in, sa.minibatch_state, ro);
+    }
+    sa.terms = {};
+    sa.step_columns = ppo_loss(sa, ro, s.minibatch_columns.data(), size_t(T) * k, scale);
+    std::fill(sa.grads.begin(), sa.grads.end(), 0.f);
+    net.backward(params, ro, ro.d_logits(), ro.d_values(), net.has_trp() ? ro.d_trp() : nullptr,
+                 sa.grads.data());
+  }
+}
+
+bool A2cLearner::update(TrainingSession& session, int epoch, int minibatch) {
+  const int B = cfg_.num_envs, T = cfg_.rollout_steps, M = cfg_.ppo_minibatches;
+  const bool first = epoch == 0 && minibatch == 0;
   if (failed_) return false;
-  if (epoch == 0) {
+  if (first) {
     if (session.stopping()) return false;
     update_ = session.claim_update(B * T);
     if (update_ == 0) return false;
   }
   const int64_t update = update_;
+  // The columns one Adam step learns from without a pool: the rollout's, or a minibatch's.
+  const int64_t step_columns = int64_t(B / M) * T;
   for (size_t a = 0; a < agents_.size(); ++a) {
     LearningAgent& agent = *agents_[a];
     // Shard 0's buffer takes the sum, in shard order.
@@ -695,21 +821,34 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
       terms.value_loss += sa.terms.value_loss;
       terms.trp_loss += sa.terms.trp_loss;
     }
-    // With a pool, the gradient is the mean over the steps this agent played (T / the
-    // columns it learned from, in place of 1/B), so its scale does not depend on how many
-    // episodes met a snapshot; with none at all it takes no Adam step (as in a3c).
-    double learned = double(B) * T;
+    const Role role = agent.setup.role;
+    if (first) {
+      // The statistics of the rollout as acted (ppo: ratio 1), per step this agent played.
+      a3c::nn::A3cLossTerms acted = shards_[0].agents[a].acted_terms;
+      int64_t played = int64_t(B) * T;
+      if (pool_) played = shards_[0].agents[a].learned_columns;
+      for (size_t w = 1; w < shards_.size(); ++w) {
+        const ShardAgent& sa = shards_[w].agents[a];
+        acted.entropy += sa.acted_terms.entropy;
+        acted.value_loss += sa.acted_terms.value_loss;
+        acted.trp_loss += sa.acted_terms.trp_loss;
+        if (pool_) played += sa.learned_columns;
+      }
+      if (played > 0)
+        a3c::add_loss_statistics(session, role, agent.net->has_trp(), acted, double(played));
+    }
+    // With a pool, the gradient is the mean over the steps this agent played in the step's
+    // columns (step_columns / the columns it learned from, times the 1/B or M/B of the
+    // shards), so its scale does not depend on how many episodes met a snapshot; with none
+    // at all it takes no Adam step (as in a3c).
     if (pool_) {
       int64_t columns = 0;
-      for (const Shard& s : shards_) columns += s.agents[a].learned_columns;
+      for (const Shard& s : shards_)
+        columns += M > 1 ? s.agents[a].step_columns : s.agents[a].learned_columns;
       if (columns == 0) continue;
-      if (columns < int64_t(B) * T) {
-        learned = double(columns);
-        sum *= float(double(B) * T / learned);
-      }
+      if (columns < step_columns) sum *= float(double(step_columns) / double(columns));
     }
     const double norm2 = double(sum.cast<double>().squaredNorm());
-    const Role role = agent.setup.role;
     if (!std::isfinite(terms.total) || !std::isfinite(norm2)) {
       session.fail(fmt::format(
           "the {}'s {} became {} at global update {}; stopped. The last good checkpoint is "
@@ -719,11 +858,9 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
       return false;
     }
     agent.shared->adam_update(g.data(), agent.adam, a3c::clip_scale(cfg_.grad_clip, norm2));
-    if (epoch > 0) continue;  // the statistics of the rollout as acted
-    a3c::add_loss_statistics(session, role, agent.net->has_trp(), terms, learned);
   }
   // The epochs of an update run whole, whatever stop is requested meanwhile.
-  if (epoch + 1 < cfg_.ppo_epochs) return true;
+  if (epoch + 1 < cfg_.ppo_epochs || minibatch + 1 < M) return true;
   for (const Shard& s : shards_)
     for (const FinishedEpisode& f : s.finished) session.count_episode(f.stats, f.met_pool);
   session.finish_update(update, nullptr);
@@ -733,14 +870,26 @@ bool A2cLearner::update(TrainingSession& session, int epoch) {
 void A2cLearner::worker(TrainingSession& session, int w) {
   try {
     for (;;) {
-      rollout(shards_[w], session);
+      Shard& s = shards_[w];
+      const int M = cfg_.ppo_minibatches;
+      rollout(s, session);
       for (int epoch = 0; epoch < cfg_.ppo_epochs; ++epoch) {
-        if (epoch > 0) replay(shards_[w]);
-        gradients(shards_[w], epoch);
-        sync_->arrive_and_wait();
-        if (w == 0) go_on_ = update(session, epoch);
-        sync_->arrive_and_wait();
-        if (!go_on_) return;
+        if (M > 1) {
+          if (epoch == 0) gradients(s, 0);  // the targets and the statistics
+          draw_minibatches(s);
+        }
+        for (int m = 0; m < M; ++m) {
+          if (M > 1) {
+            minibatch_gradients(s, m);
+          } else {
+            if (epoch > 0) replay(s);
+            gradients(s, epoch);
+          }
+          sync_->arrive_and_wait();
+          if (w == 0) go_on_ = update(session, epoch, m);
+          sync_->arrive_and_wait();
+          if (!go_on_) return;
+        }
       }
     }
   } catch (...) {
@@ -785,8 +934,9 @@ void A2cLearner::train(const TrainRun& run) {
   TrainingSession session(
       run, [this] { return snapshot(); }, validated_role(run));
   session.resume_from(progress);
-  session.use_opponent_pool([this](const std::string& path) { return load_pool_entry(path); },
-                            {tracker_ != nullptr, a3c::find_agent(agents_, Role::kTarget) != nullptr});
+  session.use_opponent_pool(
+      [this](const std::string& path) { return load_pool_entry(path); },
+      {tracker_ != nullptr, a3c::find_agent(agents_, Role::kTarget) != nullptr});
   session.run_workers([this, &session](int w) { worker(session, w); });
 }
 
