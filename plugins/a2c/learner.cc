@@ -1,7 +1,8 @@
 // The A2C learner: synchronous advantage actor-critic next to A3C. B episodes (the core's
 // VectorEnv) play T-step rollouts through the batched networks (one matrix product per
 // layer over the episodes); the loss is A3C's (GAE, entropy bonus, critic, TRP) per
-// episode segment, averaged over the B episodes; one Adam step per rollout. W threads
+// episode segment, averaged over the B episodes; one Adam step per rollout (ppo:
+// `ppo_epochs` x `ppo_minibatches`, each minibatch whole episodes of every shard). W threads
 // (`learner.workers`) each step a fixed shard of the episodes and compute its gradient;
 // thread 0 sums the shards' gradients in shard order and takes the Adam step while the
 // others wait, so a run is bit-identical for the same seed, B and W (no Hogwild). It trains
