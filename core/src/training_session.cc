@@ -179,14 +179,10 @@ PoolOpponent TrainingSession::draw_opponent(uint64_t episode_seed) {
   PoolOpponent out;
   if (!load_) return out;
   Rng rng(derive_seed(episode_seed, kPoolDrawStream));
-  std::shared_ptr<const TrainingSnapshot> snap;
-  {
-    std::lock_guard<std::mutex> lock(pool_mutex_);
-    if (pool_.empty() || rng.uniform01() < run_.opponent_pool.latest_share) return out;
-    out.role = rng.bernoulli(0.5) ? Role::kTracker : Role::kTarget;
-    snap = pool_[rng.uniform_int(uint64_t(pool_.size()))].second;
-  }
-  out.policy = snap->opponent_policy(out.role);
+  std::lock_guard<std::mutex> lock(pool_mutex_);
+  if (pool_.empty() || rng.uniform01() < run_.opponent_pool.latest_share) return out;
+  out.role = rng.bernoulli(0.5) ? Role::kTracker : Role::kTarget;
+  out.snapshot = pool_[rng.uniform_int(uint64_t(pool_.size()))].second;
   return out;
 }
 

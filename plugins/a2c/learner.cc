@@ -104,19 +104,10 @@ ParamSpecs learner_params() {
   return p;
 }
 
-// A pool snapshot's weights of one role, as TrainingSession::draw_opponent hands them out:
-// the learner plays them in its batched networks (ShardAgent::seat), never through act().
-class PoolWeights : public Policy {
- public:
-  explicit PoolWeights(std::shared_ptr<const FloatVec> w) : weights(std::move(w)) {}
-  int act(const PolicyInput&, Rng&) override {
-    throw Error("an a2c pool snapshot plays only in the a2c learner's batched networks");
-  }
-  const std::shared_ptr<const FloatVec> weights;
-};
-
-// An opponent-pool entry read back: the snapshot (saved and validated as any) and its
-// weights by role, shared with the episodes that meet it (no copy per episode).
+// An opponent-pool entry read back (load_pool_entry): the snapshot (saved and validated as
+// any) and its weights by role, which TrainingSession::draw_opponent hands back as the
+// snapshot itself and the learner's batched networks play (ShardAgent::seat), shared with
+// the episodes that meet it (no copy per episode).
 class PoolEntry : public TrainingSnapshot {
  public:
   PoolEntry(std::unique_ptr<TrainingSnapshot> snapshot,
@@ -128,8 +119,9 @@ class PoolEntry : public TrainingSnapshot {
     snapshot_->save(path, p);
   }
   std::unique_ptr<Policy> opponent_policy(Role r) const override {
-    return std::make_unique<PoolWeights>(weights_[r]);
+    return snapshot_->opponent_policy(r);
   }
+  const std::shared_ptr<const FloatVec>& weights(Role r) const { return weights_[r]; }
 
  private:
   std::unique_ptr<TrainingSnapshot> snapshot_;
@@ -385,10 +377,11 @@ Shard A2cLearner::make_shard(int w, int count) const {
 void A2cLearner::draw_seats(Shard& s, TrainingSession& session, int j) const {
   PoolOpponent o = session.draw_opponent(derive_seed(s.pool_seed, s.pool_draws++));
   std::shared_ptr<const FloatVec> weights;
-  if (o.policy) {
-    const auto* pw = dynamic_cast<const PoolWeights*>(o.policy.get());
-    if (!pw) throw Error("a2c: an opponent-pool entry that is not the a2c learner's");
-    weights = pw->weights;
+  if (o.snapshot) {
+    // The session's pool holds what load_pool_entry made.
+    const auto* entry = dynamic_cast<const PoolEntry*>(o.snapshot.get());
+    if (!entry) throw Error("a2c: an opponent-pool entry that is not the a2c learner's");
+    weights = entry->weights(o.role);
   }
   s.met_pool[j] = weights != nullptr;
   for (ShardAgent& sa : s.agents) {

@@ -194,9 +194,10 @@ void A3cLearner::worker_loop(TrainingSession& session, int w) {
     const uint64_t seed =
         derive_seed(run_->seed, kWorkerStream, uint64_t(w) * 1000003 + resume_round, episode++);
     if (run_->opponent_pool.on()) {
-      PoolOpponent o = session.draw_opponent(seed);
-      met_pool = o.policy != nullptr;
-      for (Role r : kRoles) seats[r]->seat(r == o.role ? std::move(o.policy) : nullptr);
+      const PoolOpponent o = session.draw_opponent(seed);
+      met_pool = o.snapshot != nullptr;
+      std::unique_ptr<Policy> frozen = o.snapshot ? o.snapshot->opponent_policy(o.role) : nullptr;
+      for (Role r : kRoles) seats[r]->seat(r == o.role ? std::move(frozen) : nullptr);
     }
     match->reset(seed);
   };

@@ -70,11 +70,13 @@ class SeatPolicy : public Policy {
   std::unique_ptr<Policy> live_, frozen_;
 };
 
-// One frozen opponent for one episode: which role it plays, and as what (null: none, both
-// learning agents play live).
+// One frozen opponent for one episode: which role it plays, and the pool snapshot that
+// plays it (null: none, both learning agents play live). The snapshot is one the learner's
+// own LoadFn made (use_opponent_pool), so a learner takes from it what it needs: a Policy
+// (`snapshot->opponent_policy(role)`), or, cast to the learner's own type, its weights.
 struct PoolOpponent {
   Role role = Role::kTarget;
-  std::unique_ptr<Policy> policy;
+  std::shared_ptr<const TrainingSnapshot> snapshot;
 };
 
 // RUN/snapshots/uNNNNNNNNNN.ckpt: the checkpoint of global update `update`, zero-padded to
@@ -128,7 +130,7 @@ class TrainingSession {
   // pool, a share 1 - latest_share of episodes (drawn from the episode seed's stream
   // kPoolDrawStream) gives one learning role, drawn evenly, a snapshot drawn evenly from the
   // pool in the place of its live weights; every other episode, and always without a pool,
-  // the result has no policy.
+  // the result has no snapshot.
   PoolOpponent draw_opponent(uint64_t episode_seed);
   // A learner statistic of this update (a metrics_columns() name), averaged into the next
   // metrics row; columns nobody fills are nan.
