@@ -16,6 +16,7 @@
 #include "advat/lab/exploit.h"
 #include "advat/lab/psro.h"
 #include "advat/lab/tune_search.h"
+#include "advat/learner.h"
 
 namespace advat::lab {
 namespace {
@@ -178,6 +179,31 @@ TEST_F(ConfigCheck, ATuneTrainingKeyNoRunAcceptsIsRefused) {
         options<TuneSearchOptions>("configs/tune_pzr_2d.yaml", {"validation.epsiodes=5"}), log);
   });
   EXPECT_EQ(e.rfind("command line 'validation.epsiodes=5': no run accepts it", 0), 0u) << e;
+}
+
+// Issue 26 item 4: the shipped configs train every best response at the paper's budget,
+// 150K global updates, unless --budget says otherwise: the budget each training resolves
+// to, as psro and exploit would start it (no --budget: pool.budget 0).
+TEST_F(ConfigCheck, TheShippedBestResponsesTrainAtThePapersBudget) {
+  std::ostringstream log;
+  const PerRole<Trial> psro =
+      psro_first_best_response_trials(options<PsroOptions>("configs/psro_2d.yaml"), log);
+  for (Role r : kRoles) {
+    EXPECT_EQ(load_train_config(psro[r].config, psro[r].overrides).global_updates, 150000)
+        << "psro_2d's " << role_name(r) << " best response (" << psro[r].config << ")";
+  }
+  // The tiny tracker stands in for the paper_2d run's trackers (as above); the best
+  // responses' training config and overrides are the shipped ones.
+  const std::vector<Trial> exploit = exploit_best_response_trials(
+      options<ExploitOptions>(
+          "configs/exploit_paper_2d.yaml",
+          {"trackers=[{label: Tiny, checkpoint: " + tiny_tracker() + "}]",
+           "targets=[{label: Ram, policy: rambler}, {label: Nav, policy: navigator}]"}),
+      log);
+  ASSERT_EQ(exploit.size(), 3u) << "3 seeds against the one tracker";
+  for (const Trial& t : exploit)
+    EXPECT_EQ(load_train_config(t.config, t.overrides).global_updates, 150000) << t.name;
+  EXPECT_FALSE(fs::exists(out()));
 }
 
 TEST_F(ConfigCheck, TheShippedPsroConfigPasses) {

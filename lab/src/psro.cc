@@ -203,15 +203,21 @@ Trial best_response_trial(const PsroPlan& plan, const std::string& out, int k, R
 
 // Both roles' first trainings, against uniform mixtures of the initial populations: a
 // training config that does not train its role fails here, before anything runs.
+// Iteration 1's training of a `learning` best response, against the uniform mixture of the
+// initial population's other role.
+Trial first_best_response_trial(const PsroPlan& plan, const std::string& out, Role learning) {
+  const Role frozen = other(learning);
+  const auto& agents =
+      frozen == Role::kTracker ? plan.population.trackers : plan.population.targets;
+  const Eigen::VectorXd uniform = Eigen::VectorXd::Constant(Eigen::Index(agents.size()), 1.0);
+  return best_response_trial(plan, out, 1, learning,
+                             mixture_block(agents, uniform, frozen, "check"));
+}
+
 void check_best_response_configs(const ConfigDoc& doc, const PsroPlan& plan,
                                  const std::string& out) {
   for (Role learning : kRoles) {
-    const Role frozen = other(learning);
-    const auto& agents =
-        frozen == Role::kTracker ? plan.population.trackers : plan.population.targets;
-    const Eigen::VectorXd uniform = Eigen::VectorXd::Constant(Eigen::Index(agents.size()), 1.0);
-    const Trial t = best_response_trial(plan, out, 1, learning,
-                                        mixture_block(agents, uniform, frozen, "check"));
+    const Trial t = first_best_response_trial(plan, out, learning);
     const std::string key = fmt::format("best_response.{}", role_name(learning));
     try {
       check_trials({t});
@@ -466,6 +472,14 @@ void write_tables(const std::string& out, const std::vector<PsroIteration>& rows
 void check_psro_config(const PsroOptions& given, std::ostream& log) {
   PsroOptions o = given;
   read_checked_plan(o, log);
+}
+
+PerRole<Trial> psro_first_best_response_trials(const PsroOptions& given, std::ostream& log) {
+  PsroOptions o = given;
+  const PsroPlan plan = read_checked_plan(o, log);
+  PerRole<Trial> trials;
+  for (Role r : kRoles) trials[r] = first_best_response_trial(plan, o.out, r);
+  return trials;
 }
 
 void run_psro(const PsroOptions& given, std::ostream& log) {

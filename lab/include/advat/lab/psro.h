@@ -15,6 +15,7 @@
 
 #include "advat/lab/runner.h"
 #include "advat/lab/stats.h"
+#include "advat/types.h"
 
 namespace advat::lab {
 
@@ -122,6 +123,11 @@ struct PsroOptions {
 // trainings accept is said on `log`. Whether o.out holds a run of another config is
 // run_psro's own check. Throws advat::Error.
 void check_psro_config(const PsroOptions& o, std::ostream& log);
+// The first iteration's best-response trainings of both roles (against uniform mixtures of
+// the initial population; later iterations differ in their opponent, seed and warm start
+// only), the config checked as check_psro_config does: what a best response is trained
+// with. o.pool.budget, when set, comes on top (the runner's --budget).
+PerRole<Trial> psro_first_best_response_trials(const PsroOptions& o, std::ostream& log);
 // `advat psro`: resumable (finished cells and best responses are kept; an interrupted best
 // response is trained again from its start, so a one-worker run's psro.csv does not depend
 // on interruptions). Writes psro.csv, meta_strategies.csv, tracker_mixture.yaml and
