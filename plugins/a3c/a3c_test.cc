@@ -322,6 +322,16 @@ class StillSnapshot : public TrainingSnapshot {
   }
 };
 
+// A run of `updates` updates against the navigator for driving a TrainingSession by hand,
+// validated every 2 updates with `episodes` episodes, its output in DIR/run.
+TrainRun session_run(const fs::path& dir, int updates, int episodes) {
+  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", updates),
+                                   {"validation.every=2", fmt::format("validation.episodes={}", episodes)});
+  run.out_dir = (dir / "run").string();
+  fs::create_directories(run.out_dir);
+  return run;
+}
+
 // A StillSnapshot that logs each save as "<file name>:<update>" (validations save from the
 // session's validation thread).
 class LoggingSnapshot : public StillSnapshot {
@@ -347,10 +357,7 @@ class LoggingSnapshot : public StillSnapshot {
 // last.ckpt never moves back and the final validation is not repeated.
 TEST(TrainingSession, AnOvertakenValidationIsDropped) {
   auto dir = temp_dir("overtaken_validation");
-  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 4),
-                                   {"validation.every=2", "validation.episodes=1"});
-  run.out_dir = (dir / "run").string();
-  fs::create_directories(run.out_dir);
+  TrainRun run = session_run(dir, 4, 1);
   LoggingSnapshot::Log log;
   TrainingSession session(run, [&] { return std::make_unique<LoggingSnapshot>(log); });
   session.run_workers([&](int) {
@@ -372,10 +379,7 @@ TEST(TrainingSession, AnOvertakenValidationIsDropped) {
 // its snapshot's moment.
 TEST(TrainingSession, WorkersTrainOnWhileASnapshotIsValidated) {
   auto dir = temp_dir("async_validation");
-  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 6),
-                                   {"validation.every=2", "validation.episodes=1"});
-  run.out_dir = (dir / "run").string();
-  fs::create_directories(run.out_dir);
+  TrainRun run = session_run(dir, 6, 1);
   LoggingSnapshot::Log log;
   std::mutex gate_mutex;
   std::condition_variable gate;
@@ -455,11 +459,8 @@ TEST(TrainingSession, WorkersTrainOnWhileASnapshotIsValidated) {
 // the kept match may carry nothing from one validation to the next.
 TEST(TrainingSession, EveryValidationOfTheSameWeightsScoresTheSame) {
   auto dir = temp_dir("kept_validation_match");
-  TrainRun run = load_train_config(write_config(dir, "{policy: navigator}", 6),
-                                   {"validation.every=2", "validation.episodes=3"});
-  run.out_dir = (dir / "run").string();
+  TrainRun run = session_run(dir, 6, 3);
   run.workers = 2;
-  fs::create_directories(run.out_dir);
   class RandomTrackerSnapshot : public StillSnapshot {
    public:
     std::unique_ptr<Policy> tracker_policy() const override {
