@@ -118,6 +118,9 @@ TEST(A2cTraining, PpoWithOneMinibatchIsThePpoOfTheBuildBeforeMinibatches) {
   if (std::string(build_info().isa) != "x86-64-v4")
     GTEST_SKIP() << "the recorded weights are of an x86-64-v4 build; this one is "
                  << build_info().isa;
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "the recorded weights are of an optimised build; sanitizer builds run at -O1";
+#endif
   auto dir = temp_dir("ppo_m1");
   const std::string cfg = write_config(dir, "{policy: a3c}", 8);
   const std::vector<std::string> ppo = {"learner.algorithm=ppo", "learner.ppo_epochs=3"};
