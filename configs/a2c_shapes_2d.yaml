@@ -39,6 +39,20 @@ runs:
   B32-lr3e-3: {config: advat_2d_a2c.yaml,
                overrides: [learner.num_envs=32, tracker.lr=0.003, target.lr=0.003,
                            learner.global_updates=1600, validation.every=64]}
+  # PPO minibatches (learner.ppo_minibatches = M): B = 128 keeps the batch's speed while a
+  # rollout takes 4 x M Adam steps (M = 4: 6.25 per 1k env steps, as B32-ppo4; M = 16: 25).
+  B128-ppo4-M4: {config: advat_2d_a2c.yaml,
+                 overrides: [learner.algorithm=ppo, learner.ppo_epochs=4,
+                             learner.ppo_minibatches=4, learner.global_updates=400,
+                             validation.every=16]}
+  B128-ppo4-M8: {config: advat_2d_a2c.yaml,
+                 overrides: [learner.algorithm=ppo, learner.ppo_epochs=4,
+                             learner.ppo_minibatches=8, learner.global_updates=400,
+                             validation.every=16]}
+  B128-ppo4-M16: {config: advat_2d_a2c.yaml,
+                  overrides: [learner.algorithm=ppo, learner.ppo_epochs=4,
+                              learner.ppo_minibatches=16, learner.global_updates=400,
+                              validation.every=16]}
 evaluate:
   episodes: 50
   settings:
