@@ -95,7 +95,28 @@ if(ADVAT_BUILD_TESTS)
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    --ignore=${CMAKE_CURRENT_SOURCE_DIR}/tests/results ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # A TSan-built extension needs its runtime loaded before the (uninstrumented) interpreter
+  # starts ("cannot allocate memory in static TLS block" otherwise).
+  set(advat_python_preload "")
+  if(ADVAT_SANITIZE MATCHES "thread")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libtsan.so
+                    OUTPUT_VARIABLE advat_libtsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(advat_python_preload "LD_PRELOAD=${advat_libtsan};")
+  endif()
   set_tests_properties(python_tests PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADVAT_BIN=$<TARGET_FILE:advat>;ADVAT_SAMPLE_PLUGIN=$<TARGET_FILE:advat_sample_plugin>;ADVAT_BUILD_DIR=${PROJECT_BINARY_DIR};ADVAT_PYTHON_INSTALL_DIR=${ADVAT_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1"
+    ENVIRONMENT "${advat_python_preload}PYTHONPATH=${PROJECT_BINARY_DIR}/python;ADVAT_BIN=$<TARGET_FILE:advat>;ADVAT_SAMPLE_PLUGIN=$<TARGET_FILE:advat_sample_plugin>;ADVAT_BUILD_DIR=${PROJECT_BINARY_DIR};ADVAT_PYTHON_INSTALL_DIR=${ADVAT_PYTHON_INSTALL_DIR};PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 600)
+  if(ADVAT_SANITIZE MATCHES "thread")
+    # The vector env from Python under ThreadSanitizer (.ci/run's TSan step): its pool's
+    # threads, and four Python threads calling step() on one env while it releases the GIL
+    # (the double free its call lock fixed: without that lock TSan reports the race in
+    # VectorEnv::step). Its own TSAN_OPTIONS, so that a race fails it whatever the caller set.
+    add_test(NAME python_vector_env_threads
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_vector_env.py
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python_vector_env_threads PROPERTIES
+      ENVIRONMENT "${advat_python_preload}TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=${PROJECT_SOURCE_DIR}/.ci/tsan.supp;PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1"
+      TIMEOUT 600)
+  endif()
 endif()

@@ -158,8 +158,18 @@ TEST(A2cTraining, PpoMinibatchesAreDeterministicAndTakeOneAdamStepEach) {
     EXPECT_EQ(adam_steps(dir / "m4", role), 4 * 4 * 3) << "M x epochs Adam steps per rollout";
     EXPECT_EQ(adam_steps(dir / "m1", role), 4 * 3) << role;
   }
-  train_into(cfg, dir / "w1", false, with({"learner.ppo_minibatches=2", "learner.workers=1"}));
-  train_into(cfg, dir / "w1b", false, with({"learner.ppo_minibatches=2", "learner.workers=1"}));
+  fs::remove_all(dir);
+}
+
+// The same on one thread (one shard of 8, M = 2). A test of its own so that the TSan step of
+// .ci/run, which has no threads to check here, can leave it out.
+TEST(A2cTraining, OneThreadPpoMinibatchesAreDeterministic) {
+  auto dir = temp_dir("ppo_minibatches_w1");
+  const std::string cfg = write_config(dir, "{policy: a3c}", 4);
+  const std::vector<std::string> o = {"learner.algorithm=ppo", "learner.ppo_epochs=3",
+                                      "learner.ppo_minibatches=2", "learner.workers=1"};
+  train_into(cfg, dir / "w1", false, o);
+  train_into(cfg, dir / "w1b", false, o);
   EXPECT_EQ(metrics_without_time(dir / "w1"), metrics_without_time(dir / "w1b"));
   for (const char* role : {"tracker", "target"})
     EXPECT_EQ(weights(dir / "w1", role), weights(dir / "w1b", role)) << role;
