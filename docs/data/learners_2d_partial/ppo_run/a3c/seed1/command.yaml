@@ -1,0 +1,4 @@
+config: /work/runs/src5/configs/advat_2d.yaml
+overrides:
+  - learner.seed=1
+  - learner.workers=2
